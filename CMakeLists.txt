@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(surge VERSION 0.1.0 LANGUAGES CXX)
+
+option(SURGE_SIMD "Build the xsimd kernels (OFF builds the scalar path of the same source)" ON)
+set(SURGE_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address' (address+undefined) or 'thread'")
+set(SURGE_MARCH "native" CACHE STRING "Value for -march (the SIMD width follows it)")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+find_package(TBB 2021 REQUIRED)
+find_package(xsimd 8.1 REQUIRED)
+
+# Common flags for every Surge target: warnings, fixed floating-point semantics
+# (no FMA contraction, so SIMD and scalar kernels give the same bits), the SIMD arch.
+add_library(surge_options INTERFACE)
+target_compile_options(surge_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-math-errno)
+if(SURGE_MARCH)
+  target_compile_options(surge_options INTERFACE -march=${SURGE_MARCH})
+endif()
+if(SURGE_SANITIZE STREQUAL "address")
+  target_compile_options(surge_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(surge_options INTERFACE -fsanitize=address,undefined)
+elseif(SURGE_SANITIZE STREQUAL "thread")
+  target_compile_options(surge_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(surge_options INTERFACE -fsanitize=thread)
+elseif(NOT SURGE_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "SURGE_SANITIZE must be empty, 'address' or 'thread'")
+endif()
+
+add_subdirectory(simd)
+add_subdirectory(parallel)
+add_subdirectory(core)
+
+# The composed library users link against.
+add_library(surge INTERFACE)
+target_link_libraries(surge INTERFACE surge_core surge_parallel surge_simd)
+add_library(surge::surge ALIAS surge)
+
+if(PROJECT_IS_TOP_LEVEL)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+  add_subdirectory(tools)
+endif()

@@ -1,0 +1,4 @@
+file(GLOB SURGE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(surge_core STATIC ${SURGE_CORE_SOURCES})
+target_include_directories(surge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(surge_core PUBLIC surge_parallel surge_simd surge_options)

@@ -1,0 +1,1 @@
+# tools are added by the core work
