@@ -21,6 +21,11 @@ find_package(xsimd 8.1 REQUIRED)
 # (no FMA contraction, so SIMD and scalar kernels give the same bits), the SIMD arch.
 add_library(surge_options INTERFACE)
 target_compile_options(surge_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-math-errno)
+# gcc 12 false positives: -Wmaybe-uninitialized inside its own avx512fintrin.h when xsimd
+# inlines _mm512_undefined_*, and -Wrestrict in std::string concatenation (GCC PR 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(surge_options INTERFACE -Wno-maybe-uninitialized -Wno-restrict)
+endif()
 if(SURGE_MARCH)
   target_compile_options(surge_options INTERFACE -march=${SURGE_MARCH})
 endif()

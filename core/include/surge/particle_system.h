@@ -1,0 +1,149 @@
+#pragma once
+/// @file particle_system.h
+/// surge::ParticleSystem: particles of one radius, their materials and groups, and the step.
+///
+/// Storage is structure-of-arrays, 64-byte aligned. The arrays are reordered by grid cell
+/// every substep (for memory locality) and compacted when particles are destroyed, so a
+/// particle's *index* is only valid until the next step or destruction; its *handle* is
+/// stable. The buffer accessors return zero-copy spans valid until the next call that
+/// creates, destroys or steps.
+///
+/// Thread safety: one thread at a time may call into a system. The system runs its own work
+/// on `threadCount` threads; results are bit-identical for any thread count.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "surge/error.h"
+#include "surge/handles.h"
+#include "surge/math.h"
+#include "surge/particle_defs.h"
+#include "surge/particle_flags.h"
+#include "surge/particle_system_def.h"
+#include "surge/shapes.h"
+#include "surge/step_profile.h"
+
+namespace surge {
+
+namespace detail {
+struct SystemState;
+}
+
+/// A group's summary, computed on request.
+struct ParticleGroupInfo {
+  std::uint32_t flags = 0;       ///< OR of ParticleFlag bits its particles were created with.
+  std::uint32_t groupFlags = 0;  ///< ParticleGroupFlag bits.
+  std::uint32_t count = 0;       ///< Particles in the group now.
+  float strength = 1.0f;
+  std::uintptr_t userData = 0;
+};
+
+class ParticleSystem {
+ public:
+  /// Creates a system; throws surge::Error(kInvalidArgument) for an invalid def.
+  explicit ParticleSystem(const ParticleSystemDef& def = {});
+  ~ParticleSystem();
+  ParticleSystem(ParticleSystem&&) noexcept;
+  ParticleSystem& operator=(ParticleSystem&&) noexcept;
+  ParticleSystem(const ParticleSystem&) = delete;
+  ParticleSystem& operator=(const ParticleSystem&) = delete;
+
+  /// The def the system was created with, with any later changes (radius, damping ...).
+  const ParticleSystemDef& def() const;
+
+  // ---- Creation -------------------------------------------------------------------------
+  /// Creates one particle. Throws (and changes nothing) for non-finite position or velocity,
+  /// unknown flags, negative lifetime, an invalid group, or capacity exceeded.
+  ParticleHandle createParticle(const ParticleDef& def);
+  /// Creates many particles at once; all or nothing. Writes their handles to `handlesOut`
+  /// when it is not empty (it must then hold one per position).
+  void createParticles(const ParticleBatchDef& def, std::span<ParticleHandle> handlesOut = {});
+  /// Creates a group from a filled shape (lattice), a stroked edge/chain, or explicit
+  /// positions. All or nothing. Particle velocity is linearVelocity + angularVelocity x (p - position).
+  GroupHandle createGroup(const ParticleGroupDef& def);
+
+  // ---- Destruction ----------------------------------------------------------------------
+  /// Marks a particle for removal at the start of the next step (it becomes a zombie).
+  void destroyParticle(ParticleHandle handle);
+  /// Removes now every particle whose centre lies inside the shape; returns the count.
+  std::uint32_t destroyParticlesInShape(const Shape& shape, const Transform& transform);
+  /// Removes now every particle of the group, and the group.
+  void destroyGroup(GroupHandle group);
+
+  // ---- Access ---------------------------------------------------------------------------
+  /// Live particles (zombies included until the next step removes them).
+  std::uint32_t particleCount() const;
+  std::uint32_t groupCount() const;
+  /// True while the handle names a live particle.
+  bool isValid(ParticleHandle handle) const;
+  bool isValid(GroupHandle group) const;
+  /// Current index of a particle in the buffers; throws kInvalidHandle if stale.
+  std::uint32_t indexOf(ParticleHandle handle) const;
+  /// Handle of the particle now at `index`; throws kInvalidArgument if out of range.
+  ParticleHandle handleAt(std::uint32_t index) const;
+
+  std::span<const float> positionX() const;  ///< unit: metre.
+  std::span<const float> positionY() const;  ///< unit: metre.
+  std::span<const float> velocityX() const;  ///< unit: m/s.
+  std::span<const float> velocityY() const;  ///< unit: m/s.
+  std::span<const std::uint32_t> flags() const;
+  /// Sum of contact weights of each particle in the last substep (dimensionless).
+  std::span<const float> weights() const;
+  std::span<const Color> colors() const;
+  std::span<const std::uintptr_t> userData() const;
+  /// Group slot of each particle, or -1.
+  std::span<const std::int32_t> groupSlots() const;
+
+  Vec2 position(ParticleHandle handle) const;
+  Vec2 velocity(ParticleHandle handle) const;
+  /// Sets a particle's position / velocity; throws for a non-finite value or a stale handle.
+  void setPosition(ParticleHandle handle, Vec2 position);
+  void setVelocity(ParticleHandle handle, Vec2 velocity);
+  /// Replaces a particle's flags; throws for unknown bits.
+  void setFlags(ParticleHandle handle, std::uint32_t flags);
+  /// Lifetime left (unit: second), 0 for forever.
+  float lifetime(ParticleHandle handle) const;
+
+  /// Summary of a group; throws kInvalidHandle if stale.
+  ParticleGroupInfo groupInfo(GroupHandle group) const;
+  /// The group's particles in the order they were created.
+  std::vector<ParticleHandle> groupParticles(GroupHandle group) const;
+
+  /// Particle-particle contacts of the last substep, joined in tile order (indices into the
+  /// buffers as they are now). Copies; for inspection and tests, not for the hot path.
+  struct ContactList {
+    std::vector<std::uint32_t> a, b;
+    std::vector<float> weight, normalX, normalY;
+  };
+  ContactList contacts() const;
+
+  // ---- Stepping -------------------------------------------------------------------------
+  /// Advances by `timeStep` seconds in `particleIterations` substeps (0: LiquidFun's
+  /// recommended count). Throws kInvalidArgument for a non-finite or negative step.
+  void step(float timeStep, std::int32_t particleIterations = 0);
+  /// Figures of the last step.
+  const StepProfile& profile() const;
+
+  // ---- Settings -------------------------------------------------------------------------
+  /// Worker threads (>= 1); takes effect from the next step. Results do not depend on it.
+  void setThreadCount(std::int32_t threads);
+  std::int32_t threadCount() const;
+  /// Changes the radius between steps (> 0, finite).
+  void setRadius(float radius);
+  void setDamping(float dampingStrength);
+  void setGravityScale(float gravityScale);
+  void setGravity(Vec2 gravity);
+  /// Total simulated time (unit: second).
+  double time() const;
+
+  /// Internal state, for the Box2D bridge and tests.
+  detail::SystemState& state();
+  const detail::SystemState& state() const;
+
+ private:
+  std::unique_ptr<detail::SystemState> state_;
+};
+
+}  // namespace surge

@@ -1,0 +1,51 @@
+#pragma once
+/// @file particle_system_def.h
+/// Parameters of a particle system, with LiquidFun's names and defaults
+/// (see docs/architecture.md for where Surge departs).
+
+#include <cstdint>
+
+#include "surge/math.h"
+
+namespace surge {
+
+/// Everything a ParticleSystem is created from. Validated on creation: an invalid value is
+/// a surge::Error (kInvalidArgument) naming the field.
+struct ParticleSystemDef {
+  float radius = 1.0f;          ///< Particle radius (unit: metre); > 0 and finite.
+  float density = 1.0f;         ///< Mass per area (unit: kg/m^2); > 0.
+  Vec2 gravity{0.0f, -10.0f};   ///< World gravity (unit: m/s^2), finite.
+  float gravityScale = 1.0f;    ///< Multiplies gravity for the particles.
+  std::uint32_t maxCount = 0;   ///< Particle capacity; 0 means unlimited.
+  bool strictContactCheck = false;  ///< Body-contact option (used with the Box2D bridge).
+  bool destroyByAge = true;     ///< Particles with a lifetime are destroyed when it runs out.
+  float lifetimeGranularity = 1.0f / 60.0f;  ///< Lifetime resolution (unit: second); > 0.
+
+  // Strengths (dimensionless unless noted); finite and >= 0.
+  float pressureStrength = 0.05f;
+  float dampingStrength = 1.0f;
+  float elasticStrength = 0.25f;
+  float springStrength = 0.25f;
+  float viscousStrength = 0.25f;
+  float surfaceTensionPressureStrength = 0.2f;
+  float surfaceTensionNormalStrength = 0.2f;
+  float repulsiveStrength = 1.0f;
+  float powderStrength = 0.5f;
+  float ejectionStrength = 0.5f;
+  float staticPressureStrength = 0.2f;
+  float staticPressureRelaxation = 0.2f;
+  std::int32_t staticPressureIterations = 8;  ///< >= 0.
+  float colorMixingStrength = 0.5f;
+
+  /// Worker threads of the system's own task arena; >= 1. Results do not depend on it.
+  std::int32_t threadCount = 1;
+};
+
+/// Throws surge::Error(kInvalidArgument) naming the first invalid field.
+void validate(const ParticleSystemDef& def);
+
+/// LiquidFun's recommended particle iterations for a step:
+/// clamp(ceil(sqrt(|g| / (0.01 r)) * dt), 1, 8).
+std::int32_t recommendedParticleIterations(Vec2 gravity, float radius, float timeStep);
+
+}  // namespace surge

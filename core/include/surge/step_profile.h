@@ -1,0 +1,47 @@
+#pragma once
+/// @file step_profile.h
+/// Per-step profile: which stages ran, how often, and for how long.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace surge {
+
+/// Every stage of a step, in pipeline order. Names in stageName().
+enum class Stage : std::uint8_t {
+  kLifetimes,
+  kZombies,
+  kCellKeys,
+  kSort,
+  kReorder,
+  kReorderCold,
+  kTiles,
+  kContacts,
+  kPressureField,
+  kPressureDamping,
+  kWall,
+  kIntegrate,
+  kCount
+};
+
+inline constexpr std::size_t kStageCount = static_cast<std::size_t>(Stage::kCount);
+
+/// A stage's name, e.g. "contacts".
+std::string_view stageName(Stage stage);
+
+/// Figures of the last step.
+struct StepProfile {
+  std::array<double, kStageCount> stageMilliseconds{};  ///< Wall time per stage (ms).
+  std::array<std::uint32_t, kStageCount> stageRuns{};   ///< Runs per stage in the step.
+  double totalMilliseconds = 0.0;                       ///< Whole step (ms).
+  std::uint32_t substeps = 0;
+  std::uint64_t contactCount = 0;  ///< Contacts in the last substep.
+  std::uint32_t tileCount = 0;     ///< Tiles in the last substep.
+  std::uint32_t particleCount = 0;
+
+  double milliseconds(Stage s) const { return stageMilliseconds[static_cast<std::size_t>(s)]; }
+  std::uint32_t runs(Stage s) const { return stageRuns[static_cast<std::size_t>(s)]; }
+};
+
+}  // namespace surge

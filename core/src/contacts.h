@@ -1,0 +1,39 @@
+#pragma once
+// Tiled contact generation over cell-sorted particles.
+//
+// Particle a (in cell k) is tested against two contiguous index ranges of the sorted arrays:
+// the rest of its own cell plus the cell to its right (keys k .. k+1, indices after a), and
+// the three cells of the next row (keys k+rowStride-1 .. k+rowStride+1). Every pair closer
+// than a diameter is found exactly once, with a < b. Within a tile the range ends only
+// move forward, so finding them is a linear walk, not a search per particle.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "cell_grid.h"
+#include "contact_buffer.h"
+
+namespace surge::detail {
+
+/// Particles per tile the splitter aims for (tiles hold whole rows, so they vary).
+inline constexpr std::uint32_t kTileTargetParticles = 2048;
+
+/// Splits sorted particles into tiles of whole grid rows, about `target` particles each.
+/// Depends only on the keys, never on the thread count.
+void buildTiles(const CellGrid& grid, const CellKeys& keys, std::size_t count, std::uint32_t target,
+                std::vector<Tile>& tiles);
+
+struct ContactInputs {
+  const float* x = nullptr;
+  const float* y = nullptr;
+  float diameter = 1.0f;
+};
+
+/// Finds the contacts of one tile into `out` (cleared first) and adds each contact's weight
+/// to both particles' `weight`. Run even tiles in parallel, then odd ones.
+template <class Lanes>
+void findTileContacts(const CellGrid& grid, const CellKeys& keys, std::size_t count, const ContactInputs& in,
+                      Tile tile, ContactBuffer& out, float* weight);
+
+}  // namespace surge::detail

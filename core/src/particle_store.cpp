@@ -1,0 +1,81 @@
+#include "particle_store.h"
+
+#include "surge/parallel/parallel_for.h"
+
+namespace surge::detail {
+namespace {
+
+// Reorders in fixed chunks: a chunk writes only its own range of the target.
+constexpr std::size_t kGatherChunk = 16384;
+
+template <class T>
+void gatherArray(AlignedArray<T>& array, AlignedArray<T>& spare, std::span<const std::uint32_t> order) {
+  const std::size_t n = order.size();
+  spare.resize(n);
+  const T* source = array.data();
+  T* target = spare.data();
+  parallel::forEachChunk(n, kGatherChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) target[i] = source[order[i]];
+  });
+  array.swap(spare);
+}
+
+template <class T>
+void compactArray(AlignedArray<T>& array, std::span<const std::uint8_t> keep) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    if (keep[i]) array[out++] = array[i];
+  }
+  array.resize(out);
+}
+
+}  // namespace
+
+void ParticleStore::reserve(std::size_t n) {
+  positionX.reserve(n), positionY.reserve(n), velocityX.reserve(n), velocityY.reserve(n);
+  flags.reserve(n), weight.reserve(n), slot.reserve(n), group.reserve(n), color.reserve(n);
+  userData.reserve(n), lifetime.reserve(n);
+}
+
+std::size_t ParticleStore::grow(std::size_t n) {
+  const std::size_t first = size();
+  const std::size_t total = first + n;
+  positionX.resize(total), positionY.resize(total), velocityX.resize(total), velocityY.resize(total);
+  flags.resize(total), weight.resize(total), slot.resize(total), group.resize(total), color.resize(total);
+  userData.resize(total), lifetime.resize(total);
+  return first;
+}
+
+void ParticleStore::truncate(std::size_t n) {
+  positionX.resize(n), positionY.resize(n), velocityX.resize(n), velocityY.resize(n);
+  flags.resize(n), weight.resize(n), slot.resize(n), group.resize(n), color.resize(n);
+  userData.resize(n), lifetime.resize(n);
+}
+
+std::size_t ParticleStore::compact(std::span<const std::uint8_t> keep) {
+  compactArray(positionX, keep), compactArray(positionY, keep);
+  compactArray(velocityX, keep), compactArray(velocityY, keep);
+  compactArray(flags, keep), compactArray(weight, keep), compactArray(slot, keep);
+  compactArray(group, keep), compactArray(color, keep), compactArray(userData, keep);
+  compactArray(lifetime, keep);
+  return size();
+}
+
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order) {
+  gatherArray(store.positionX, spare.positionX, order);
+  gatherArray(store.positionY, spare.positionY, order);
+  gatherArray(store.velocityX, spare.velocityX, order);
+  gatherArray(store.velocityY, spare.velocityY, order);
+  gatherArray(store.flags, spare.flags, order);
+  store.weight.resize(order.size());  // Recomputed from contacts: no need to move it.
+}
+
+void gatherCold(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order) {
+  gatherArray(store.slot, spare.slot, order);
+  gatherArray(store.group, spare.group, order);
+  gatherArray(store.color, spare.color, order);
+  gatherArray(store.userData, spare.userData, order);
+  gatherArray(store.lifetime, spare.lifetime, order);
+}
+
+}  // namespace surge::detail

@@ -1,0 +1,48 @@
+#pragma once
+// Structure-of-arrays storage of every particle. Hot arrays (read by every substep) are
+// apart from cold ones (read by the API and the bookkeeping). The arrays are reordered
+// by grid cell every substep; a particle's identity is its handle slot (`slot`).
+
+#include <cstdint>
+#include <span>
+
+#include "aligned_array.h"
+#include "surge/particle_defs.h"
+
+namespace surge::detail {
+
+/// Sentinel for "no group".
+inline constexpr std::int32_t kNoGroup = -1;
+
+struct ParticleStore {
+  // Hot: every substep.
+  AlignedArray<float> positionX, positionY;
+  AlignedArray<float> velocityX, velocityY;
+  AlignedArray<std::uint32_t> flags;
+  AlignedArray<float> weight;  // Sum of contact weights, recomputed each substep.
+
+  // Cold: bookkeeping and API.
+  AlignedArray<std::uint32_t> slot;        // Handle slot (stable identity).
+  AlignedArray<std::int32_t> group;        // Group slot or kNoGroup.
+  AlignedArray<Color> color;
+  AlignedArray<std::uintptr_t> userData;
+  AlignedArray<float> lifetime;            // Seconds left; +inf for forever.
+
+  std::size_t size() const { return positionX.size(); }
+  void reserve(std::size_t n);
+  /// Grows every array by n (contents of the new tail unspecified); returns the first new index.
+  std::size_t grow(std::size_t n);
+  /// Shrinks every array to n (drops the tail).
+  void truncate(std::size_t n);
+  /// Stable compaction: keeps the particles whose keep[i] is non-zero, in order.
+  /// Returns the new count.
+  std::size_t compact(std::span<const std::uint8_t> keep);
+};
+
+
+/// newArray[i] = array[order[i]] for the hot arrays (positions, velocities, flags).
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order);
+/// Same for the cold arrays (slot, group, colour, user data, lifetime).
+void gatherCold(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order);
+
+}  // namespace surge::detail

@@ -1,0 +1,433 @@
+// Public API of ParticleSystem: validation, creation, destruction, access. Every call that
+// can fail checks all of its input before it changes anything.
+
+#include "surge/particle_system.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "system_state.h"
+
+namespace surge {
+
+using detail::kNoGroup;
+using detail::kNoIndex;
+using detail::SystemState;
+
+namespace {
+
+[[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
+
+void checkFlags(std::uint32_t flags, const char* where) {
+  if ((flags & ~kAllParticleFlags) != 0) fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
+}
+
+void checkLifetime(float lifetime, const char* where) {
+  if (!std::isfinite(lifetime) || lifetime < 0.0f)
+    fail(ErrorCode::kInvalidArgument, std::string(where) + ": lifetime must be finite and >= 0");
+}
+
+void checkNotStepping(const SystemState& s) {
+  if (s.stepping) fail(ErrorCode::kInvalidState, "ParticleSystem: not allowed during a step");
+}
+
+std::uint32_t findParticle(const SystemState& s, ParticleHandle h) {
+  const std::uint32_t index = s.particleHandles.find(h.slot, h.generation);
+  if (index == kNoIndex) fail(ErrorCode::kInvalidHandle, "invalid or stale particle handle");
+  return index;
+}
+
+std::uint32_t findGroup(const SystemState& s, GroupHandle g) {
+  const std::uint32_t index = s.groupHandles.find(g.slot, g.generation);
+  if (index == kNoIndex || !s.groups[index].alive) fail(ErrorCode::kInvalidHandle, "invalid or stale group handle");
+  return index;
+}
+
+void checkCapacity(const SystemState& s, std::size_t extra) {
+  const std::size_t limit = s.def.maxCount == 0 ? std::size_t{0x7FFFFFFF} : s.def.maxCount;
+  if (s.particles.size() + extra > limit)
+    fail(ErrorCode::kCapacityExceeded, "particle capacity exceeded: " + std::to_string(s.particles.size()) + " + " +
+                                           std::to_string(extra) + " > " + std::to_string(limit));
+}
+
+float quantisedLifetime(const SystemState& s, float lifetime) {
+  if (lifetime <= 0.0f) return std::numeric_limits<float>::infinity();
+  const float g = s.def.lifetimeGranularity;
+  return std::max(g, std::ceil(lifetime / g) * g);
+}
+
+// Appends already-validated particles; returns the first new index.
+std::size_t appendParticles(SystemState& s, std::size_t n, std::uint32_t flags, Color color, std::uintptr_t userData,
+                            float lifetime, std::int32_t group) {
+  detail::ParticleStore& p = s.particles;
+  s.particleHandles.reserve(s.particleHandles.slotCount() + n);
+  const std::size_t first = p.grow(n);
+  const float life = quantisedLifetime(s, lifetime);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = first + k;
+    p.flags[i] = flags;
+    p.weight[i] = 0.0f;
+    p.color[i] = color;
+    p.userData[i] = userData;
+    p.lifetime[i] = life;
+    p.group[i] = group;
+    p.slot[i] = s.particleHandles.acquire(static_cast<std::uint32_t>(i));
+  }
+  if (std::isfinite(life)) s.finiteLifetimeCount += static_cast<std::uint32_t>(n);
+  if (group != kNoGroup) {
+    auto& members = s.groups[static_cast<std::size_t>(group)].memberSlots;
+    for (std::size_t k = 0; k < n; ++k) members.push_back(p.slot[first + k]);
+  }
+  return first;
+}
+
+ParticleHandle handleOfSlot(const SystemState& s, std::uint32_t slot) {
+  return {slot, s.particleHandles.generation(slot)};
+}
+
+std::int32_t groupSlotOf(const SystemState& s, GroupHandle g) {
+  if (g == GroupHandle{}) return kNoGroup;
+  return static_cast<std::int32_t>(findGroup(s, g));
+}
+
+}  // namespace
+
+namespace detail {
+
+std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep) {
+  ParticleStore& p = s.particles;
+  std::uint32_t removed = 0;
+  bool groupsTouched = false;
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    if (keep[i]) continue;
+    ++removed;
+    s.particleHandles.release(p.slot[i]);
+    if (std::isfinite(p.lifetime[i])) --s.finiteLifetimeCount;
+    groupsTouched |= p.group[i] != kNoGroup;
+  }
+  if (removed == 0) return 0;
+  p.compact(keep);
+  for (std::size_t i = 0; i < p.size(); ++i) s.particleHandles.setIndex(p.slot[i], static_cast<std::uint32_t>(i));
+  if (groupsTouched) {
+    for (std::size_t g = 0; g < s.groups.size(); ++g) {
+      GroupRecord& group = s.groups[g];
+      if (!group.alive) continue;
+      std::erase_if(group.memberSlots, [&](std::uint32_t slot) {
+        return s.particleHandles.find(slot, s.particleHandles.generation(slot)) == kNoIndex;
+      });
+      if (group.memberSlots.empty() && !(group.groupFlags & kParticleGroupCanBeEmpty)) {
+        group.alive = false;
+        s.groupHandles.release(static_cast<std::uint32_t>(g));
+        --s.liveGroupCount;
+      }
+    }
+  }
+  return removed;
+}
+
+}  // namespace detail
+
+ParticleSystem::ParticleSystem(const ParticleSystemDef& def) {
+  validate(def);
+  state_ = std::make_unique<SystemState>(def);
+}
+
+ParticleSystem::~ParticleSystem() = default;
+ParticleSystem::ParticleSystem(ParticleSystem&&) noexcept = default;
+ParticleSystem& ParticleSystem::operator=(ParticleSystem&&) noexcept = default;
+
+const ParticleSystemDef& ParticleSystem::def() const { return state_->def; }
+
+ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  checkFlags(def.flags, "createParticle");
+  if (!isFinite(def.position) || !isFinite(def.velocity))
+    fail(ErrorCode::kInvalidArgument, "createParticle: position and velocity must be finite");
+  checkLifetime(def.lifetime, "createParticle");
+  const std::int32_t group = groupSlotOf(s, def.group);
+  checkCapacity(s, 1);
+  const std::size_t i = appendParticles(s, 1, def.flags, def.color, def.userData, def.lifetime, group);
+  s.particles.positionX[i] = def.position.x, s.particles.positionY[i] = def.position.y;
+  s.particles.velocityX[i] = def.velocity.x, s.particles.velocityY[i] = def.velocity.y;
+  return handleOfSlot(s, s.particles.slot[i]);
+}
+
+void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<ParticleHandle> handlesOut) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  checkFlags(def.flags, "createParticles");
+  checkLifetime(def.lifetime, "createParticles");
+  const std::size_t n = def.positions.size();
+  if (!def.velocities.empty() && def.velocities.size() != n)
+    fail(ErrorCode::kInvalidArgument, "createParticles: velocities must be empty or one per position");
+  if (!handlesOut.empty() && handlesOut.size() != n)
+    fail(ErrorCode::kInvalidArgument, "createParticles: handlesOut must be empty or one per position");
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!isFinite(def.positions[k]) || (!def.velocities.empty() && !isFinite(def.velocities[k])))
+      fail(ErrorCode::kInvalidArgument, "createParticles: particle " + std::to_string(k) + " is not finite");
+  }
+  const std::int32_t group = groupSlotOf(s, def.group);
+  checkCapacity(s, n);
+  const std::size_t first = appendParticles(s, n, def.flags, def.color, def.userData, def.lifetime, group);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = first + k;
+    s.particles.positionX[i] = def.positions[k].x, s.particles.positionY[i] = def.positions[k].y;
+    const Vec2 v = def.velocities.empty() ? Vec2{} : def.velocities[k];
+    s.particles.velocityX[i] = v.x, s.particles.velocityY[i] = v.y;
+    if (!handlesOut.empty()) handlesOut[k] = handleOfSlot(s, s.particles.slot[i]);
+  }
+}
+
+GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  checkFlags(def.flags, "createGroup");
+  if ((def.groupFlags & ~kAllGroupFlags) != 0) fail(ErrorCode::kInvalidArgument, "createGroup: unknown group flag bits");
+  checkLifetime(def.lifetime, "createGroup");
+  if (!isFinite(def.position) || !std::isfinite(def.angle) || !isFinite(def.linearVelocity) ||
+      !std::isfinite(def.angularVelocity))
+    fail(ErrorCode::kInvalidArgument, "createGroup: position, angle and velocities must be finite");
+  if (!std::isfinite(def.strength) || def.strength < 0.0f)
+    fail(ErrorCode::kInvalidArgument, "createGroup: strength must be finite and >= 0");
+  if (!std::isfinite(def.stride) || def.stride < 0.0f)
+    fail(ErrorCode::kInvalidArgument, "createGroup: stride must be finite and >= 0");
+  const Transform xf{def.position, def.angle};
+  std::vector<Vec2> points;
+  if (def.shape != nullptr) {
+    validateShape(*def.shape);
+    const float stride = def.stride > 0.0f ? def.stride : 0.75f * 2.0f * s.def.radius;
+    fillShape(*def.shape, xf, stride, points);
+  } else {
+    points.reserve(def.positions.size());
+    for (std::size_t k = 0; k < def.positions.size(); ++k) {
+      if (!isFinite(def.positions[k]))
+        fail(ErrorCode::kInvalidArgument, "createGroup: position " + std::to_string(k) + " is not finite");
+      points.push_back(xf.apply(def.positions[k]));
+    }
+  }
+  checkCapacity(s, points.size());
+  // Velocities from the group's rigid motion about its origin.
+  std::vector<Vec2> velocities(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec2 r = points[k] - def.position;
+    velocities[k] = def.linearVelocity + Vec2{-def.angularVelocity * r.y, def.angularVelocity * r.x};
+    if (!isFinite(velocities[k])) fail(ErrorCode::kInvalidArgument, "createGroup: particle velocity is not finite");
+  }
+
+  const std::uint32_t slot = s.groupHandles.acquire(0);
+  if (slot >= s.groups.size()) s.groups.resize(slot + 1);
+  s.groupHandles.setIndex(slot, slot);
+  detail::GroupRecord& group = s.groups[slot];
+  group = detail::GroupRecord{def.flags, def.groupFlags, def.strength, def.userData, {}, true};
+  ++s.liveGroupCount;
+  const std::size_t first =
+      appendParticles(s, points.size(), def.flags, def.color, def.userData, def.lifetime, static_cast<std::int32_t>(slot));
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::size_t i = first + k;
+    s.particles.positionX[i] = points[k].x, s.particles.positionY[i] = points[k].y;
+    s.particles.velocityX[i] = velocities[k].x, s.particles.velocityY[i] = velocities[k].y;
+  }
+  return {slot, s.groupHandles.generation(slot)};
+}
+
+void ParticleSystem::destroyParticle(ParticleHandle handle) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  s.particles.flags[findParticle(s, handle)] |= kZombieParticle;
+}
+
+std::uint32_t ParticleSystem::destroyParticlesInShape(const Shape& shape, const Transform& transform) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  validateShape(shape);
+  if (!isFinite(transform.position) || !std::isfinite(transform.angle))
+    fail(ErrorCode::kInvalidArgument, "destroyParticlesInShape: transform must be finite");
+  const std::size_t n = s.particles.size();
+  s.keep.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p{s.particles.positionX[i], s.particles.positionY[i]};
+    s.keep[i] = shapeContains(shape, transform, p) ? 0 : 1;
+  }
+  return detail::removeParticles(s, s.keep.span());
+}
+
+void ParticleSystem::destroyGroup(GroupHandle group) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  const std::int32_t slot = static_cast<std::int32_t>(findGroup(s, group));
+  const std::size_t n = s.particles.size();
+  s.keep.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.keep[i] = s.particles.group[i] == slot ? 0 : 1;
+  detail::removeParticles(s, s.keep.span());
+  detail::GroupRecord& record = s.groups[static_cast<std::size_t>(slot)];
+  if (record.alive) {  // A can-be-empty group, or one that had no particles.
+    record.alive = false;
+    record.memberSlots.clear();
+    s.groupHandles.release(static_cast<std::uint32_t>(slot));
+    --s.liveGroupCount;
+  }
+}
+
+std::uint32_t ParticleSystem::particleCount() const { return static_cast<std::uint32_t>(state_->particles.size()); }
+std::uint32_t ParticleSystem::groupCount() const { return state_->liveGroupCount; }
+
+bool ParticleSystem::isValid(ParticleHandle handle) const {
+  return state_->particleHandles.find(handle.slot, handle.generation) != kNoIndex;
+}
+
+bool ParticleSystem::isValid(GroupHandle group) const {
+  const std::uint32_t index = state_->groupHandles.find(group.slot, group.generation);
+  return index != kNoIndex && state_->groups[index].alive;
+}
+
+std::uint32_t ParticleSystem::indexOf(ParticleHandle handle) const { return findParticle(*state_, handle); }
+
+ParticleHandle ParticleSystem::handleAt(std::uint32_t index) const {
+  if (index >= state_->particles.size()) fail(ErrorCode::kInvalidArgument, "handleAt: index out of range");
+  return handleOfSlot(*state_, state_->particles.slot[index]);
+}
+
+std::span<const float> ParticleSystem::positionX() const { return state_->particles.positionX.span(); }
+std::span<const float> ParticleSystem::positionY() const { return state_->particles.positionY.span(); }
+std::span<const float> ParticleSystem::velocityX() const { return state_->particles.velocityX.span(); }
+std::span<const float> ParticleSystem::velocityY() const { return state_->particles.velocityY.span(); }
+std::span<const std::uint32_t> ParticleSystem::flags() const { return state_->particles.flags.span(); }
+std::span<const float> ParticleSystem::weights() const { return state_->particles.weight.span(); }
+std::span<const Color> ParticleSystem::colors() const { return state_->particles.color.span(); }
+std::span<const std::uintptr_t> ParticleSystem::userData() const { return state_->particles.userData.span(); }
+std::span<const std::int32_t> ParticleSystem::groupSlots() const { return state_->particles.group.span(); }
+
+Vec2 ParticleSystem::position(ParticleHandle handle) const {
+  const std::uint32_t i = findParticle(*state_, handle);
+  return {state_->particles.positionX[i], state_->particles.positionY[i]};
+}
+
+Vec2 ParticleSystem::velocity(ParticleHandle handle) const {
+  const std::uint32_t i = findParticle(*state_, handle);
+  return {state_->particles.velocityX[i], state_->particles.velocityY[i]};
+}
+
+void ParticleSystem::setPosition(ParticleHandle handle, Vec2 position) {
+  checkNotStepping(*state_);
+  if (!isFinite(position)) fail(ErrorCode::kInvalidArgument, "setPosition: position must be finite");
+  const std::uint32_t i = findParticle(*state_, handle);
+  state_->particles.positionX[i] = position.x, state_->particles.positionY[i] = position.y;
+}
+
+void ParticleSystem::setVelocity(ParticleHandle handle, Vec2 velocity) {
+  checkNotStepping(*state_);
+  if (!isFinite(velocity)) fail(ErrorCode::kInvalidArgument, "setVelocity: velocity must be finite");
+  const std::uint32_t i = findParticle(*state_, handle);
+  state_->particles.velocityX[i] = velocity.x, state_->particles.velocityY[i] = velocity.y;
+}
+
+void ParticleSystem::setFlags(ParticleHandle handle, std::uint32_t flags) {
+  checkNotStepping(*state_);
+  checkFlags(flags, "setFlags");
+  state_->particles.flags[findParticle(*state_, handle)] = flags;
+}
+
+float ParticleSystem::lifetime(ParticleHandle handle) const {
+  const float life = state_->particles.lifetime[findParticle(*state_, handle)];
+  return std::isfinite(life) ? life : 0.0f;
+}
+
+ParticleGroupInfo ParticleSystem::groupInfo(GroupHandle group) const {
+  const detail::GroupRecord& g = state_->groups[findGroup(*state_, group)];
+  return {g.flags, g.groupFlags, static_cast<std::uint32_t>(g.memberSlots.size()), g.strength, g.userData};
+}
+
+std::vector<ParticleHandle> ParticleSystem::groupParticles(GroupHandle group) const {
+  const detail::GroupRecord& g = state_->groups[findGroup(*state_, group)];
+  std::vector<ParticleHandle> handles;
+  handles.reserve(g.memberSlots.size());
+  for (std::uint32_t slot : g.memberSlots) handles.push_back(handleOfSlot(*state_, slot));
+  return handles;
+}
+
+ParticleSystem::ContactList ParticleSystem::contacts() const {
+  ContactList list;
+  const SystemState& s = *state_;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {
+    const detail::ContactBuffer& c = s.tileContacts[t];
+    list.a.insert(list.a.end(), c.a.begin(), c.a.end());
+    list.b.insert(list.b.end(), c.b.begin(), c.b.end());
+    list.weight.insert(list.weight.end(), c.weight.begin(), c.weight.end());
+    list.normalX.insert(list.normalX.end(), c.normalX.begin(), c.normalX.end());
+    list.normalY.insert(list.normalY.end(), c.normalY.begin(), c.normalY.end());
+  }
+  return list;
+}
+
+void ParticleSystem::step(float timeStep, std::int32_t particleIterations) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  if (!std::isfinite(timeStep) || timeStep < 0.0f)
+    fail(ErrorCode::kInvalidArgument, "step: timeStep must be finite and >= 0");
+  if (particleIterations < 0 || particleIterations > 1024)
+    fail(ErrorCode::kInvalidArgument, "step: particleIterations must be in [0, 1024]");
+  if (timeStep == 0.0f) return;  // LiquidFun: a zero step does nothing.
+  const std::int32_t iterations = particleIterations > 0
+                                      ? particleIterations
+                                      : recommendedParticleIterations(s.def.gravity, s.def.radius, timeStep);
+  s.stepping = true;
+  try {
+    detail::runStep(s, timeStep, iterations);
+  } catch (...) {
+    s.stepping = false;
+    throw;
+  }
+  s.stepping = false;
+}
+
+const StepProfile& ParticleSystem::profile() const { return state_->profile; }
+
+void ParticleSystem::setThreadCount(std::int32_t threads) {
+  checkNotStepping(*state_);
+  if (threads < 1 || threads > 256) fail(ErrorCode::kInvalidArgument, "setThreadCount: must be in [1, 256]");
+  state_->executor.setThreadCount(threads);
+  state_->def.threadCount = threads;
+}
+
+std::int32_t ParticleSystem::threadCount() const { return state_->def.threadCount; }
+
+void ParticleSystem::setRadius(float radius) {
+  checkNotStepping(*state_);
+  ParticleSystemDef d = state_->def;
+  d.radius = radius;
+  validate(d);
+  state_->def = d;
+}
+
+void ParticleSystem::setDamping(float dampingStrength) {
+  checkNotStepping(*state_);
+  ParticleSystemDef d = state_->def;
+  d.dampingStrength = dampingStrength;
+  validate(d);
+  state_->def = d;
+}
+
+void ParticleSystem::setGravityScale(float gravityScale) {
+  checkNotStepping(*state_);
+  ParticleSystemDef d = state_->def;
+  d.gravityScale = gravityScale;
+  validate(d);
+  state_->def = d;
+}
+
+void ParticleSystem::setGravity(Vec2 gravity) {
+  checkNotStepping(*state_);
+  ParticleSystemDef d = state_->def;
+  d.gravity = gravity;
+  validate(d);
+  state_->def = d;
+}
+
+double ParticleSystem::time() const { return state_->time; }
+
+detail::SystemState& ParticleSystem::state() { return *state_; }
+const detail::SystemState& ParticleSystem::state() const { return *state_; }
+
+}  // namespace surge

@@ -1,0 +1,40 @@
+#pragma once
+// Pressure and damping, LiquidFun's model (../shared/MODEL.md, docs/architecture.md).
+//
+// Per particle (after all weights are summed): gravity, then the pressure
+//   h_i = min(pressureStrength * p_c * max(0, w_i - w0), 0.25 p_c).
+// Per contact of a tile: pressure impulses  f = dt / (density D) * w * (h_a + h_b) * n,
+// v_a -= f, v_b += f; then damping (Gauss-Seidel, contact by contact in place, like
+// LiquidFun: stable where a simultaneous update with the same coefficient is not).
+
+#include <cstdint>
+
+#include "contact_buffer.h"
+
+namespace surge::detail {
+
+struct PressureFieldParams {
+  float gravityVelocityX = 0.0f;  // dt * gravityScale * gravity.
+  float gravityVelocityY = 0.0f;
+  float pressurePerWeight = 0.0f;  // pressureStrength * p_c.
+  float maxPressure = 0.0f;        // 0.25 * p_c.
+  float minWeight = 1.0f;
+};
+
+/// Particles [begin, end): v += gravity dt; pressure[i] from weight[i].
+template <class Lanes>
+void computePressureField(std::size_t begin, std::size_t end, const float* weight, float* pressure, float* vx,
+                          float* vy, const PressureFieldParams& p);
+
+struct ContactSolveParams {
+  float velocityPerPressure = 0.0f;  // dt / (density * D).
+  float linearDamping = 0.0f;        // dampingStrength.
+  float quadraticDamping = 0.0f;     // 1 / v_c.
+};
+
+/// Pressure then damping over one tile's contacts, in contact order.
+template <class Lanes>
+void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
+                             const ContactSolveParams& p);
+
+}  // namespace surge::detail

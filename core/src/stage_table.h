@@ -1,0 +1,49 @@
+#pragma once
+// The one table of which stage needs which scene feature. A stage whose requirement is 0
+// always runs; any other runs only when some particle (or group) has one of its bits.
+// Features are the OR of every particle's flags, taken once per step, plus the pseudo-flags
+// below for conditions that are not particle flags.
+
+#include <array>
+#include <cstdint>
+
+#include "surge/particle_flags.h"
+#include "surge/step_profile.h"
+
+namespace surge::detail {
+
+/// Pseudo-flag: some particle has a finite lifetime (and destroyByAge is on).
+inline constexpr std::uint32_t kFeatureLifetime = 1u << 31;
+
+struct StageRequirement {
+  Stage stage;
+  std::uint32_t particleFeatures;  // Any of these bits, or 0 for always.
+};
+
+inline constexpr std::array<StageRequirement, kStageCount> kStageTable = {{
+    {Stage::kLifetimes, kFeatureLifetime},
+    {Stage::kZombies, kZombieParticle},
+    {Stage::kCellKeys, 0},
+    {Stage::kSort, 0},  // Skipped too when the keys are already in order.
+    {Stage::kReorder, 0},
+    {Stage::kReorderCold, 0},
+    {Stage::kTiles, 0},
+    {Stage::kContacts, 0},
+    {Stage::kPressureField, 0},
+    {Stage::kPressureDamping, 0},
+    {Stage::kWall, kWallParticle},
+    {Stage::kIntegrate, 0},
+}};
+
+constexpr bool stageNeeded(Stage stage, std::uint32_t features) {
+  const std::uint32_t need = kStageTable[static_cast<std::size_t>(stage)].particleFeatures;
+  return need == 0 || (features & need) != 0;
+}
+
+static_assert([] {
+  for (std::size_t i = 0; i < kStageCount; ++i)
+    if (static_cast<std::size_t>(kStageTable[i].stage) != i) return false;
+  return true;
+}(), "kStageTable must list the stages in enum order");
+
+}  // namespace surge::detail

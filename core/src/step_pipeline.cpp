@@ -1,0 +1,273 @@
+// The step: per-step bookkeeping, then the substep job graph (built once, re-run).
+//
+//   cellKeys -> sort -> reorderHot -> tiles -> contacts -> pressureField -> pressureDamping
+//                  \                                                     -> wall -> integrate
+//                   -> reorderCold (slots, groups, colours ...; concurrent with the rest)
+//
+// Every loop uses fixed chunks or tiles that depend on the data only, and every sum runs
+// in a fixed order, so the state after a step is the same bits for any thread count.
+
+#include <chrono>
+#include <cmath>
+
+#include "contacts.h"
+#include "integrate.h"
+#include "pressure.h"
+#include "stage_table.h"
+#include "surge/parallel/parallel_for.h"
+#include "system_state.h"
+
+namespace surge::detail {
+namespace {
+
+constexpr std::size_t kParticleChunk = 16384;
+
+// Runs f with the lane set the state selects.
+template <class F>
+void withLanes(bool useSimd, F&& f) {
+#if SURGE_SIMD
+  if (useSimd) {
+    f(simd::WideLanes{});
+    return;
+  }
+#else
+  (void)useSimd;
+#endif
+  f(simd::ScalarLanes{});
+}
+
+// Times one stage into the profile, if it is needed.
+template <class F>
+void runStage(SystemState& s, Stage stage, F&& body) {
+  if (!stageNeeded(stage, s.features)) return;
+  const auto start = std::chrono::steady_clock::now();
+  const bool ran = body();
+  const auto stop = std::chrono::steady_clock::now();
+  if (!ran) return;
+  const auto index = static_cast<std::size_t>(stage);
+  s.profile.stageMilliseconds[index] += std::chrono::duration<double, std::milli>(stop - start).count();
+  s.profile.stageRuns[index] += 1;
+}
+
+// Even tiles in parallel, then odd tiles: tiles of one parity share no particle.
+template <class F>
+void forEachTileByParity(std::size_t tileCount, F&& f) {
+  for (std::size_t parity = 0; parity < 2; ++parity) {
+    const std::size_t tasks = (tileCount + 1 - parity) / 2;
+    parallel::forEachTask(tasks, [&](std::size_t task) { f(2 * task + parity); });
+  }
+}
+
+bool stageCellKeys(SystemState& s) {
+  ParticleStore& p = s.particles;
+  s.grid = computeCellGrid(p.positionX.span(), p.positionY.span(), s.substep.diameter);
+  withLanes(s.useSimd, [&](auto lanes) {
+    s.keysWereSorted =
+        computeCellKeys<decltype(lanes)>(s.grid, p.positionX.span(), p.positionY.span(), s.keys);
+  });
+  return true;
+}
+
+bool stageSort(SystemState& s) {
+  if (s.keysWereSorted) return false;
+  const std::size_t n = s.particles.size();
+  if (s.grid.narrowKeys) {
+    s.sorter.sort(std::span(s.keys.narrow.data(), n), std::span(s.keys.order.data(), n), s.grid.keyBits);
+  } else {
+    s.sorter.sort(std::span(s.keys.wide.data(), n), std::span(s.keys.order.data(), n), s.grid.keyBits);
+  }
+  return true;
+}
+
+bool stageReorderHot(SystemState& s) {
+  if (s.keysWereSorted) return false;
+  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), s.particles.size()));
+  return true;
+}
+
+bool stageReorderCold(SystemState& s) {
+  if (s.keysWereSorted) return false;
+  ParticleStore& p = s.particles;
+  gatherCold(p, s.spare, std::span(s.keys.order.data(), p.size()));
+  std::uint32_t* slotToIndex = s.particleHandles.indexData();
+  const std::uint32_t* slot = p.slot.data();
+  // Slots are unique, so chunks write disjoint entries.
+  parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) slotToIndex[slot[i]] = static_cast<std::uint32_t>(i);
+  });
+  return true;
+}
+
+bool stageTiles(SystemState& s) {
+  buildTiles(s.grid, s.keys, s.particles.size(), kTileTargetParticles, s.tiles);
+  if (s.tileContacts.size() < s.tiles.size()) s.tileContacts.resize(s.tiles.size());
+  s.profile.tileCount = static_cast<std::uint32_t>(s.tiles.size());
+  return true;
+}
+
+bool stageContacts(SystemState& s) {
+  ParticleStore& p = s.particles;
+  float* weight = p.weight.data();
+  parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) weight[i] = 0.0f;
+  });
+  const ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter};
+  withLanes(s.useSimd, [&](auto lanes) {
+    forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+      findTileContacts<decltype(lanes)>(s.grid, s.keys, p.size(), inputs, s.tiles[t], s.tileContacts[t], weight);
+    });
+  });
+  std::uint64_t total = 0;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileContacts[t].size();
+  s.profile.contactCount = total;
+  return true;
+}
+
+bool stagePressureField(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const SubstepConstants& c = s.substep;
+  s.pressure.resize(p.size());
+  PressureFieldParams params;
+  params.gravityVelocityX = c.dt * s.def.gravityScale * s.def.gravity.x;
+  params.gravityVelocityY = c.dt * s.def.gravityScale * s.def.gravity.y;
+  params.pressurePerWeight = s.def.pressureStrength * c.criticalPressure;
+  params.maxPressure = 0.25f * c.criticalPressure;
+  withLanes(s.useSimd, [&](auto lanes) {
+    parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      computePressureField<decltype(lanes)>(begin, end, p.weight.data(), s.pressure.data(), p.velocityX.data(),
+                                            p.velocityY.data(), params);
+    });
+  });
+  return true;
+}
+
+bool stagePressureDamping(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const SubstepConstants& c = s.substep;
+  ContactSolveParams params;
+  params.velocityPerPressure = c.dt / (s.def.density * c.diameter);
+  params.linearDamping = s.def.dampingStrength;
+  params.quadraticDamping = 1.0f / c.criticalVelocity;
+  withLanes(s.useSimd, [&](auto lanes) {
+    forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+      solvePressureAndDamping<decltype(lanes)>(s.tileContacts[t], s.pressure.data(), p.velocityX.data(),
+                                               p.velocityY.data(), params);
+    });
+  });
+  return true;
+}
+
+bool stageWall(SystemState& s) {
+  ParticleStore& p = s.particles;
+  parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    stopWallParticles(begin, end, p.flags.data(), p.velocityX.data(), p.velocityY.data());
+  });
+  return true;
+}
+
+bool stageIntegrate(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const SubstepConstants& c = s.substep;
+  withLanes(s.useSimd, [&](auto lanes) {
+    parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      limitVelocityAndMove<decltype(lanes)>(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
+                                            p.velocityY.data(), c.dt, c.criticalVelocity);
+    });
+  });
+  return true;
+}
+
+void buildSubstepGraph(SystemState& s) {
+  parallel::JobGraph& g = s.substepGraph;
+  auto job = [&](const char* name, Stage stage, bool (*body)(SystemState&)) {
+    return g.add(name, [&s, stage, body] { runStage(s, stage, [&] { return body(s); }); });
+  };
+  const auto keys = job("cellKeys", Stage::kCellKeys, stageCellKeys);
+  const auto sort = job("sort", Stage::kSort, stageSort);
+  const auto reorderHot = job("reorderHot", Stage::kReorder, stageReorderHot);
+  const auto reorderCold = job("reorderCold", Stage::kReorderCold, stageReorderCold);
+  const auto tiles = job("tiles", Stage::kTiles, stageTiles);
+  const auto contacts = job("contacts", Stage::kContacts, stageContacts);
+  const auto field = job("pressureField", Stage::kPressureField, stagePressureField);
+  const auto solve = job("pressureDamping", Stage::kPressureDamping, stagePressureDamping);
+  const auto wall = job("wall", Stage::kWall, stageWall);
+  const auto integrate = job("integrate", Stage::kIntegrate, stageIntegrate);
+  g.depend(sort, keys);
+  g.depend(reorderHot, sort);
+  g.depend(reorderCold, sort);
+  g.depend(tiles, reorderHot);
+  g.depend(contacts, tiles);
+  g.depend(field, contacts);
+  g.depend(solve, field);
+  g.depend(wall, solve);
+  g.depend(integrate, wall);
+  s.graphBuilt = true;
+}
+
+// Per-step: OR of all flags, plus pseudo-flags.
+std::uint32_t collectFeatures(SystemState& s) {
+  const std::uint32_t* flags = s.particles.flags.data();
+  std::uint32_t features = parallel::reduceChunks(
+      s.particles.size(), kParticleChunk, std::uint32_t{0},
+      [&](std::size_t begin, std::size_t end) {
+        std::uint32_t f = 0;
+        for (std::size_t i = begin; i < end; ++i) f |= flags[i];
+        return f;
+      },
+      [](std::uint32_t a, std::uint32_t b) { return a | b; });
+  if (s.finiteLifetimeCount > 0 && s.def.destroyByAge) features |= kFeatureLifetime;
+  return features;
+}
+
+bool stageLifetimes(SystemState& s, float timeStep) {
+  ParticleStore& p = s.particles;
+  float* lifetime = p.lifetime.data();
+  std::uint32_t* flags = p.flags.data();
+  parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!std::isfinite(lifetime[i])) continue;
+      lifetime[i] -= timeStep;
+      if (lifetime[i] <= 0.0f) flags[i] |= kZombieParticle;
+    }
+  });
+  s.features |= kZombieParticle;  // Conservative: the zombie stage checks.
+  return true;
+}
+
+bool stageZombies(SystemState& s) {
+  ParticleStore& p = s.particles;
+  s.keep.resize(p.size());
+  const std::uint32_t* flags = p.flags.data();
+  std::uint8_t* keep = s.keep.data();
+  parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) keep[i] = (flags[i] & kZombieParticle) ? 0 : 1;
+  });
+  removeParticles(s, s.keep.span());
+  return true;
+}
+
+}  // namespace
+
+void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
+  const auto start = std::chrono::steady_clock::now();
+  s.profile = StepProfile{};
+  s.profile.substeps = static_cast<std::uint32_t>(iterations);
+  if (!s.graphBuilt) buildSubstepGraph(s);
+  s.executor.run([&] {
+    s.features = collectFeatures(s);
+    runStage(s, Stage::kLifetimes, [&] { return stageLifetimes(s, timeStep); });
+    runStage(s, Stage::kZombies, [&] { return stageZombies(s); });
+    s.features = collectFeatures(s);
+    s.substep.dt = timeStep / static_cast<float>(iterations);
+    s.substep.diameter = 2.0f * s.def.radius;
+    s.substep.criticalVelocity = s.substep.diameter / s.substep.dt;
+    s.substep.criticalPressure = s.def.density * s.substep.criticalVelocity * s.substep.criticalVelocity;
+    for (std::int32_t k = 0; k < iterations; ++k) s.substepGraph.run(s.executor);
+  });
+  s.time += timeStep;
+  s.profile.particleCount = static_cast<std::uint32_t>(s.particles.size());
+  s.profile.totalMilliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace surge::detail

@@ -1,0 +1,81 @@
+#pragma once
+// Everything a ParticleSystem owns. Private to the library (tests and the Box2D bridge
+// include it on purpose). Who writes which array in a step: docs/architecture.md.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "aligned_array.h"
+#include "cell_grid.h"
+#include "contact_buffer.h"
+#include "handle_table.h"
+#include "particle_store.h"
+#include "surge/parallel/executor.h"
+#include "surge/parallel/job_graph.h"
+#include "surge/parallel/radix_sort.h"
+#include "surge/particle_system_def.h"
+#include "surge/simd/wide.h"
+#include "surge/step_profile.h"
+
+namespace surge::detail {
+
+struct GroupRecord {
+  std::uint32_t flags = 0;
+  std::uint32_t groupFlags = 0;
+  float strength = 1.0f;
+  std::uintptr_t userData = 0;
+  std::vector<std::uint32_t> memberSlots;  // Particle handle slots, in creation order.
+  bool alive = false;
+};
+
+/// Values derived from the def and the substep, shared by the stages of one substep.
+struct SubstepConstants {
+  float dt = 0.0f;
+  float diameter = 0.0f;
+  float criticalVelocity = 0.0f;  // D / dt.
+  float criticalPressure = 0.0f;  // density * v_c^2.
+};
+
+struct SystemState {
+  explicit SystemState(const ParticleSystemDef& d) : def(d), executor(d.threadCount) {}
+
+  ParticleSystemDef def;
+  ParticleStore particles;
+  ParticleStore spare;  // Gather targets for reordering.
+  HandleTable particleHandles;
+  HandleTable groupHandles;  // Group slot == index into groups.
+  std::vector<GroupRecord> groups;
+  std::uint32_t liveGroupCount = 0;
+  std::uint32_t finiteLifetimeCount = 0;  // Particles with a lifetime (so kLifetimes can be skipped).
+
+  // Substep working data, reused across steps.
+  CellGrid grid;
+  CellKeys keys;
+  bool keysWereSorted = false;
+  parallel::RadixSorter sorter;
+  std::vector<Tile> tiles;
+  std::vector<ContactBuffer> tileContacts;  // One per tile; grows only.
+  AlignedArray<float> pressure;
+  AlignedArray<std::uint8_t> keep;  // Compaction mask.
+
+  parallel::Executor executor;
+  parallel::JobGraph substepGraph;
+  bool graphBuilt = false;
+  bool useSimd = simd::kSimdEnabled;  // Runtime switch to the scalar instantiation (tests).
+  SubstepConstants substep;
+  std::uint32_t features = 0;  // OR of particle flags + pseudo-flags, once per step.
+
+  StepProfile profile;
+  double time = 0.0;
+  bool stepping = false;
+};
+
+/// Removes the particles whose keep[i] is 0, keeping order; frees their handles and updates
+/// group member lists. Returns the number removed.
+std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep);
+
+/// One full step: per-step bookkeeping, then `iterations` runs of the substep graph.
+void runStep(SystemState& s, float timeStep, std::int32_t iterations);
+
+}  // namespace surge::detail

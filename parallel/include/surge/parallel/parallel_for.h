@@ -1,0 +1,80 @@
+#pragma once
+
+// Deterministic parallel loops. Work is cut into chunks whose boundaries depend only
+// on the problem size and the chunk size — never on the thread count — so code that
+// keeps one result per chunk and combines them in chunk order gets bitwise identical
+// results on any number of threads. Call these inside Executor::run to choose the
+// thread count; outside, they use TBB's default arena.
+
+#include <algorithm>
+#include <cstddef>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
+
+namespace surge::parallel {
+
+/// Number of chunks of `chunkSize` items needed to cover `n` items (the last chunk
+/// may be shorter).
+/// @throws std::invalid_argument if chunkSize is 0.
+inline std::size_t chunkCount(std::size_t n, std::size_t chunkSize) {
+    if (chunkSize == 0) throw std::invalid_argument("chunkCount: chunkSize must be positive");
+    return n / chunkSize + (n % chunkSize != 0 ? 1 : 0);
+}
+
+/// Calls `f(begin, end, chunkIndex)` once for every chunk
+/// c = [c*chunkSize, min(n, (c+1)*chunkSize)), possibly concurrently and in any
+/// order. Zero or one chunk runs inline on the calling thread, without tasks.
+/// Exceptions thrown by f propagate (remaining chunks may be skipped).
+/// @throws std::invalid_argument if chunkSize is 0.
+template <class F>
+void forEachChunk(std::size_t n, std::size_t chunkSize, F&& f) {
+    const std::size_t chunks = chunkCount(n, chunkSize);
+    if (chunks == 0) return;
+    if (chunks == 1) {
+        f(std::size_t{0}, n, std::size_t{0});
+        return;
+    }
+    // simple_partitioner with grain 1 hands out single chunks, so a chunk is the
+    // unit of both work and load balancing.
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, chunks, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t c = range.begin(); c != range.end(); ++c) {
+                const std::size_t begin = c * chunkSize;
+                f(begin, std::min(n, begin + chunkSize), c);
+            }
+        },
+        tbb::simple_partitioner());
+}
+
+/// Calls `f(task)` for every task in [0, taskCount); each call is a separate TBB
+/// task, so tasks can run concurrently (but are not guaranteed to). A single task
+/// runs inline. Exceptions thrown by f propagate.
+template <class F>
+void forEachTask(std::size_t taskCount, F&& f) {
+    forEachChunk(taskCount, 1, [&](std::size_t task, std::size_t, std::size_t) { f(task); });
+}
+
+/// Deterministic reduction over [0, n): `map(begin, end)` produces one T per chunk
+/// (chunks as in forEachChunk), and the per-chunk results are folded serially in
+/// chunk order, starting from `identity`, with `combine(accumulated, chunkResult)`.
+/// Because the chunking and the fold order ignore the thread count, floating-point
+/// results are bitwise identical on any number of threads.
+/// @throws std::invalid_argument if chunkSize is 0.
+template <class T, class Map, class Combine>
+T reduceChunks(std::size_t n, std::size_t chunkSize, T identity, Map map, Combine combine) {
+    std::vector<T> partials(chunkCount(n, chunkSize), identity);
+    forEachChunk(n, chunkSize, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        partials[chunk] = map(begin, end);
+    });
+    T result = std::move(identity);
+    for (T& partial : partials) result = combine(std::move(result), std::move(partial));
+    return result;
+}
+
+}  // namespace surge::parallel

@@ -1,0 +1,93 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace surge::parallel {
+
+/// Stable LSD radix sort of (key, value) pairs, reusing its scratch memory between
+/// calls.
+///
+/// Keys are ordered by their low `keyBits` bits; higher bits are ignored for the
+/// order but carried along unchanged (callers normally keep them zero). Equal keys
+/// keep their input order. Because a stable sort has exactly one correct result,
+/// and the work is cut into chunks of a fixed size, the output is identical for any
+/// thread count. Parallelism is that of the calling TBB arena: call `sort` inside
+/// `Executor::run` to choose the thread count.
+///
+/// A call allocates only when its size exceeds every earlier call's. One sorter
+/// must not be used by two threads at once.
+class RadixSorter {
+public:
+    /// Keys per chunk of parallel work. Fixed, so chunk boundaries (and hence the
+    /// work done) never depend on the thread count.
+    static constexpr std::size_t kChunkSize = 16384;
+    /// Inputs up to this size are insertion-sorted: the passes' fixed costs
+    /// (clearing and scanning histograms) would dominate.
+    static constexpr std::size_t kInsertionSortLimit = 64;
+    /// Widest digit of one pass; key bits are split into as few passes as this
+    /// allows, of nearly equal width.
+    static constexpr int kMaxDigitBits = 8;
+
+    /// Creates a sorter with no scratch memory yet.
+    RadixSorter();
+    /// Releases the scratch memory.
+    ~RadixSorter();
+    /// Takes over the other sorter's scratch memory.
+    RadixSorter(RadixSorter&&) noexcept;
+    /// Takes over the other sorter's scratch memory.
+    RadixSorter& operator=(RadixSorter&&) noexcept;
+    RadixSorter(const RadixSorter&) = delete;
+    RadixSorter& operator=(const RadixSorter&) = delete;
+
+    /// Sorts `keys` by their low `keyBits` bits, stably, applying the same
+    /// permutation to `values`; the result is left in place.
+    /// @throws std::invalid_argument if keyBits is outside [0, 32], the spans differ
+    ///         in size, or they hold more than 2^32 - 1 elements.
+    void sort(std::span<std::uint32_t> keys, std::span<std::uint32_t> values, int keyBits);
+
+    /// As above for 64-bit keys; keyBits must be in [0, 64].
+    void sort(std::span<std::uint64_t> keys, std::span<std::uint32_t> values, int keyBits);
+
+private:
+    /// Grow-only block of raw memory; its contents do not survive a growth.
+    class ScratchBlock {
+    public:
+        /// Returns storage for at least `bytes` bytes, allocating only to grow.
+        void* reserve(std::size_t bytes);
+
+    private:
+        struct Release {
+            void operator()(void* memory) const noexcept;
+        };
+        std::unique_ptr<void, Release> memory_;
+        std::size_t capacity_ = 0;
+    };
+
+    /// What one fixed chunk of keys looked like before sorting.
+    struct ChunkSurvey {
+        std::uint64_t orBits;   ///< OR of the chunk's masked keys.
+        std::uint64_t andBits;  ///< AND of the chunk's masked keys.
+        bool sorted;            ///< Non-decreasing, including the step from the previous chunk.
+    };
+
+    template <class Key>
+    void sortPairs(std::span<Key> keys, std::span<std::uint32_t> values, int keyBits);
+
+    ScratchBlock pairsA_;                     // ping-pong buffers of packed (key, value)
+    ScratchBlock pairsB_;
+    std::vector<std::uint32_t> digitTable_;   // per chunk: digit counts, then write cursors
+    std::vector<ChunkSurvey> surveys_;
+};
+
+/// True if `keys` is non-decreasing. Checked in parallel over fixed chunks, with
+/// an early exit once any chunk finds a descent.
+bool isSorted(std::span<const std::uint32_t> keys);
+
+/// True if `keys` is non-decreasing (64-bit keys).
+bool isSorted(std::span<const std::uint64_t> keys);
+
+}  // namespace surge::parallel

@@ -1,0 +1,149 @@
+#pragma once
+/// @file wide.h
+/// The small wide-type vocabulary every Surge kernel is written in.
+///
+/// A kernel is a template over a *lane set* `L`: `L::F` is a float vector, `L::I` an int32
+/// vector, `L::M` a lane mask, `L::width` the lane count. Two lane sets exist:
+///  - `ScalarLanes`: one lane, plain `float`/`int32_t`/`bool`; always built.
+///  - `WideLanes`: xsimd 8.1 batches of the arch the compiler targets (`-march`); built
+///    when `SURGE_SIMD` is on.
+/// `DefaultLanes` is what the engine runs. Because kernels use only lane-wise IEEE
+/// operations (no FMA, exact sqrt and divide, `-ffp-contract=off`), the two
+/// instantiations give the same bits for the same per-lane inputs.
+///
+/// Only this header touches xsimd, so kernels stay readable and version-proof (xsimd renames
+/// several functions after 8.1; see ../shared/XSIMD_8.1_NOTES.md).
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#if SURGE_SIMD
+#include <xsimd/xsimd.hpp>
+#if defined(__AVX512F__) || defined(__AVX2__)
+#include <immintrin.h>
+#endif
+#endif
+
+namespace surge::simd {
+
+/// Alignment of every SoA array (bytes): one cache line, enough for AVX-512 loads.
+inline constexpr std::size_t kAlignment = 64;
+/// Arrays are padded to a multiple of this many elements so full-width loads past the
+/// last element stay inside the allocation.
+inline constexpr std::size_t kPadElements = 16;
+
+/// One-lane twin of the wide types: the scalar path of every kernel.
+struct ScalarLanes {
+  using F = float;
+  using I = std::int32_t;
+  using M = bool;
+  static constexpr std::size_t width = 1;
+
+  static F loadAligned(const float* p) { return *p; }
+  static F loadUnaligned(const float* p) { return *p; }
+  static I loadAligned(const std::int32_t* p) { return *p; }
+  static I loadUnaligned(const std::int32_t* p) { return *p; }
+  static void storeAligned(float* p, F v) { *p = v; }
+  static void storeUnaligned(float* p, F v) { *p = v; }
+  static void storeAligned(std::int32_t* p, I v) { *p = v; }
+  static F splat(float v) { return v; }
+  static I splatInt(std::int32_t v) { return v; }
+  /// Lane indices 0..width-1 (here: 0).
+  static I laneIndex() { return 0; }
+  static F gather(const float* base, I index) { return base[index]; }
+  static F select(M m, F a, F b) { return m ? a : b; }
+  static F sqrt(F v) { return std::sqrt(v); }
+  static F min(F a, F b) { return a < b ? a : b; }
+  static F max(F a, F b) { return a > b ? a : b; }
+  static F floor(F v) { return std::floor(v); }
+  /// Truncates toward zero, like a C cast; callers clamp the range first.
+  static I toInt(F v) { return static_cast<std::int32_t>(v); }
+  static M lessThan(I a, I b) { return a < b; }
+  /// Bit k set when lane k is true.
+  static std::uint32_t bits(M m) { return m ? 1u : 0u; }
+  static bool any(M m) { return m; }
+  static F reduceMin(F v) { return v; }
+  static F reduceMax(F v) { return v; }
+};
+
+#if SURGE_SIMD
+/// xsimd 8.1 batches for the compiled arch (AVX-512 with -march=native on this machine kind).
+struct WideLanes {
+  using Arch = xsimd::default_arch;
+  using F = xsimd::batch<float, Arch>;
+  using I = xsimd::batch<std::int32_t, Arch>;
+  using M = xsimd::batch_bool<float, Arch>;
+  static constexpr std::size_t width = F::size;
+
+  static F loadAligned(const float* p) { return F::load_aligned(p); }
+  static F loadUnaligned(const float* p) { return F::load_unaligned(p); }
+  static I loadAligned(const std::int32_t* p) { return I::load_aligned(p); }
+  static I loadUnaligned(const std::int32_t* p) { return I::load_unaligned(p); }
+  static void storeAligned(float* p, F v) { v.store_aligned(p); }
+  static void storeUnaligned(float* p, F v) { v.store_unaligned(p); }
+  static void storeAligned(std::int32_t* p, I v) { v.store_aligned(p); }
+  static F splat(float v) { return F(v); }
+  static I splatInt(std::int32_t v) { return I(v); }
+  static I laneIndex() {
+    alignas(kAlignment) std::int32_t lanes[width];
+    for (std::size_t k = 0; k < width; ++k) lanes[k] = static_cast<std::int32_t>(k);
+    return I::load_aligned(lanes);
+  }
+  /// Native hardware gather: xsimd 8.1's batch::gather inserts lane by lane on AVX-512.
+  static F gather(const float* base, I index) {
+#if defined(__AVX512F__)
+    return F(_mm512_i32gather_ps(index, base, 4));
+#elif defined(__AVX2__)
+    return F(_mm256_i32gather_ps(base, index, 4));
+#else
+    alignas(kAlignment) std::int32_t idx[width];
+    alignas(kAlignment) float out[width];
+    index.store_aligned(idx);
+    for (std::size_t k = 0; k < width; ++k) out[k] = base[idx[k]];
+    return F::load_aligned(out);
+#endif
+  }
+  static F select(M m, F a, F b) { return xsimd::select(m, a, b); }
+  static F sqrt(F v) { return xsimd::sqrt(v); }
+  static F min(F a, F b) { return xsimd::min(a, b); }
+  static F max(F a, F b) { return xsimd::max(a, b); }
+  static F floor(F v) { return xsimd::floor(v); }
+  static I toInt(F v) { return xsimd::batch_cast<std::int32_t>(v); }
+  static M lessThan(I a, I b) { return xsimd::bool_cast(a < b); }
+  static std::uint32_t bits(M m) {
+#if defined(__AVX512F__)
+    return static_cast<std::uint32_t>(static_cast<__mmask16>(m));
+#elif defined(__AVX__)
+    return static_cast<std::uint32_t>(_mm256_movemask_ps(m));
+#else
+    std::uint32_t result = 0;
+    for (std::size_t k = 0; k < width; ++k) result |= (m.get(k) ? 1u : 0u) << k;
+    return result;
+#endif
+  }
+  static bool any(M m) { return xsimd::any(m); }
+  static float reduceMin(F v) {
+    alignas(kAlignment) float lanes[width];
+    v.store_aligned(lanes);
+    float r = lanes[0];
+    for (std::size_t k = 1; k < width; ++k) r = lanes[k] < r ? lanes[k] : r;
+    return r;
+  }
+  static float reduceMax(F v) {
+    alignas(kAlignment) float lanes[width];
+    v.store_aligned(lanes);
+    float r = lanes[0];
+    for (std::size_t k = 1; k < width; ++k) r = lanes[k] > r ? lanes[k] : r;
+    return r;
+  }
+};
+using DefaultLanes = WideLanes;
+#else
+using DefaultLanes = ScalarLanes;
+#endif
+
+/// True when the engine runs the xsimd instantiation.
+inline constexpr bool kSimdEnabled = SURGE_SIMD != 0;
+
+}  // namespace surge::simd

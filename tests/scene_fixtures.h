@@ -1,0 +1,50 @@
+#pragma once
+// Scenes shared by several tests: a water block in a box of wall particles, and friends.
+
+#include "surge/particle_system.h"
+
+namespace surge::testing {
+
+struct WaterBoxOptions {
+  float radius = 0.05f;
+  float boxWidth = 2.0f;     // Inner width of the container (m).
+  float boxHeight = 2.0f;    // Inner height (m).
+  float waterWidth = 0.8f;   // Water block, in the lower-left corner (m).
+  float waterHeight = 1.2f;
+  std::int32_t threads = 1;
+  float wallStride = 1.0f;  // In radii.
+  float wallLayers = 4.0f;
+};
+
+/// A container of wall particles (three layers thick, open top) holding a water block.
+inline ParticleSystem makeWaterBox(const WaterBoxOptions& o) {
+  ParticleSystemDef def;
+  def.radius = o.radius;
+  def.threadCount = o.threads;
+  ParticleSystem system(def);
+  // Walls are packed tighter than water (pitch 0.5 D instead of 0.75 D): pressure is capped
+  // at 0.25 p_c, and at the water's pitch a deep column squeezes particles between them.
+  const float stride = o.wallStride * o.radius;
+  const float wall = o.wallLayers * stride;
+  ParticleGroupDef walls;
+  walls.flags = kWallParticle;
+  walls.stride = stride;
+  walls.color = {90, 90, 100, 255};
+  // Floor, left and right walls as boxes of wall particles.
+  const Shape floor = Shape::box(0.5f * o.boxWidth + wall, 0.5f * wall, {0.5f * o.boxWidth, -0.5f * wall - stride});
+  const Shape left = Shape::box(0.5f * wall, 0.5f * o.boxHeight, {-0.5f * wall - stride, 0.5f * o.boxHeight});
+  const Shape right =
+      Shape::box(0.5f * wall, 0.5f * o.boxHeight, {o.boxWidth + 0.5f * wall + stride, 0.5f * o.boxHeight});
+  for (const Shape* shape : {&floor, &left, &right}) {
+    walls.shape = shape;
+    system.createGroup(walls);
+  }
+  ParticleGroupDef water;
+  water.color = {40, 120, 230, 255};
+  const Shape block = Shape::box(0.5f * o.waterWidth, 0.5f * o.waterHeight, {0.5f * o.waterWidth, 0.5f * o.waterHeight});
+  water.shape = &block;
+  system.createGroup(water);
+  return system;
+}
+
+}  // namespace surge::testing
