@@ -50,7 +50,7 @@ add_library(surge::surge ALIAS surge)
 
 if(PROJECT_IS_TOP_LEVEL)
   enable_testing()
+  add_subdirectory(tools)
   add_subdirectory(tests)
   add_subdirectory(bench)
-  add_subdirectory(tools)
 endif()

@@ -2,14 +2,14 @@
 
 #include <cmath>
 
-#include "scene_fixtures.h"
+#include "water_box.h"
 
 namespace surge {
 namespace {
 
 TEST(WaterBox, SettlesFiniteAndInside) {
-  testing::WaterBoxOptions options;
-  ParticleSystem system = testing::makeWaterBox(options);
+  scenes::WaterBoxOptions options;
+  ParticleSystem system = scenes::makeWaterBox(options);
   const std::uint32_t count = system.particleCount();
   ASSERT_GT(count, 500u);
   for (int step = 0; step < 300; ++step) system.step(1.0f / 60.0f, 3);

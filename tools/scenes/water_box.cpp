@@ -1,23 +1,10 @@
-#pragma once
-// Scenes shared by several tests: a water block in a box of wall particles, and friends.
+#include "water_box.h"
 
-#include "surge/particle_system.h"
+#include <cmath>
 
-namespace surge::testing {
+namespace surge::scenes {
 
-struct WaterBoxOptions {
-  float radius = 0.05f;
-  float boxWidth = 2.0f;     // Inner width of the container (m).
-  float boxHeight = 2.0f;    // Inner height (m).
-  float waterWidth = 0.8f;   // Water block, in the lower-left corner (m).
-  float waterHeight = 1.2f;
-  std::int32_t threads = 1;
-  float wallStride = 1.0f;  // In radii.
-  float wallLayers = 4.0f;
-};
-
-/// A container of wall particles (three layers thick, open top) holding a water block.
-inline ParticleSystem makeWaterBox(const WaterBoxOptions& o) {
+ParticleSystem makeWaterBox(const WaterBoxOptions& o) {
   ParticleSystemDef def;
   def.radius = o.radius;
   def.threadCount = o.threads;
@@ -47,4 +34,17 @@ inline ParticleSystem makeWaterBox(const WaterBoxOptions& o) {
   return system;
 }
 
-}  // namespace surge::testing
+
+WaterBoxOptions waterBoxForCount(std::uint32_t particles, float radius) {
+  WaterBoxOptions o;
+  o.radius = radius;
+  const float stride = 1.5f * radius;
+  const float w = std::sqrt(static_cast<float>(particles) / 2.0f) * stride;
+  o.waterWidth = w;
+  o.waterHeight = 2.0f * w;
+  o.boxWidth = 4.0f * w;
+  o.boxHeight = 3.0f * w;
+  return o;
+}
+
+}  // namespace surge::scenes
