@@ -122,8 +122,10 @@ TEST(Contacts, ScalarAndSimdKernelsGiveTheSameBits) {
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {
     std::vector<float> weightScalar(n, 0.0f), weightWide(n, 0.0f);
     detail::ContactBuffer scalar, wide;
-    detail::findTileContacts<simd::ScalarLanes>(s.grid, s.keys, n, in, s.tiles[t], scalar, weightScalar.data());
-    detail::findTileContacts<simd::WideLanes>(s.grid, s.keys, n, in, s.tiles[t], wide, weightWide.data());
+    detail::findTileContacts<simd::ScalarLanes>(s.grid, s.keys, in, s.tiles[t], scalar);
+    detail::findTileContacts<simd::WideLanes>(s.grid, s.keys, in, s.tiles[t], wide);
+    detail::accumulateWeights(scalar, weightScalar.data());
+    detail::accumulateWeights(wide, weightWide.data());
     ASSERT_EQ(scalar.size(), wide.size());
     for (std::size_t c = 0; c < scalar.size(); ++c) {
       ASSERT_EQ(scalar.a[c], wide.a[c]);

@@ -2,3 +2,31 @@
 add_library(surge_scenes STATIC scenes/water_box.cpp)
 target_include_directories(surge_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 target_link_libraries(surge_scenes PUBLIC surge::surge)
+
+# Pictures of particle systems (PNG via libpng), shared by the tools and tests.
+find_package(PNG REQUIRED)
+add_library(surge_render STATIC
+  render/annotations.cpp
+  render/image.cpp
+  render/particle_picture.cpp
+  render/pixel_font.cpp
+  render/png_writer.cpp)
+target_include_directories(surge_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
+# PNG::PNG is public so users (tests) can read the pictures back with libpng.
+target_link_libraries(surge_render PUBLIC surge::surge PNG::PNG)
+
+# The `surge` command-line program. The target is surge_cli because `surge` is the
+# library's interface target; the executable is still called surge.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(surge_cli
+  cli/main.cpp
+  cli/demo_command.cpp
+  cli/progress.cpp
+  cli/simd_switch.cpp
+  cli/step_stats.cpp
+  cli/water_box_metrics.cpp)
+set_target_properties(surge_cli PROPERTIES OUTPUT_NAME surge)
+target_link_libraries(surge_cli PRIVATE surge::surge surge_scenes surge_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+# simd_switch.cpp reaches the private SystemState (see cli/simd_switch.h).
+target_include_directories(surge_cli PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

@@ -30,96 +30,109 @@ void buildTilesTyped(const Key* keys, std::uint64_t rowStride, std::size_t count
 }
 
 // Tests particle a against candidates [from, to) and emits contacts.
-// Appends contacts through raw pointers; capacity is ensured per range (worst case: all hit).
+// Appends contacts through raw pointers. Capacity is ensured per candidate range with one
+// vector width of slack, because compressed stores write whole vectors.
 struct ContactWriter {
   ContactBuffer& buffer;
   std::size_t count = 0;
   void ensure(std::size_t extra) {
     if (count + extra <= buffer.a.capacity()) return;
-    buffer.a.resize(count), buffer.b.resize(count), buffer.weight.resize(count);
-    buffer.normalX.resize(count), buffer.normalY.resize(count);
+    setSize(count);
     buffer.reserve(count + extra);
   }
-  void finish() {
-    buffer.a.resize(count), buffer.b.resize(count), buffer.weight.resize(count);
-    buffer.normalX.resize(count), buffer.normalY.resize(count);
+  void setSize(std::size_t n) {
+    buffer.a.resize(n), buffer.b.resize(n), buffer.weight.resize(n);
+    buffer.normalX.resize(n), buffer.normalY.resize(n);
   }
 };
 
+// Emits a's contacts among candidates [from, to): b, and for now d^2 in `weight` and the
+// offset (dx, dy) in `normal`; finishTileContacts turns those into weight and unit normal
+// in a dense pass, so the sparse pass does no square root or division.
 template <class Lanes>
-inline void testRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, const ContactInputs& in,
-                      float diameterSquared, float inverseDiameter, ContactWriter& out, float* weight) {
-  if (from >= to) return;
-  out.ensure(to - from);
-  std::uint32_t* outA = out.buffer.a.data();
-  std::uint32_t* outB = out.buffer.b.data();
-  float* outWeight = out.buffer.weight.data();
-  float* outNormalX = out.buffer.normalX.data();
-  float* outNormalY = out.buffer.normalY.data();
-  std::size_t n = out.count;
+inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, const ContactInputs& in,
+                      float diameterSquared, ContactWriter& out) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
+  if (from >= to) return;
+  out.ensure(to - from + W);
+  auto* outA = reinterpret_cast<std::int32_t*>(out.buffer.a.data());
+  auto* outB = reinterpret_cast<std::int32_t*>(out.buffer.b.data());
+  float* outD2 = out.buffer.weight.data();
+  float* outDx = out.buffer.normalX.data();
+  float* outDy = out.buffer.normalY.data();
+  std::size_t n = out.count;
   const F ax = Lanes::splat(in.x[a]);
   const F ay = Lanes::splat(in.y[a]);
   const F limit = Lanes::splat(diameterSquared);
   const I lane = Lanes::laneIndex();
+  const I first = Lanes::splatInt(static_cast<std::int32_t>(a));
   const I end = Lanes::splatInt(static_cast<std::int32_t>(to));
-  alignas(simd::kAlignment) float weights[W], normalsX[W], normalsY[W];
   for (std::uint32_t j0 = from; j0 < to; j0 += W) {
     const F dx = Lanes::loadUnaligned(in.x + j0) - ax;
     const F dy = Lanes::loadUnaligned(in.y + j0) - ay;
     const F d2 = dx * dx + dy * dy;
-    const auto inRange = Lanes::lessThan(lane + Lanes::splatInt(static_cast<std::int32_t>(j0)), end);
-    std::uint32_t hits = Lanes::bits((d2 < limit) & inRange);
-    if (hits == 0) continue;
-    const F d = Lanes::sqrt(d2);
-    // Coincident particles get a fixed normal (+x) instead of 0/0: finite, equal and opposite.
-    const auto separated = d2 > Lanes::splat(0.0f);
-    const F inverse = Lanes::splat(1.0f) / Lanes::select(separated, d, Lanes::splat(1.0f));
-    Lanes::storeAligned(weights, Lanes::splat(1.0f) - d * Lanes::splat(inverseDiameter));
-    Lanes::storeAligned(normalsX, Lanes::select(separated, dx * inverse, Lanes::splat(1.0f)));
-    Lanes::storeAligned(normalsY, Lanes::select(separated, dy * inverse, Lanes::splat(0.0f)));
-    while (hits != 0) {
-      const unsigned k = static_cast<unsigned>(__builtin_ctz(hits));
-      hits &= hits - 1;
-      const std::uint32_t b = j0 + k;
-      outA[n] = a;
-      outB[n] = b;
-      outWeight[n] = weights[k];
-      outNormalX[n] = normalsX[k];
-      outNormalY[n] = normalsY[k];
-      ++n;
-      weight[a] += weights[k];
-      weight[b] += weights[k];
-    }
+    const I b = lane + Lanes::splatInt(static_cast<std::int32_t>(j0));
+    const auto hit = (d2 < limit) & Lanes::lessThan(b, end);
+    Lanes::compressStore(outA + n, hit, first);
+    Lanes::compressStore(outB + n, hit, b);
+    Lanes::compressStore(outDx + n, hit, dx);
+    Lanes::compressStore(outDy + n, hit, dy);
+    n += Lanes::compressStore(outD2 + n, hit, d2);
   }
   out.count = n;
 }
 
+// d^2 and offsets -> weight 1 - d/D and unit normal; element-wise, so any width gives the
+// same bits. Coincident particles get the normal +x instead of 0/0.
+template <class Lanes>
+void finishTileContacts(ContactBuffer& c, float inverseDiameter) {
+  using F = typename Lanes::F;
+  const std::size_t n = c.size();
+  float* w = c.weight.data();
+  float* nx = c.normalX.data();
+  float* ny = c.normalY.data();
+  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), invD = Lanes::splat(inverseDiameter);
+  // The arrays are padded past n, so the last vector may run into the padding.
+  for (std::size_t k = 0; k < n; k += Lanes::width) {
+    const F d2 = Lanes::loadAligned(w + k);
+    const F d = Lanes::sqrt(d2);
+    const auto separated = d2 > zero;
+    const F inverse = one / Lanes::select(separated, d, one);
+    Lanes::storeAligned(w + k, one - d * invD);
+    Lanes::storeAligned(nx + k, Lanes::select(separated, Lanes::loadAligned(nx + k) * inverse, one));
+    Lanes::storeAligned(ny + k, Lanes::select(separated, Lanes::loadAligned(ny + k) * inverse, zero));
+  }
+}
+
 template <class Lanes, class Key>
 void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const ContactInputs& in, Tile tile,
-                           ContactBuffer& out, float* weight) {
+                           ContactBuffer& out) {
   out.clear();
   if (tile.begin == tile.end) return;
-  ContactWriter writer{out};
   const float diameterSquared = in.diameter * in.diameter;
-  const float inverseDiameter = 1.0f / in.diameter;
-  std::uint32_t sameEnd = tile.begin + 1;
-  std::uint32_t lowerFrom = tile.begin;
-  std::uint32_t lowerTo = tile.begin;
-  for (std::uint32_t a = tile.begin; a < tile.end; ++a) {
-    const std::uint64_t key = keys[a];
-    // keys[count] is a sentinel above every key + 2 rowStride, so the walks stop.
+  ContactWriter writer{out};
+  // keys[count] is a sentinel above every key + 2 rowStride, so the walks stop. The range
+  // ends only move forward within a tile; all particles of a cell share them.
+  std::uint32_t sameEnd = tile.begin, lowerFrom = tile.begin, lowerTo = tile.begin;
+  for (std::uint32_t cellBegin = tile.begin; cellBegin < tile.end;) {
+    const std::uint64_t key = keys[cellBegin];
+    std::uint32_t cellEnd = cellBegin + 1;
+    while (keys[cellEnd] == key) ++cellEnd;
+    if (sameEnd < cellEnd) sameEnd = cellEnd;
     while (keys[sameEnd] <= key + 1) ++sameEnd;
     while (keys[lowerFrom] < key + rowStride - 1) ++lowerFrom;
     if (lowerTo < lowerFrom) lowerTo = lowerFrom;
     while (keys[lowerTo] <= key + rowStride + 1) ++lowerTo;
-    if (sameEnd < a + 1) sameEnd = a + 1;
-    testRange<Lanes>(a, a + 1, sameEnd, in, diameterSquared, inverseDiameter, writer, weight);
-    testRange<Lanes>(a, lowerFrom, lowerTo, in, diameterSquared, inverseDiameter, writer, weight);
+    for (std::uint32_t a = cellBegin; a < cellEnd; ++a) {
+      emitRange<Lanes>(a, a + 1, sameEnd, in, diameterSquared, writer);
+      emitRange<Lanes>(a, lowerFrom, lowerTo, in, diameterSquared, writer);
+    }
+    cellBegin = cellEnd;
   }
-  writer.finish();
+  writer.setSize(writer.count);
+  finishTileContacts<Lanes>(out, 1.0f / in.diameter);
 }
 
 }  // namespace
@@ -134,20 +147,31 @@ void buildTiles(const CellGrid& grid, const CellKeys& keys, std::size_t count, s
 }
 
 template <class Lanes>
-void findTileContacts(const CellGrid& grid, const CellKeys& keys, std::size_t, const ContactInputs& in, Tile tile,
-                      ContactBuffer& out, float* weight) {
+void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
+                      ContactBuffer& out) {
   if (grid.narrowKeys) {
-    findTileContactsTyped<Lanes>(keys.narrow.data(), grid.rowStride, in, tile, out, weight);
+    findTileContactsTyped<Lanes>(keys.narrow.data(), grid.rowStride, in, tile, out);
   } else {
-    findTileContactsTyped<Lanes>(keys.wide.data(), grid.rowStride, in, tile, out, weight);
+    findTileContactsTyped<Lanes>(keys.wide.data(), grid.rowStride, in, tile, out);
   }
 }
 
-template void findTileContacts<simd::ScalarLanes>(const CellGrid&, const CellKeys&, std::size_t,
-                                                  const ContactInputs&, Tile, ContactBuffer&, float*);
+void accumulateWeights(const ContactBuffer& contacts, float* weight) {
+  const std::size_t n = contacts.size();
+  const std::uint32_t* a = contacts.a.data();
+  const std::uint32_t* b = contacts.b.data();
+  const float* w = contacts.weight.data();
+  forEachContactInterleaved(n, [&](std::size_t c) {
+    weight[a[c]] += w[c];
+    weight[b[c]] += w[c];
+  });
+}
+
+template void findTileContacts<simd::ScalarLanes>(const CellGrid&, const CellKeys&, const ContactInputs&, Tile,
+                                                  ContactBuffer&);
 #if SURGE_SIMD
-template void findTileContacts<simd::WideLanes>(const CellGrid&, const CellKeys&, std::size_t, const ContactInputs&,
-                                                Tile, ContactBuffer&, float*);
+template void findTileContacts<simd::WideLanes>(const CellGrid&, const CellKeys&, const ContactInputs&, Tile,
+                                                ContactBuffer&);
 #endif
 
 }  // namespace surge::detail

@@ -30,10 +30,14 @@ struct ContactInputs {
   float diameter = 1.0f;
 };
 
-/// Finds the contacts of one tile into `out` (cleared first) and adds each contact's weight
-/// to both particles' `weight`. Run even tiles in parallel, then odd ones.
+/// Finds the contacts of one tile into `out` (cleared first), in a fixed order: by a, then
+/// by b. Writes only `out`, so all tiles can run at once.
 template <class Lanes>
-void findTileContacts(const CellGrid& grid, const CellKeys& keys, std::size_t count, const ContactInputs& in,
-                      Tile tile, ContactBuffer& out, float* weight);
+void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
+                      ContactBuffer& out);
+
+/// Adds each contact's weight to both of its particles, in contact order. Writes the tile's
+/// particles and the next tile's first row: run even tiles in parallel, then odd ones.
+void accumulateWeights(const ContactBuffer& contacts, float* weight);
 
 }  // namespace surge::detail

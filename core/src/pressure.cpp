@@ -41,7 +41,7 @@ void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressur
   const float* ny = contacts.normalY.data();
 
   // Pressure impulses depend only on this substep's pressures: compute them wide, then
-  // apply them in contact order so every build and thread count adds in the same order.
+  // apply them in one fixed order (the same for every build and thread count).
   alignas(simd::kAlignment) float fx[W], fy[W];
   const F scale = Lanes::splat(p.velocityPerPressure);
   std::size_t c = 0;
@@ -64,17 +64,17 @@ void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressur
     vx[ib[c]] += ffx, vy[ib[c]] += ffy;
   }
 
-  // Damping of approaching pairs, in place.
-  for (c = 0; c < n; ++c) {
-    const std::uint32_t a = ia[c], b = ib[c];
-    const float vn = (vx[b] - vx[a]) * nx[c] + (vy[b] - vy[a]) * ny[c];
+  // Damping of approaching pairs, in place (Gauss-Seidel).
+  forEachContactInterleaved(n, [&](std::size_t k) {
+    const std::uint32_t a = ia[k], b = ib[k];
+    const float vn = (vx[b] - vx[a]) * nx[k] + (vy[b] - vy[a]) * ny[k];
     if (vn < 0.0f) {
-      const float damping = std::max(p.linearDamping * w[c], std::min(-p.quadraticDamping * vn, 0.5f));
-      const float fdx = damping * vn * nx[c], fdy = damping * vn * ny[c];
+      const float damping = std::max(p.linearDamping * w[k], std::min(-p.quadraticDamping * vn, 0.5f));
+      const float fdx = damping * vn * nx[k], fdy = damping * vn * ny[k];
       vx[a] += fdx, vy[a] += fdy;
       vx[b] -= fdx, vy[b] -= fdy;
     }
-  }
+  });
 }
 
 template void computePressureField<simd::ScalarLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,

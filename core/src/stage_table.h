@@ -29,6 +29,7 @@ inline constexpr std::array<StageRequirement, kStageCount> kStageTable = {{
     {Stage::kReorderCold, 0},
     {Stage::kTiles, 0},
     {Stage::kContacts, 0},
+    {Stage::kWeights, 0},
     {Stage::kPressureField, 0},
     {Stage::kPressureDamping, 0},
     {Stage::kWall, kWallParticle},

@@ -1,7 +1,7 @@
 // The step: per-step bookkeeping, then the substep job graph (built once, re-run).
 //
-//   cellKeys -> sort -> reorderHot -> tiles -> contacts -> pressureField -> pressureDamping
-//                  \                                                     -> wall -> integrate
+//   cellKeys -> sort -> reorderHot -> tiles -> contacts -> weights -> pressureField
+//                  \                            -> pressureDamping -> wall -> integrate
 //                   -> reorderCold (slots, groups, colours ...; concurrent with the rest)
 //
 // Every loop uses fixed chunks or tiles that depend on the data only, and every sum runs
@@ -107,19 +107,25 @@ bool stageTiles(SystemState& s) {
 
 bool stageContacts(SystemState& s) {
   ParticleStore& p = s.particles;
-  float* weight = p.weight.data();
-  parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t i = begin; i < end; ++i) weight[i] = 0.0f;
-  });
   const ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter};
   withLanes(s.useSimd, [&](auto lanes) {
-    forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-      findTileContacts<decltype(lanes)>(s.grid, s.keys, p.size(), inputs, s.tiles[t], s.tileContacts[t], weight);
+    parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
+      findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], s.tileContacts[t]);
     });
   });
   std::uint64_t total = 0;
   for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileContacts[t].size();
   s.profile.contactCount = total;
+  return true;
+}
+
+bool stageWeights(SystemState& s) {
+  ParticleStore& p = s.particles;
+  float* weight = p.weight.data();
+  parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) weight[i] = 0.0f;
+  });
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) { accumulateWeights(s.tileContacts[t], weight); });
   return true;
 }
 
@@ -188,6 +194,7 @@ void buildSubstepGraph(SystemState& s) {
   const auto reorderCold = job("reorderCold", Stage::kReorderCold, stageReorderCold);
   const auto tiles = job("tiles", Stage::kTiles, stageTiles);
   const auto contacts = job("contacts", Stage::kContacts, stageContacts);
+  const auto weights = job("weights", Stage::kWeights, stageWeights);
   const auto field = job("pressureField", Stage::kPressureField, stagePressureField);
   const auto solve = job("pressureDamping", Stage::kPressureDamping, stagePressureDamping);
   const auto wall = job("wall", Stage::kWall, stageWall);
@@ -197,7 +204,8 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(reorderCold, sort);
   g.depend(tiles, reorderHot);
   g.depend(contacts, tiles);
-  g.depend(field, contacts);
+  g.depend(weights, contacts);
+  g.depend(field, weights);
   g.depend(solve, field);
   g.depend(wall, solve);
   g.depend(integrate, wall);

@@ -62,6 +62,7 @@ std::string_view stageName(Stage stage) {
     case Stage::kReorderCold: return "reorderCold";
     case Stage::kTiles: return "tiles";
     case Stage::kContacts: return "contacts";
+    case Stage::kWeights: return "weights";
     case Stage::kPressureField: return "pressureField";
     case Stage::kPressureDamping: return "pressureDamping";
     case Stage::kWall: return "wall";

@@ -18,6 +18,7 @@ enum class Stage : std::uint8_t {
   kReorderCold,
   kTiles,
   kContacts,
+  kWeights,
   kPressureField,
   kPressureDamping,
   kWall,

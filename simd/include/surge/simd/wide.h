@@ -63,6 +63,16 @@ struct ScalarLanes {
   /// Bit k set when lane k is true.
   static std::uint32_t bits(M m) { return m ? 1u : 0u; }
   static bool any(M m) { return m; }
+  /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. May
+  /// write up to `width` elements (callers keep that much slack).
+  static std::size_t compressStore(float* dst, M m, F v) {
+    *dst = v;  // Branch-free: always write, advance only when selected.
+    return m ? 1 : 0;
+  }
+  static std::size_t compressStore(std::int32_t* dst, M m, I v) {
+    *dst = v;
+    return m ? 1 : 0;
+  }
   static F reduceMin(F v) { return v; }
   static F reduceMax(F v) { return v; }
 };
@@ -123,6 +133,36 @@ struct WideLanes {
 #endif
   }
   static bool any(M m) { return xsimd::any(m); }
+  /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. Writes a
+  /// full `width` elements (callers keep that much slack): compressing in a register and
+  /// storing whole is far faster than a masked compress to memory on AVX-512 (Zen 4).
+  static std::size_t compressStore(float* dst, M m, F v) {
+#if defined(__AVX512F__)
+    const __mmask16 k = static_cast<__mmask16>(m);
+    _mm512_storeu_ps(dst, _mm512_maskz_compress_ps(k, v));
+    return static_cast<std::size_t>(__builtin_popcount(k));
+#else
+    return compressStoreGeneric(dst, m, v);
+#endif
+  }
+  static std::size_t compressStore(std::int32_t* dst, M m, I v) {
+#if defined(__AVX512F__)
+    const __mmask16 k = static_cast<__mmask16>(m);
+    _mm512_storeu_si512(dst, _mm512_maskz_compress_epi32(k, v));
+    return static_cast<std::size_t>(__builtin_popcount(k));
+#else
+    return compressStoreGeneric(dst, m, v);
+#endif
+  }
+  template <class T, class V>
+  static std::size_t compressStoreGeneric(T* dst, M m, V v) {
+    alignas(kAlignment) T lanes[width];
+    v.store_aligned(lanes);
+    std::size_t n = 0;
+    for (std::uint32_t bitsLeft = bits(m); bitsLeft != 0; bitsLeft &= bitsLeft - 1)
+      dst[n++] = lanes[__builtin_ctz(bitsLeft)];
+    return n;
+  }
   static float reduceMin(F v) {
     alignas(kAlignment) float lanes[width];
     v.store_aligned(lanes);

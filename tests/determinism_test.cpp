@@ -1,0 +1,316 @@
+// Determinism, Jolt-style: the same scene stepped side by side on different thread counts
+// (and with the scalar instead of the SIMD kernels) must give the same bits after every
+// step. Plus a slot-order state hash and a golden hash that pins the model's arithmetic.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <span>
+#include <type_traits>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <oneapi/tbb/global_control.h>
+
+#include "surge/particle_system.h"
+#include "system_state.h"
+#include "water_box.h"
+
+namespace surge {
+namespace {
+
+constexpr float kTimeStep = 1.0f / 60.0f;
+
+// TBB caps workers process-wide at the hardware concurrency; raise the cap so an 8-thread
+// system really runs on 8 threads even on a small CI machine.
+tbb::global_control allowThreads(int n) {
+  return tbb::global_control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(n));
+}
+
+template <class T>
+bool sameBits(std::span<const T> a, std::span<const T> b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
+}
+
+// First index where two float arrays differ in their bits, or -1.
+template <class T>
+std::ptrdiff_t firstDifference(std::span<const T> a, std::span<const T> b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::memcmp(&a[i], &b[i], sizeof(T)) != 0) return static_cast<std::ptrdiff_t>(i);
+  return a.size() == b.size() ? -1 : static_cast<std::ptrdiff_t>(n);
+}
+
+// Compares the whole per-particle state bitwise, in index order (the order itself is part of
+// the state: sorting must be deterministic too). Returns an empty string when identical,
+// otherwise a description of the first difference.
+std::string compareStates(const ParticleSystem& a, const ParticleSystem& b) {
+  std::ostringstream out;
+  if (a.particleCount() != b.particleCount()) {
+    out << "particle count " << a.particleCount() << " vs " << b.particleCount();
+    return out.str();
+  }
+  auto check = [&](const char* what, auto sa, auto sb) {
+    if (!out.str().empty() || sameBits(sa, sb)) return;
+    const std::ptrdiff_t i = firstDifference(sa, sb);
+    out << what << " differs first at index " << i;
+    if constexpr (std::is_same_v<typename decltype(sa)::element_type, const float>) {
+      out << ": " << sa[static_cast<std::size_t>(i)] << " vs " << sb[static_cast<std::size_t>(i)] << " (bits "
+          << std::bit_cast<std::uint32_t>(sa[static_cast<std::size_t>(i)]) << " vs "
+          << std::bit_cast<std::uint32_t>(sb[static_cast<std::size_t>(i)]) << ")";
+    }
+  };
+  check("positionX", a.positionX(), b.positionX());
+  check("positionY", a.positionY(), b.positionY());
+  check("velocityX", a.velocityX(), b.velocityX());
+  check("velocityY", a.velocityY(), b.velocityY());
+  check("weight", a.weights(), b.weights());
+  check("flags", a.flags(), b.flags());
+  check("slot", std::span<const std::uint32_t>(a.state().particles.slot.span()),
+        std::span<const std::uint32_t>(b.state().particles.slot.span()));
+  return out.str();
+}
+
+// FNV-1a over (slot, generation, x, y, vx, vy) bits, visiting particles in handle-slot order,
+// so the hash does not depend on the internal (sorted) order of the arrays.
+std::uint64_t stateHash(const ParticleSystem& system) {
+  const std::uint32_t n = system.particleCount();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> bySlot(n);  // (slot, index)
+  for (std::uint32_t i = 0; i < n; ++i) bySlot[i] = {system.handleAt(i).slot, i};
+  std::sort(bySlot.begin(), bySlot.end());
+  std::uint64_t h = 14695981039346656037ull;
+  auto mix = [&h](std::uint32_t word) {
+    for (int byte = 0; byte < 4; ++byte) {
+      h ^= (word >> (8 * byte)) & 0xFFu;
+      h *= 1099511628211ull;
+    }
+  };
+  mix(n);
+  for (const auto& [slot, i] : bySlot) {
+    mix(slot);
+    mix(system.handleAt(i).generation);
+    mix(std::bit_cast<std::uint32_t>(system.positionX()[i]));
+    mix(std::bit_cast<std::uint32_t>(system.positionY()[i]));
+    mix(std::bit_cast<std::uint32_t>(system.velocityX()[i]));
+    mix(std::bit_cast<std::uint32_t>(system.velocityY()[i]));
+  }
+  return h;
+}
+
+ParticleSystem waterBox(std::int32_t threads) {
+  scenes::WaterBoxOptions options = scenes::waterBoxForCount(1200);
+  options.threads = threads;
+  return scenes::makeWaterBox(options);
+}
+
+// ~4000 free particles with random velocities, dense enough to overlap strongly, under
+// gravity: exercises pressure caps, damping, the velocity limit and reordering every substep.
+ParticleSystem randomVelocityScene(std::int32_t threads, std::uint32_t count = 4000, float extent = 1.4f) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  def.threadCount = threads;
+  ParticleSystem system(def);
+  std::mt19937 rng(12345);  // Same stream for every system in one run: only equality matters.
+  std::uniform_real_distribution<float> coord(-extent, extent);
+  std::uniform_real_distribution<float> speed(-3.0f, 3.0f);
+  std::vector<Vec2> positions(count), velocities(count);
+  for (std::uint32_t k = 0; k < count; ++k) {
+    positions[k] = {coord(rng), coord(rng)};
+    velocities[k] = {speed(rng), speed(rng)};
+  }
+  ParticleBatchDef batch;
+  batch.positions = positions;
+  batch.velocities = velocities;
+  system.createParticles(batch);
+  return system;
+}
+
+// Steps all systems side by side and compares each with the first after every step.
+void stepSideBySide(std::vector<ParticleSystem>& systems, const std::vector<std::string>& names, int steps,
+                    std::int32_t iterations) {
+  ASSERT_GE(systems.size(), 2u);
+  {
+    const std::string diff0 = compareStates(systems[0], systems[1]);
+    ASSERT_TRUE(diff0.empty()) << "initial states differ: " << diff0;
+  }
+  for (int step = 1; step <= steps; ++step) {
+    for (ParticleSystem& s : systems) s.step(kTimeStep, iterations);
+    for (std::size_t k = 1; k < systems.size(); ++k) {
+      const std::string diff = compareStates(systems[0], systems[k]);
+      ASSERT_TRUE(diff.empty()) << names[k] << " diverges from " << names[0] << " first at step " << step << ": "
+                                << diff;
+    }
+  }
+}
+
+TEST(Determinism, WaterBoxBitIdenticalOnOneTwoThreeAndEightThreads) {
+  const auto control = allowThreads(8);
+  std::vector<ParticleSystem> systems;
+  std::vector<std::string> names;
+  for (std::int32_t threads : {1, 2, 3, 8}) {
+    systems.push_back(waterBox(threads));
+    names.push_back(std::to_string(threads) + " threads");
+  }
+  ASSERT_GT(systems[0].particleCount(), 2500u);  // ~1200 water + ~1800 wall particles.
+  stepSideBySide(systems, names, 60, 3);
+  // The scene did something: several tiles (so parity scheduling really ran in parallel)
+  // and many contacts.
+  EXPECT_GE(systems[0].profile().tileCount, 2u);
+  EXPECT_GT(systems[0].profile().contactCount, systems[0].particleCount());
+}
+
+TEST(Determinism, RandomVelocitiesBitIdenticalOnOneTwoThreeAndEightThreads) {
+  const auto control = allowThreads(8);
+  std::vector<ParticleSystem> systems;
+  std::vector<std::string> names;
+  for (std::int32_t threads : {1, 2, 3, 8}) {
+    systems.push_back(randomVelocityScene(threads));
+    names.push_back(std::to_string(threads) + " threads");
+  }
+  stepSideBySide(systems, names, 60, 2);
+  EXPECT_GE(systems[0].profile().tileCount, 2u);
+}
+
+// Above the 16384-particle chunk size every per-particle loop, the cell-key reduction and
+// the radix sort run on several chunks; a few steps only, to stay fast under sanitizers.
+TEST(Determinism, MultiChunkSceneBitIdenticalOnOneAndThreeThreads) {
+  const auto control = allowThreads(3);
+  std::vector<ParticleSystem> systems;
+  systems.push_back(randomVelocityScene(1, 20000, 3.0f));
+  systems.push_back(randomVelocityScene(3, 20000, 3.0f));
+  stepSideBySide(systems, {"1 thread", "3 threads"}, 4, 1);
+}
+
+TEST(Determinism, ChangingThreadCountBetweenStepsMatchesOneThread) {
+  const auto control = allowThreads(3);
+  ParticleSystem reference = randomVelocityScene(1);
+  ParticleSystem changing = randomVelocityScene(1);
+  const std::int32_t schedule[] = {1, 2, 3, 1, 3, 2};
+  for (int step = 1; step <= 48; ++step) {
+    const std::int32_t threads = schedule[(step - 1) / 8];
+    changing.setThreadCount(threads);
+    ASSERT_EQ(changing.threadCount(), threads);
+    reference.step(kTimeStep, 2);
+    changing.step(kTimeStep, 2);
+    const std::string diff = compareStates(reference, changing);
+    ASSERT_TRUE(diff.empty()) << "after switching to " << threads << " threads, diverges at step " << step << ": "
+                              << diff;
+  }
+}
+
+TEST(Determinism, StateHashEqualForAllThreadCountsAfter100Steps) {
+  const auto control = allowThreads(8);
+  std::vector<std::uint64_t> hashes;
+  for (std::int32_t threads : {1, 2, 3, 8}) {
+    ParticleSystem system = waterBox(threads);
+    for (int step = 0; step < 100; ++step) system.step(kTimeStep, 3);
+    hashes.push_back(stateHash(system));
+  }
+  for (std::size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[k], hashes[0]) << "thread count index " << k;
+}
+
+// The hash must see positions, velocities and handle identity (else the tests above and the
+// golden below could pass vacuously).
+TEST(Determinism, StateHashSeesEveryComponent) {
+  ParticleSystem system = randomVelocityScene(1, 64, 0.5f);
+  system.step(kTimeStep, 1);
+  const std::uint64_t base = stateHash(system);
+  const ParticleHandle h = system.handleAt(5);
+  const Vec2 p = system.position(h), v = system.velocity(h);
+  system.setPosition(h, {std::nextafter(p.x, 1e9f), p.y});
+  EXPECT_NE(stateHash(system), base);
+  system.setPosition(h, p);
+  EXPECT_EQ(stateHash(system), base);
+  system.setVelocity(h, {v.x, std::nextafter(v.y, 1e9f)});
+  EXPECT_NE(stateHash(system), base);
+  system.setVelocity(h, v);
+  EXPECT_EQ(stateHash(system), base);
+}
+
+// A fixed small scene built without random-number distributions (whose output is
+// implementation-defined): a 24 x 16 water block with a deterministic velocity pattern,
+// falling onto a floor of wall particles.
+ParticleSystem goldenScene(std::int32_t threads) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  def.threadCount = threads;
+  ParticleSystem system(def);
+  std::vector<Vec2> floor;
+  for (int i = -4; i < 44; ++i)
+    for (int j = 0; j < 3; ++j) floor.push_back({0.05f * static_cast<float>(i), -0.05f * static_cast<float>(j)});
+  ParticleBatchDef walls;
+  walls.flags = kWallParticle;
+  walls.positions = floor;
+  system.createParticles(walls);
+  std::vector<Vec2> positions, velocities;
+  std::uint32_t lcg = 1u;
+  auto next = [&lcg] {  // Numerical Recipes LCG -> [-1, 1) exactly in float.
+    lcg = lcg * 1664525u + 1013904223u;
+    return static_cast<float>(static_cast<std::int32_t>(lcg >> 8) - (1 << 23)) / static_cast<float>(1 << 23);
+  };
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 24; ++i) {
+      positions.push_back({0.2f + 0.075f * static_cast<float>(i), 0.1f + 0.075f * static_cast<float>(j)});
+      velocities.push_back({0.5f * next(), 0.5f * next()});
+    }
+  ParticleBatchDef water;
+  water.positions = positions;
+  water.velocities = velocities;
+  system.createParticles(water);
+  return system;
+}
+
+// GOLDEN HASH: this constant pins the model's exact arithmetic (stage order, formulas,
+// summation order, contact order, rounding). Every build (SIMD and scalar, SURGE_SIMD ON or
+// OFF, any -march, any thread count) must reproduce it bit for bit. If this test fails and you
+// did NOT mean to change the model, you broke determinism or the arithmetic. If you changed
+// the model on purpose, regenerate: run
+//   surge_tests --gtest_filter='Determinism.GoldenHash*'
+// and copy the "measured" value printed in the failure message here (and note the change in
+// docs/). Measured on x86-64 AVX-512, gcc 12, Release, SURGE_SIMD=ON.
+constexpr std::uint64_t kGoldenHash60Steps = 0x68427e6a287b04f7ull;
+
+TEST(Determinism, GoldenHashAfter60Steps) {
+  const auto control = allowThreads(3);
+  for (std::int32_t threads : {1, 3}) {
+    ParticleSystem system = goldenScene(threads);
+    ASSERT_EQ(system.particleCount(), 48u * 3u + 24u * 16u);
+    for (int step = 0; step < 60; ++step) system.step(kTimeStep, 3);
+    const std::uint64_t measured = stateHash(system);
+    EXPECT_EQ(measured, kGoldenHash60Steps) << "threads " << threads << ", measured 0x" << std::hex << measured
+                                            << "ull";
+  }
+}
+
+#if SURGE_SIMD
+// The scalar instantiation of every kernel (state().useSimd = false) gives the same bits as
+// the SIMD one, for the whole step, every step.
+TEST(Determinism, ScalarKernelsMatchSimdKernelsEveryStep) {
+  for (int scene = 0; scene < 2; ++scene) {
+    std::vector<ParticleSystem> systems;
+    systems.push_back(scene == 0 ? waterBox(1) : randomVelocityScene(1));
+    systems.push_back(scene == 0 ? waterBox(1) : randomVelocityScene(1));
+    ASSERT_TRUE(systems[0].state().useSimd);
+    systems[1].state().useSimd = false;
+    stepSideBySide(systems, {"SIMD", "scalar"}, 40, 3);
+  }
+}
+
+TEST(Determinism, GoldenHashWithScalarKernels) {
+  ParticleSystem system = goldenScene(1);
+  system.state().useSimd = false;
+  for (int step = 0; step < 60; ++step) system.step(kTimeStep, 3);
+  const std::uint64_t measured = stateHash(system);
+  EXPECT_EQ(measured, kGoldenHash60Steps) << "measured 0x" << std::hex << measured << "ull";
+}
+#endif
+
+}  // namespace
+}  // namespace surge

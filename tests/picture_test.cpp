@@ -1,0 +1,135 @@
+// Pictures of particle systems (tools/render): a PNG written to disk and read back with
+// libpng has the particles' colours at their positions and the background elsewhere.
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "particle_picture.h"
+
+namespace surge {
+namespace {
+
+/// An RGBA image read back from a PNG file.
+struct PngPixels {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+
+  render::Rgba at(int x, int y) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+    return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
+  }
+};
+
+PngPixels readPng(const std::string& path) {
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  PngPixels out;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    ADD_FAILURE() << "cannot read " << path << ": " << png.message;
+    return out;
+  }
+  png.format = PNG_FORMAT_RGBA;
+  out.width = static_cast<int>(png.width);
+  out.height = static_cast<int>(png.height);
+  out.rgba.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, out.rgba.data(), 0, nullptr)) {
+    ADD_FAILURE() << "cannot decode " << path << ": " << png.message;
+    png_image_free(&png);
+    return {};
+  }
+  return out;
+}
+
+std::string tempPngPath(const std::string& name) {
+  return (std::filesystem::path(::testing::TempDir()) / ("surge_picture_test_" + name + ".png")).string();
+}
+
+/// The pixel (column, row) holding world point p.
+std::pair<int, int> pixelOf(const render::PictureFrame& frame, Vec2 p) {
+  return {static_cast<int>(std::floor(frame.toImageX(p.x))), static_cast<int>(std::floor(frame.toImageY(p.y)))};
+}
+
+TEST(ParticlePicture, PngHasParticleColoursOnBackground) {
+  ParticleSystemDef def;
+  def.radius = 0.1f;
+  ParticleSystem system(def);
+  const Vec2 positions[] = {{0.0f, 0.0f}, {2.0f, 0.0f}, {0.0f, 1.0f}, {2.0f, 1.0f}};
+  const Color colors[] = {{200, 30, 30, 255}, {30, 160, 60, 255}, {30, 60, 200, 128}, {200, 160, 30, 0}};
+  for (int i = 0; i < 4; ++i) {
+    ParticleDef particle;
+    particle.position = positions[i];
+    particle.color = colors[i];
+    system.createParticle(particle);
+  }
+
+  render::PictureOptions options;
+  options.width = 400;
+  const std::string path = tempPngPath("colours");
+  const render::PictureFrame frame = render::writeParticlePicture(path, system, options);
+  const PngPixels png = readPng(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(png.width, 400);
+  // The world box is 2.2 m x 1.2 m (centres plus a radius each side): the image is wider
+  // than tall, and tall enough for the particles plus the margins.
+  EXPECT_GT(png.height, static_cast<int>(1.2 * frame.pixelsPerMetre) + 2 * options.marginPixels);
+  EXPECT_LT(png.height, png.width);
+  EXPECT_EQ(png.height, render::drawParticlePicture(system, options).image.height());
+
+  for (int i = 0; i < 4; ++i) {
+    const render::Rgba expected{colors[i].r, colors[i].g, colors[i].b, 255};  // Drawn opaque.
+    for (Vec2 offset : {Vec2{0.0f, 0.0f}, Vec2{0.05f, 0.0f}, Vec2{0.0f, -0.05f}}) {
+      const auto [x, y] = pixelOf(frame, positions[i] + offset);
+      ASSERT_GE(x, 0);
+      ASSERT_GE(y, 0);
+      ASSERT_LT(x, png.width);
+      ASSERT_LT(y, png.height);
+      EXPECT_EQ(png.at(x, y), expected) << "particle " << i << " at pixel " << x << "," << y;
+    }
+  }
+  // y is up: the particle at y = 1 is drawn above the one at y = 0.
+  EXPECT_LT(pixelOf(frame, positions[2]).second, pixelOf(frame, positions[0]).second);
+  // Far from every particle: background.
+  const auto [cx, cy] = pixelOf(frame, {1.0f, 0.5f});
+  EXPECT_EQ(png.at(cx, cy), options.background);
+  EXPECT_EQ(png.at(0, 0), options.background);
+}
+
+TEST(ParticlePicture, EmptySystemDrawsBackground) {
+  ParticleSystem system;
+  render::PictureOptions options;
+  options.width = 64;
+  options.marginPixels = 4;
+  options.annotate = false;
+  const render::Picture picture = render::drawParticlePicture(system, options);
+  for (int y = 0; y < picture.image.height(); ++y)
+    for (int x = 0; x < picture.image.width(); ++x) ASSERT_EQ(picture.image.at(x, y), options.background);
+}
+
+TEST(ParticlePicture, RejectsBadOptions) {
+  ParticleSystem system;
+  render::PictureOptions options;
+  options.width = 8;
+  EXPECT_THROW(render::drawParticlePicture(system, options), std::invalid_argument);
+  options.width = 100;
+  options.marginPixels = 50;
+  EXPECT_THROW(render::drawParticlePicture(system, options), std::invalid_argument);
+}
+
+TEST(ParticlePicture, UnwritablePathThrows) {
+  ParticleSystem system;
+  EXPECT_THROW(render::writeParticlePicture("/nonexistent-dir/x.png", system), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace surge

@@ -1,0 +1,35 @@
+// surge: the Surge command-line program. Subcommands:
+//   demo    water-box run with a JSON report and a picture
+// Exit codes: 0 success, 2 bad arguments, 1 an error while running (message on stderr).
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "command.h"
+#include "demo_command.h"
+#include "surge/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Surge: 2D particle engine"};
+  app.require_subcommand(1);
+  const std::vector<surge::cli::Command> commands = {surge::cli::addDemoCommand(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help is a "parse error" with code 0.
+  }
+  try {
+    for (const auto& command : commands)
+      if (command.app->parsed()) return command.run();
+  } catch (const surge::Error& e) {
+    std::cerr << "surge: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "surge: " << e.what() << '\n';
+    return 1;
+  }
+  return 2;
+}
