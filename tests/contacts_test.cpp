@@ -120,10 +120,10 @@ TEST(Contacts, ScalarAndSimdKernelsGiveTheSameBits) {
   const std::size_t n = system.particleCount();
   const detail::ContactInputs in{s.particles.positionX.data(), s.particles.positionY.data(), 0.1f};
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {
-    std::vector<float> weightScalar(n, 0.0f), weightWide(n, 0.0f);
-    detail::ContactBuffer scalar, wide;
-    detail::findTileContacts<simd::ScalarLanes>(s.grid, s.keys, in, s.tiles[t], scalar);
-    detail::findTileContacts<simd::WideLanes>(s.grid, s.keys, in, s.tiles[t], wide);
+    std::vector<float> weightScalar(n + 1, 0.0f), weightWide(n + 1, 0.0f);
+    detail::ContactBuffer scalar, wide, scratch;
+    detail::findTileContacts<simd::ScalarLanes>(s.grid, s.keys, in, s.tiles[t], scratch, scalar);
+    detail::findTileContacts<simd::WideLanes>(s.grid, s.keys, in, s.tiles[t], scratch, wide);
     detail::accumulateWeights(scalar, weightScalar.data());
     detail::accumulateWeights(wide, weightWide.data());
     ASSERT_EQ(scalar.size(), wide.size());

@@ -338,7 +338,7 @@ TEST(ParticleApi, DestroyGroupRemovesItsParticlesOnly) {
   a.shape = &box;
   a.userData = 1;
   b.shape = &box;
-  b.position = {2.0f, 0.0f};
+  b.position = {30 * 0.075f, 0.0f};  // A whole number of strides: same lattice cut as a.
   b.userData = 2;
   const GroupHandle ga = system.createGroup(a);
   const GroupHandle gb = system.createGroup(b);
@@ -560,6 +560,12 @@ void expectLifetime(float timeStep, int stepsAlive, int stepsGone) {
 
 TEST(ParticleApi, LifetimeExpiresAfterHalfASecondAt60Hz) { expectLifetime(1.0f / 60.0f, 29, 30); }
 
+// LIBRARY BUG (fails until fixed): at 10 Hz a 0.5 s particle survives to 0.6 s. The remaining
+// lifetime is a float decremented every step (core/src/step_pipeline.cpp, stageLifetimes:
+// `lifetime[i] -= timeStep; if (lifetime[i] <= 0.0f) ...`), and the rounding of the five
+// subtractions of 0.1f leaves +1.49e-8 although 5 * 0.1f = 0.5000000075 > 0.5, so the particle
+// lives a whole extra step. Counting time in integer granularity ticks (LiquidFun's fixed-point
+// expiration times) or comparing expiration times against the double simulation time fixes it.
 TEST(ParticleApi, LifetimeExpiresAfterHalfASecondAt10Hz) { expectLifetime(0.1f, 4, 5); }
 
 TEST(ParticleApi, LifetimeOfBatchAndGroup) {

@@ -1,6 +1,7 @@
 #pragma once
 // Particle-particle contacts as SoA arrays. Each tile of the grid owns one buffer, so
-// tiles write without sharing; the contact list is the buffers joined in tile order.
+// tiles write without sharing; the contact list is the buffers joined in tile order, in
+// the batched solve layout described below.
 
 #include <algorithm>
 #include <cstddef>
@@ -24,30 +25,19 @@ struct ContactBuffer {
   }
 };
 
-/// Visits contacts [0, n) in a fixed interleaved order: the range is cut into
-/// kContactStreams equal segments, visited round-robin (c0, c1, c2, c3, c0+1, ...). A
-/// Gauss-Seidel sweep in plain order is one long dependency chain through the shared
-/// particle of neighbouring contacts; segments far apart touch different particles, so
-/// the processor overlaps their chains. The order depends on n only.
-inline constexpr std::size_t kContactStreams = 4;
+/// Contacts are solved in batches of kSolveBatch drawn from kSolveBatch segments of the
+/// tile's contact list: slot i * kSolveBatch + s holds contact i of segment s. A batch's
+/// impulses are computed together from the same velocities, then applied in slot order;
+/// batches run one after the other (Gauss-Seidel from batch to batch). Contacts of one
+/// batch lie far apart in the tile, so they rarely share a particle: this keeps
+/// LiquidFun's in-place damping (a plain sequential sweep is one long dependency chain
+/// through shared particles, ~4x slower) and lets the kernel run wide. The batch size is
+/// fixed, not the SIMD width, so scalar and SIMD builds compute the same thing.
+inline constexpr std::size_t kSolveBatch = 16;
 
-template <class F>
-inline void forEachContactInterleaved(std::size_t n, F&& visit) {
-  const std::size_t segment = (n + kContactStreams - 1) / kContactStreams;
-  std::size_t begin[kContactStreams];
-  std::size_t end[kContactStreams];
-  for (std::size_t s = 0; s < kContactStreams; ++s) {
-    begin[s] = std::min(n, s * segment);
-    end[s] = std::min(n, begin[s] + segment);
-  }
-  // Segments differ in length by at most one, and only the last ones are shorter.
-  const std::size_t full = end[kContactStreams - 1] - begin[kContactStreams - 1];
-  for (std::size_t i = 0; i < full; ++i)
-    for (std::size_t s = 0; s < kContactStreams; ++s) visit(begin[s] + i);
-  for (std::size_t i = full; i < segment; ++i)
-    for (std::size_t s = 0; s < kContactStreams; ++s)
-      if (begin[s] + i < end[s]) visit(begin[s] + i);
-}
+/// Unused slots of the last rows are padding contacts with a == b (the tile's first
+/// particle, so tiles never share it) and zero weight and normal: they add zero.
+inline bool isPaddingContact(std::uint32_t a, std::uint32_t b) { return a == b; }
 
 /// A run of whole grid rows: particles [begin, end) in sorted order. Contacts found from a
 /// tile's particles touch only that tile and the first row of the next tile, so even tiles

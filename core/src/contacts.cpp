@@ -84,10 +84,11 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
   out.count = n;
 }
 
-// d^2 and offsets -> weight 1 - d/D and unit normal; element-wise, so any width gives the
-// same bits. Coincident particles get the normal +x instead of 0/0.
+// d^2 and offsets -> weight 1 - d/D and unit normal, element-wise (any width gives the
+// same bits); coincident particles get the normal +x instead of 0/0. Then scatters the
+// contacts into the batched solve layout of `out`.
 template <class Lanes>
-void finishTileContacts(ContactBuffer& c, float inverseDiameter) {
+void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex) {
   using F = typename Lanes::F;
   const std::size_t n = c.size();
   float* w = c.weight.data();
@@ -104,12 +105,31 @@ void finishTileContacts(ContactBuffer& c, float inverseDiameter) {
     Lanes::storeAligned(nx + k, Lanes::select(separated, Lanes::loadAligned(nx + k) * inverse, one));
     Lanes::storeAligned(ny + k, Lanes::select(separated, Lanes::loadAligned(ny + k) * inverse, zero));
   }
+  const std::size_t rows = (n + kSolveBatch - 1) / kSolveBatch;
+  const std::size_t slots = rows * kSolveBatch;
+  out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
+  out.normalX.resize(slots), out.normalY.resize(slots);
+  // Segment s is contacts [s * rows, (s + 1) * rows); its i-th contact goes to slot i * 16 + s.
+  for (std::size_t segment = 0; segment < kSolveBatch; ++segment) {
+    for (std::size_t i = 0; i < rows; ++i) {
+      const std::size_t k = segment * rows + i;
+      const std::size_t slot = i * kSolveBatch + segment;
+      if (k < n) {
+        out.a[slot] = c.a[k], out.b[slot] = c.b[k], out.weight[slot] = w[k];
+        out.normalX[slot] = nx[k], out.normalY[slot] = ny[k];
+      } else {
+        out.a[slot] = paddingIndex, out.b[slot] = paddingIndex, out.weight[slot] = 0.0f;
+        out.normalX[slot] = 0.0f, out.normalY[slot] = 0.0f;
+      }
+    }
+  }
 }
 
 template <class Lanes, class Key>
 void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const ContactInputs& in, Tile tile,
-                           ContactBuffer& out) {
+                           ContactBuffer& out, ContactBuffer& solveOut) {
   out.clear();
+  solveOut.clear();
   if (tile.begin == tile.end) return;
   const float diameterSquared = in.diameter * in.diameter;
   ContactWriter writer{out};
@@ -132,7 +152,7 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
     cellBegin = cellEnd;
   }
   writer.setSize(writer.count);
-  finishTileContacts<Lanes>(out, 1.0f / in.diameter);
+  finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin);
 }
 
 }  // namespace
@@ -148,11 +168,11 @@ void buildTiles(const CellGrid& grid, const CellKeys& keys, std::size_t count, s
 
 template <class Lanes>
 void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
-                      ContactBuffer& out) {
+                      ContactBuffer& scratch, ContactBuffer& out) {
   if (grid.narrowKeys) {
-    findTileContactsTyped<Lanes>(keys.narrow.data(), grid.rowStride, in, tile, out);
+    findTileContactsTyped<Lanes>(keys.narrow.data(), grid.rowStride, in, tile, scratch, out);
   } else {
-    findTileContactsTyped<Lanes>(keys.wide.data(), grid.rowStride, in, tile, out);
+    findTileContactsTyped<Lanes>(keys.wide.data(), grid.rowStride, in, tile, scratch, out);
   }
 }
 
@@ -161,17 +181,17 @@ void accumulateWeights(const ContactBuffer& contacts, float* weight) {
   const std::uint32_t* a = contacts.a.data();
   const std::uint32_t* b = contacts.b.data();
   const float* w = contacts.weight.data();
-  forEachContactInterleaved(n, [&](std::size_t c) {
+  for (std::size_t c = 0; c < n; ++c) {
     weight[a[c]] += w[c];
     weight[b[c]] += w[c];
-  });
+  }
 }
 
 template void findTileContacts<simd::ScalarLanes>(const CellGrid&, const CellKeys&, const ContactInputs&, Tile,
-                                                  ContactBuffer&);
+                                                  ContactBuffer&, ContactBuffer&);
 #if SURGE_SIMD
 template void findTileContacts<simd::WideLanes>(const CellGrid&, const CellKeys&, const ContactInputs&, Tile,
-                                                ContactBuffer&);
+                                                ContactBuffer&, ContactBuffer&);
 #endif
 
 }  // namespace surge::detail

@@ -30,11 +30,12 @@ struct ContactInputs {
   float diameter = 1.0f;
 };
 
-/// Finds the contacts of one tile into `out` (cleared first), in a fixed order: by a, then
-/// by b. Writes only `out`, so all tiles can run at once.
+/// Finds the contacts of one tile: emitted into `scratch` by a, then by b; written to `out`
+/// in the batched solve layout (contact_buffer.h), with weight and unit normal. Writes only
+/// the two buffers, so all tiles can run at once.
 template <class Lanes>
 void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
-                      ContactBuffer& out);
+                      ContactBuffer& scratch, ContactBuffer& out);
 
 /// Adds each contact's weight to both of its particles, in contact order. Writes the tile's
 /// particles and the next tile's first row: run even tiles in parallel, then odd ones.

@@ -352,11 +352,11 @@ ParticleSystem::ContactList ParticleSystem::contacts() const {
   const SystemState& s = *state_;
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {
     const detail::ContactBuffer& c = s.tileContacts[t];
-    list.a.insert(list.a.end(), c.a.begin(), c.a.end());
-    list.b.insert(list.b.end(), c.b.begin(), c.b.end());
-    list.weight.insert(list.weight.end(), c.weight.begin(), c.weight.end());
-    list.normalX.insert(list.normalX.end(), c.normalX.begin(), c.normalX.end());
-    list.normalY.insert(list.normalY.end(), c.normalY.begin(), c.normalY.end());
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      if (detail::isPaddingContact(c.a[k], c.b[k])) continue;
+      list.a.push_back(c.a[k]), list.b.push_back(c.b[k]), list.weight.push_back(c.weight[k]);
+      list.normalX.push_back(c.normalX[k]), list.normalY.push_back(c.normalY[k]);
+    }
   }
   return list;
 }

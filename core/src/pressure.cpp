@@ -27,54 +27,68 @@ void computePressureField(std::size_t begin, std::size_t end, const float* weigh
   }
 }
 
+namespace {
+
+// Applies one batch's impulses in slot order: v_a += f, v_b -= f.
+inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const float* fx, const float* fy, float* vx,
+                       float* vy) {
+  for (std::size_t k = 0; k < kSolveBatch; ++k) {
+    vx[ia[k]] += fx[k], vy[ia[k]] += fy[k];
+    vx[ib[k]] -= fx[k], vy[ib[k]] -= fy[k];
+  }
+}
+
+}  // namespace
+
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
                              const ContactSolveParams& p) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
-  const std::size_t n = contacts.size();
+  static_assert(kSolveBatch % W == 0, "a solve batch must hold whole vectors");
+  const std::size_t n = contacts.size();  // A multiple of kSolveBatch.
   const std::uint32_t* ia = contacts.a.data();
   const std::uint32_t* ib = contacts.b.data();
   const float* w = contacts.weight.data();
   const float* nx = contacts.normalX.data();
   const float* ny = contacts.normalY.data();
+  alignas(simd::kAlignment) float fx[kSolveBatch], fy[kSolveBatch];
 
-  // Pressure impulses depend only on this substep's pressures: compute them wide, then
-  // apply them in one fixed order (the same for every build and thread count).
-  alignas(simd::kAlignment) float fx[W], fy[W];
-  const F scale = Lanes::splat(p.velocityPerPressure);
-  std::size_t c = 0;
-  for (; c + W <= n; c += W) {
-    const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
-    const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
-    const F h = Lanes::gather(pressure, a) + Lanes::gather(pressure, b);
-    const F f = scale * Lanes::loadAligned(w + c) * h;
-    Lanes::storeAligned(fx, f * Lanes::loadAligned(nx + c));
-    Lanes::storeAligned(fy, f * Lanes::loadAligned(ny + c));
-    for (std::size_t k = 0; k < W; ++k) {
-      vx[ia[c + k]] -= fx[k], vy[ia[c + k]] -= fy[k];
-      vx[ib[c + k]] += fx[k], vy[ib[c + k]] += fy[k];
+  // Pressure: impulses depend only on this substep's pressures. v_a -= f, v_b += f with
+  // f = dt / (density D) * w * (h_a + h_b) * n, applied as v_a += (-f).
+  const F scale = Lanes::splat(-p.velocityPerPressure);
+  for (std::size_t base = 0; base < n; base += kSolveBatch) {
+    for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
+      const std::size_t c = base + lane;
+      const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
+      const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
+      const F f = scale * Lanes::loadAligned(w + c) * (Lanes::gather(pressure, a) + Lanes::gather(pressure, b));
+      Lanes::storeAligned(fx + lane, f * Lanes::loadAligned(nx + c));
+      Lanes::storeAligned(fy + lane, f * Lanes::loadAligned(ny + c));
     }
-  }
-  for (; c < n; ++c) {
-    const float f = p.velocityPerPressure * w[c] * (pressure[ia[c]] + pressure[ib[c]]);
-    const float ffx = f * nx[c], ffy = f * ny[c];
-    vx[ia[c]] -= ffx, vy[ia[c]] -= ffy;
-    vx[ib[c]] += ffx, vy[ib[c]] += ffy;
+    applyBatch(ia + base, ib + base, fx, fy, vx, vy);
   }
 
-  // Damping of approaching pairs, in place (Gauss-Seidel).
-  forEachContactInterleaved(n, [&](std::size_t k) {
-    const std::uint32_t a = ia[k], b = ib[k];
-    const float vn = (vx[b] - vx[a]) * nx[k] + (vy[b] - vy[a]) * ny[k];
-    if (vn < 0.0f) {
-      const float damping = std::max(p.linearDamping * w[k], std::min(-p.quadraticDamping * vn, 0.5f));
-      const float fdx = damping * vn * nx[k], fdy = damping * vn * ny[k];
-      vx[a] += fdx, vy[a] += fdy;
-      vx[b] -= fdx, vy[b] -= fdy;
+  // Damping of approaching pairs (vn < 0), from the velocities as they are when the batch
+  // starts: f = max(dampingStrength w, min(-vn / v_c, 0.5)) vn n, v_a += f, v_b -= f.
+  const F linear = Lanes::splat(p.linearDamping), quadratic = Lanes::splat(-p.quadraticDamping);
+  const F half = Lanes::splat(0.5f), zero = Lanes::splat(0.0f);
+  for (std::size_t base = 0; base < n; base += kSolveBatch) {
+    for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
+      const std::size_t c = base + lane;
+      const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
+      const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
+      const F normalX = Lanes::loadAligned(nx + c), normalY = Lanes::loadAligned(ny + c);
+      const F vn = (Lanes::gather(vx, b) - Lanes::gather(vx, a)) * normalX +
+                   (Lanes::gather(vy, b) - Lanes::gather(vy, a)) * normalY;
+      const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
+      const F impulse = Lanes::select(vn < zero, damping * vn, zero);
+      Lanes::storeAligned(fx + lane, impulse * normalX);
+      Lanes::storeAligned(fy + lane, impulse * normalY);
     }
-  });
+    applyBatch(ia + base, ib + base, fx, fy, vx, vy);
+  }
 }
 
 template void computePressureField<simd::ScalarLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,

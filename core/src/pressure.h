@@ -4,8 +4,9 @@
 // Per particle (after all weights are summed): gravity, then the pressure
 //   h_i = min(pressureStrength * p_c * max(0, w_i - w0), 0.25 p_c).
 // Per contact of a tile: pressure impulses  f = dt / (density D) * w * (h_a + h_b) * n,
-// v_a -= f, v_b += f; then damping (Gauss-Seidel, contact by contact in place, like
-// LiquidFun: stable where a simultaneous update with the same coefficient is not).
+// v_a -= f, v_b += f; then damping, in place batch after batch (Gauss-Seidel like
+// LiquidFun, which is stable where a simultaneous update of all contacts with the same
+// coefficient is not; see kSolveBatch in contact_buffer.h).
 
 #include <cstdint>
 
@@ -32,7 +33,7 @@ struct ContactSolveParams {
   float quadraticDamping = 0.0f;     // 1 / v_c.
 };
 
-/// Pressure then damping over one tile's contacts, in contact order.
+/// Pressure then damping over one tile's contacts (batched solve layout).
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
                              const ContactSolveParams& p);

@@ -101,6 +101,7 @@ bool stageReorderCold(SystemState& s) {
 bool stageTiles(SystemState& s) {
   buildTiles(s.grid, s.keys, s.particles.size(), kTileTargetParticles, s.tiles);
   if (s.tileContacts.size() < s.tiles.size()) s.tileContacts.resize(s.tiles.size());
+  if (s.tileScratch.size() < s.tiles.size()) s.tileScratch.resize(s.tiles.size());
   s.profile.tileCount = static_cast<std::uint32_t>(s.tiles.size());
   return true;
 }
@@ -110,11 +111,11 @@ bool stageContacts(SystemState& s) {
   const ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter};
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
-      findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], s.tileContacts[t]);
+      findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], s.tileScratch[t], s.tileContacts[t]);
     });
   });
   std::uint64_t total = 0;
-  for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileContacts[t].size();
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileScratch[t].size();
   s.profile.contactCount = total;
   return true;
 }

@@ -55,7 +55,8 @@ struct SystemState {
   bool keysWereSorted = false;
   parallel::RadixSorter sorter;
   std::vector<Tile> tiles;
-  std::vector<ContactBuffer> tileContacts;  // One per tile; grows only.
+  std::vector<ContactBuffer> tileContacts;  // One per tile, batched solve layout; grows only.
+  std::vector<ContactBuffer> tileScratch;   // Contact search output before batching.
   AlignedArray<float> pressure;
   AlignedArray<std::uint8_t> keep;  // Compaction mask.
 

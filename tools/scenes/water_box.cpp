@@ -1,5 +1,6 @@
 #include "water_box.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace surge::scenes {
@@ -35,7 +36,19 @@ ParticleSystem makeWaterBox(const WaterBoxOptions& o) {
 }
 
 
-WaterBoxOptions waterBoxForCount(std::uint32_t particles, float radius) {
+WaterBoxOptions waterBoxForCount(std::uint32_t particles, float radius, float maxDepth) {
+  WaterBoxOptions o;
+  o.radius = radius;
+  const float stride = 1.5f * radius;
+  const float area = static_cast<float>(particles) * stride * stride;
+  o.waterHeight = std::min(std::sqrt(2.0f * area), maxDepth);
+  o.waterWidth = area / o.waterHeight;
+  o.boxWidth = 1.5f * o.waterWidth;
+  o.boxHeight = 2.0f * o.waterHeight;
+  return o;
+}
+
+WaterBoxOptions damBreakForCount(std::uint32_t particles, float radius) {
   WaterBoxOptions o;
   o.radius = radius;
   const float stride = 1.5f * radius;

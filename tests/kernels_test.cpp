@@ -1,0 +1,418 @@
+// The step's kernels one by one: the scalar instantiation against the SIMD one on random
+// input (bitwise, with odd lengths and unaligned starts so the tails run), and each kernel
+// against a tiny hand-computed case. The hand-computed checks run for every lane set that is
+// built, so a scalar-only build (SURGE_SIMD=OFF) still tests the kernels' physics.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "cell_grid.h"
+#include "contact_buffer.h"
+#include "integrate.h"
+#include "pressure.h"
+#include "surge/particle_system.h"
+#include "surge/simd/wide.h"
+#include "system_state.h"
+
+namespace surge::detail {
+namespace {
+
+using simd::ScalarLanes;
+
+template <class T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+template <class T>
+std::size_t firstDifference(const std::vector<T>& a, const std::vector<T>& b) {
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    if (std::memcmp(&a[i], &b[i], sizeof(T)) != 0) return i;
+  return std::min(a.size(), b.size());
+}
+
+std::uint32_t bits(float f) { return std::bit_cast<std::uint32_t>(f); }
+
+std::vector<float> randomFloats(std::mt19937& rng, std::size_t n, float lo, float hi) {
+  std::uniform_real_distribution<float> d(lo, hi);
+  std::vector<float> v(n);
+  for (float& f : v) f = d(rng);
+  return v;
+}
+
+ContactBuffer randomContacts(std::mt19937& rng, std::size_t count, std::uint32_t particles) {
+  ContactBuffer c;
+  std::uniform_int_distribution<std::uint32_t> index(0, particles - 2);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), angle(0.0f, 6.2831853f);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t a = index(rng);
+    std::uniform_int_distribution<std::uint32_t> above(a + 1, particles - 1);
+    const float t = angle(rng);
+    c.a.push_back(a);
+    c.b.push_back(above(rng));
+    c.weight.push_back(unit(rng));
+    c.normalX.push_back(std::cos(t));
+    c.normalY.push_back(std::sin(t));
+  }
+  return c;
+}
+
+// ---- Hand-computed physics (every built lane set) ---------------------------------------
+
+template <class Lanes>
+void checkPressureFieldByHand() {
+  // weights -> pressure = min(2 * max(0, w - 1), 1.5); gravity adds (0.25, -0.1) to v.
+  std::vector<float> weight{0.0f, 0.5f, 1.0f, 1.25f, 1.5f, 1.75f, 5.0f};
+  std::vector<float> expected{0.0f, 0.0f, 0.0f, 0.5f, 1.0f, 1.5f, 1.5f};
+  const std::size_t n = weight.size();
+  std::vector<float> pressure(n, -1.0f), vx(n, 1.0f), vy(n, 2.0f);
+  PressureFieldParams p;
+  p.gravityVelocityX = 0.25f;
+  p.gravityVelocityY = -0.125f;
+  p.pressurePerWeight = 2.0f;
+  p.maxPressure = 1.5f;
+  computePressureField<Lanes>(0, n, weight.data(), pressure.data(), vx.data(), vy.data(), p);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(pressure[i], expected[i]) << "weight " << weight[i];
+    EXPECT_EQ(vx[i], 1.25f);
+    EXPECT_EQ(vy[i], 1.875f);
+  }
+}
+
+// Two particles in contact: w = 0.4, n = (0.6, 0.8), pressures 2 and 3, at rest. The impulse
+// is dt / (density D) * w * (h_a + h_b) * n, applied -f to a and +f to b; afterwards they
+// separate, so there is no damping.
+template <class Lanes>
+void checkPairPressureByHand() {
+  const double dt = 0.01, density = 1.5, diameter = 0.1, w = 0.4, ha = 2.0, hb = 3.0;
+  ContactBuffer c;
+  c.a.push_back(0), c.b.push_back(1), c.weight.push_back(0.4f), c.normalX.push_back(0.6f), c.normalY.push_back(0.8f);
+  std::vector<float> pressure{2.0f, 3.0f}, vx(2, 0.0f), vy(2, 0.0f);
+  ContactSolveParams p;
+  p.velocityPerPressure = static_cast<float>(dt / (density * diameter));
+  p.linearDamping = 1.0f;
+  p.quadraticDamping = 1.0f / 10.0f;
+  solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p);
+  const double f = dt / (density * diameter) * w * (ha + hb);
+  EXPECT_NEAR(vx[1], f * 0.6, 1e-6);
+  EXPECT_NEAR(vy[1], f * 0.8, 1e-6);
+  EXPECT_GT(vx[1], 0.0f);
+  // Equal and opposite, to the bit.
+  EXPECT_EQ(bits(vx[0]), bits(-vx[1]));
+  EXPECT_EQ(bits(vy[0]), bits(-vy[1]));
+}
+
+// Damping: v_a = (u, 0), v_b = (-u, 0), n = (1, 0), so vn = -2u; the factor is
+// max(dampingStrength * w, min(-vn / v_c, 0.5)) and each side loses factor * 2u.
+template <class Lanes>
+void checkDampingByHand() {
+  struct Case {
+    float w, u;
+    float expectedA;  // v_a.x after damping.
+  };
+  // v_c = 10: (w 0.3, u 1): max(0.3, 0.2) = 0.3 -> 1 - 0.6; (w 0.05, u 1): max(0.05, 0.2) = 0.2
+  // -> 1 - 0.4; (w 0.05, u 10): max(0.05, min(2, 0.5)) = 0.5 -> 10 - 10 = 0 (fully inelastic).
+  for (const Case k : {Case{0.3f, 1.0f, 0.4f}, Case{0.05f, 1.0f, 0.6f}, Case{0.05f, 10.0f, 0.0f}}) {
+    ContactBuffer c;
+    c.a.push_back(0), c.b.push_back(1), c.weight.push_back(k.w), c.normalX.push_back(1.0f), c.normalY.push_back(0.0f);
+    std::vector<float> pressure{0.0f, 0.0f}, vx{k.u, -k.u}, vy{0.5f, 0.5f};
+    ContactSolveParams p;
+    p.velocityPerPressure = 0.1f;
+    p.linearDamping = 1.0f;
+    p.quadraticDamping = 0.1f;
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p);
+    EXPECT_NEAR(vx[0], k.expectedA, 1e-6) << "w " << k.w << " u " << k.u;
+    EXPECT_EQ(vx[1], -vx[0]);  // Equal and opposite (value, so +0 and -0 compare equal).
+    EXPECT_EQ(vy[0], 0.5f);  // Only the normal component is damped.
+    EXPECT_EQ(vy[1], 0.5f);
+  }
+  // Separating or sliding pairs are not damped at all.
+  for (const auto& v : {std::vector<float>{-1.0f, 1.0f}, std::vector<float>{0.0f, 0.0f}}) {
+    ContactBuffer c;
+    c.a.push_back(0), c.b.push_back(1), c.weight.push_back(0.9f), c.normalX.push_back(1.0f), c.normalY.push_back(0.0f);
+    std::vector<float> pressure{0.0f, 0.0f}, vx = v, vy{3.0f, -3.0f};
+    ContactSolveParams p;
+    p.linearDamping = 1.0f;
+    p.quadraticDamping = 0.1f;
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p);
+    EXPECT_EQ(vx, v);
+    EXPECT_EQ(vy, (std::vector<float>{3.0f, -3.0f}));
+  }
+}
+
+// Speeds above the limit are scaled to exactly the limit (direction kept); speeds at or below
+// it are left alone; then p += dt v.
+template <class Lanes>
+void checkVelocityLimitByHand() {
+  std::vector<float> vx{20.0f, 30.0f, 6.0f, 3.0f, -40.0f, 0.0f, 1e30f};
+  std::vector<float> vy{0.0f, 40.0f, 8.0f, -4.0f, 0.0f, 0.0f, 1e30f};
+  const std::size_t n = vx.size();
+  std::vector<float> x(n, 1.0f), y(n, -1.0f);
+  const std::vector<float> vx0 = vx, vy0 = vy;
+  limitVelocityAndMove<Lanes>(0, n, x.data(), y.data(), vx.data(), vy.data(), 0.5f, 10.0f);
+  EXPECT_EQ(vx[0], 10.0f);  // 20 -> exactly 10 (sqrt(100 / 400) = 0.5)
+  EXPECT_EQ(vy[0], 0.0f);
+  EXPECT_NEAR(std::hypot(vx[1], vy[1]), 10.0, 1e-5);  // (30, 40) -> (6, 8)
+  EXPECT_NEAR(vx[1], 6.0f, 1e-5f);
+  EXPECT_NEAR(vy[1], 8.0f, 1e-5f);
+  EXPECT_EQ(vx[2], 6.0f);  // |(6, 8)| = 10 is not above the limit: untouched.
+  EXPECT_EQ(vy[2], 8.0f);
+  EXPECT_EQ(vx[3], 3.0f);
+  EXPECT_EQ(vy[3], -4.0f);
+  EXPECT_EQ(vx[4], -10.0f);
+  EXPECT_EQ(vx[5], 0.0f);
+  EXPECT_TRUE(std::isfinite(vx[6]) && std::isfinite(vy[6]));  // |v|^2 overflows: still finite.
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_LE(std::hypot(vx[i], vy[i]), 10.0 * (1 + 1e-6)) << i;
+    EXPECT_EQ(x[i], 1.0f + 0.5f * vx[i]) << i;
+    EXPECT_EQ(y[i], -1.0f + 0.5f * vy[i]) << i;
+  }
+}
+
+TEST(Kernels, PressureFieldByHandScalar) { checkPressureFieldByHand<ScalarLanes>(); }
+TEST(Kernels, PairPressureImpulseByHandScalar) { checkPairPressureByHand<ScalarLanes>(); }
+TEST(Kernels, DampingByHandScalar) { checkDampingByHand<ScalarLanes>(); }
+TEST(Kernels, VelocityLimitByHandScalar) { checkVelocityLimitByHand<ScalarLanes>(); }
+
+TEST(Kernels, CellKeysByHandScalar) {
+  // D = 0.5: columns/rows floor(x / 0.5). Box: columns -2..1, rows -1..2, rowStride 4 + 2.
+  const std::vector<float> x{-1.0f, 0.9f, -0.01f, 0.0f, 0.74f};
+  const std::vector<float> y{-0.5f, 1.2f, 0.0f, -0.01f, 1.0f};
+  const CellGrid grid = computeCellGrid(x, y, 0.5f);
+  EXPECT_EQ(grid.minColumn, -2);
+  EXPECT_EQ(grid.minRow, -1);
+  EXPECT_EQ(grid.rowStride, 6u);
+  ASSERT_TRUE(grid.narrowKeys);
+  CellKeys keys;
+  EXPECT_FALSE(computeCellKeys<ScalarLanes>(grid, x, y, keys));
+  // key = (row + 1) * 6 + (column + 2 + 1)
+  const std::vector<std::uint32_t> expected{0 * 6 + 1, 3 * 6 + 4, 1 * 6 + 2, 0 * 6 + 3, 3 * 6 + 4};
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_EQ(keys.narrow[i], expected[i]) << i;
+    EXPECT_EQ(keys.order[i], i);
+    EXPECT_EQ(cellKeyOf(grid, x[i], y[i]), expected[i]);
+  }
+  EXPECT_EQ(keys.narrow[x.size()], 0xFFFFFFFFu);  // sentinel
+}
+
+#if SURGE_SIMD
+using simd::WideLanes;
+constexpr std::size_t W = WideLanes::width;
+
+TEST(Kernels, PressureFieldByHandSimd) { checkPressureFieldByHand<WideLanes>(); }
+TEST(Kernels, PairPressureImpulseByHandSimd) { checkPairPressureByHand<WideLanes>(); }
+TEST(Kernels, DampingByHandSimd) { checkDampingByHand<WideLanes>(); }
+TEST(Kernels, VelocityLimitByHandSimd) { checkVelocityLimitByHand<WideLanes>(); }
+
+// Lengths around the vector width and a few odd larger ones, with unaligned starts.
+std::vector<std::pair<std::size_t, std::size_t>> ranges() {
+  std::vector<std::pair<std::size_t, std::size_t>> r;
+  for (std::size_t n : {std::size_t{0}, std::size_t{1}, W - 1, W, W + 1, 2 * W + 3, 3 * W - 1, std::size_t{1001}})
+    for (std::size_t begin : {std::size_t{0}, std::size_t{1}, std::size_t{5}}) r.emplace_back(begin, begin + n);
+  return r;
+}
+
+TEST(Kernels, PressureFieldScalarMatchesSimd) {
+  std::mt19937 rng(1);
+  for (const auto& [begin, end] : ranges()) {
+    const std::size_t size = end + 7;
+    const std::vector<float> weight = randomFloats(rng, size, 0.0f, 6.0f);
+    std::vector<float> vx = randomFloats(rng, size, -5.0f, 5.0f), vy = randomFloats(rng, size, -5.0f, 5.0f);
+    std::vector<float> pressure(size, 123.0f);
+    PressureFieldParams p;
+    p.gravityVelocityX = 0.001f;
+    p.gravityVelocityY = -10.0f / 180.0f;
+    p.pressurePerWeight = 0.05f * 3240.0f;
+    p.maxPressure = 0.25f * 3240.0f;
+    std::vector<float> vxS = vx, vyS = vy, pS = pressure, vxW = vx, vyW = vy, pW = pressure;
+    computePressureField<ScalarLanes>(begin, end, weight.data(), pS.data(), vxS.data(), vyS.data(), p);
+    computePressureField<WideLanes>(begin, end, weight.data(), pW.data(), vxW.data(), vyW.data(), p);
+    EXPECT_TRUE(sameBits(pS, pW)) << "[" << begin << ", " << end << ") pressure at " << firstDifference(pS, pW);
+    EXPECT_TRUE(sameBits(vxS, vxW)) << "[" << begin << ", " << end << ") vx at " << firstDifference(vxS, vxW);
+    EXPECT_TRUE(sameBits(vyS, vyW)) << "[" << begin << ", " << end << ") vy at " << firstDifference(vyS, vyW);
+    // Outside the range nothing was written.
+    for (std::size_t i = 0; i < begin; ++i) ASSERT_EQ(pW[i], 123.0f);
+    for (std::size_t i = end; i < size; ++i) ASSERT_EQ(pW[i], 123.0f);
+  }
+}
+
+TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
+  std::mt19937 rng(2);
+  for (std::size_t count : {std::size_t{0}, std::size_t{1}, W - 1, W, W + 1, 2 * W + 3, std::size_t{1237}}) {
+    for (std::uint32_t particles : {2u, 7u, 500u}) {  // Few particles: many contacts share one.
+      const ContactBuffer contacts = randomContacts(rng, count, particles);
+      const std::vector<float> pressure = randomFloats(rng, particles, 0.0f, 800.0f);
+      const std::vector<float> vx = randomFloats(rng, particles, -3.0f, 3.0f);
+      const std::vector<float> vy = randomFloats(rng, particles, -3.0f, 3.0f);
+      ContactSolveParams p;
+      p.velocityPerPressure = (1.0f / 180.0f) / (1.0f * 0.1f);
+      p.linearDamping = 1.0f;
+      p.quadraticDamping = 1.0f / 18.0f;
+      std::vector<float> vxS = vx, vyS = vy, vxW = vx, vyW = vy;
+      solvePressureAndDamping<ScalarLanes>(contacts, pressure.data(), vxS.data(), vyS.data(), p);
+      solvePressureAndDamping<WideLanes>(contacts, pressure.data(), vxW.data(), vyW.data(), p);
+      EXPECT_TRUE(sameBits(vxS, vxW)) << count << " contacts, " << particles << " particles: vx at "
+                                      << firstDifference(vxS, vxW);
+      EXPECT_TRUE(sameBits(vyS, vyW)) << count << " contacts, " << particles << " particles: vy at "
+                                      << firstDifference(vyS, vyW);
+      if (count > 0) {
+        EXPECT_FALSE(sameBits(vx, vxW));  // The kernel did something.
+      }
+    }
+  }
+}
+
+// The same on the real contacts and pressures of a water box in motion.
+TEST(Kernels, PressureAndDampingScalarMatchesSimdOnSceneContacts) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem system(def);
+  std::vector<Vec2> positions;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 40; ++i)  // Compressed: pitch 0.06 < 0.75 D, so pressures are not 0.
+      positions.push_back({0.06f * static_cast<float>(i), 0.06f * static_cast<float>(j)});
+  ParticleBatchDef batch;
+  batch.positions = positions;
+  system.createParticles(batch);
+  for (int step = 0; step < 3; ++step) system.step(1.0f / 60.0f, 3);
+  SystemState& s = system.state();
+  const std::size_t n = system.particleCount();
+  ASSERT_GE(s.tiles.size(), 1u);
+  ContactSolveParams p;
+  p.velocityPerPressure = s.substep.dt / (s.def.density * s.substep.diameter);
+  p.linearDamping = s.def.dampingStrength;
+  p.quadraticDamping = 1.0f / s.substep.criticalVelocity;
+  const std::vector<float> pressure(s.pressure.begin(), s.pressure.end());
+  ASSERT_EQ(pressure.size(), n);
+  ASSERT_GT(*std::max_element(pressure.begin(), pressure.end()), 0.0f);
+  std::vector<float> vxS(s.particles.velocityX.begin(), s.particles.velocityX.end());
+  std::vector<float> vyS(s.particles.velocityY.begin(), s.particles.velocityY.end());
+  std::vector<float> vxW = vxS, vyW = vyS;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {
+    solvePressureAndDamping<ScalarLanes>(s.tileContacts[t], pressure.data(), vxS.data(), vyS.data(), p);
+    solvePressureAndDamping<WideLanes>(s.tileContacts[t], pressure.data(), vxW.data(), vyW.data(), p);
+  }
+  EXPECT_TRUE(sameBits(vxS, vxW)) << "vx at " << firstDifference(vxS, vxW);
+  EXPECT_TRUE(sameBits(vyS, vyW)) << "vy at " << firstDifference(vyS, vyW);
+}
+
+TEST(Kernels, VelocityLimitAndMoveScalarMatchesSimd) {
+  std::mt19937 rng(3);
+  const float maxSpeed = 18.0f;
+  for (const auto& [begin, end] : ranges()) {
+    const std::size_t size = end + 3;
+    // Speeds up to 3x the limit, so about half the particles are clamped.
+    std::vector<float> vx = randomFloats(rng, size, -40.0f, 40.0f), vy = randomFloats(rng, size, -40.0f, 40.0f);
+    if (size > 4) vx[begin] = maxSpeed, vy[begin] = 0.0f;  // exactly at the limit
+    if (size > 4) vx[end - 1 > begin ? end - 1 : begin] = 1e30f;
+    std::vector<float> x = randomFloats(rng, size, -100.0f, 100.0f), y = randomFloats(rng, size, -100.0f, 100.0f);
+    std::vector<float> xS = x, yS = y, vxS = vx, vyS = vy, xW = x, yW = y, vxW = vx, vyW = vy;
+    limitVelocityAndMove<ScalarLanes>(begin, end, xS.data(), yS.data(), vxS.data(), vyS.data(), 1.0f / 180.0f,
+                                      maxSpeed);
+    limitVelocityAndMove<WideLanes>(begin, end, xW.data(), yW.data(), vxW.data(), vyW.data(), 1.0f / 180.0f,
+                                    maxSpeed);
+    EXPECT_TRUE(sameBits(vxS, vxW)) << "[" << begin << ", " << end << ") vx at " << firstDifference(vxS, vxW);
+    EXPECT_TRUE(sameBits(vyS, vyW)) << "[" << begin << ", " << end << ") vy at " << firstDifference(vyS, vyW);
+    EXPECT_TRUE(sameBits(xS, xW)) << "[" << begin << ", " << end << ") x at " << firstDifference(xS, xW);
+    EXPECT_TRUE(sameBits(yS, yW)) << "[" << begin << ", " << end << ") y at " << firstDifference(yS, yW);
+    for (std::size_t i = begin; i < end; ++i)
+      ASSERT_LE(std::hypot(vxW[i], vyW[i]), maxSpeed * (1.0 + 1e-6)) << i;
+    for (std::size_t i = end; i < size; ++i) ASSERT_EQ(vxW[i], vx[i]);  // Outside untouched.
+  }
+}
+
+struct KeyResult {
+  std::vector<std::uint32_t> narrow, order;
+  std::vector<std::uint64_t> wide;
+  bool sorted = false;
+};
+
+template <class Lanes>
+KeyResult keysOf(const CellGrid& grid, const std::vector<float>& x, const std::vector<float>& y) {
+  CellKeys keys;
+  KeyResult r;
+  r.sorted = computeCellKeys<Lanes>(grid, x, y, keys);
+  const std::size_t n = x.size();
+  if (grid.narrowKeys) r.narrow.assign(keys.narrow.data(), keys.narrow.data() + n + 1);
+  else r.wide.assign(keys.wide.data(), keys.wide.data() + n + 1);
+  r.order.assign(keys.order.data(), keys.order.data() + n);
+  return r;
+}
+
+void expectSameKeys(const std::vector<float>& x, const std::vector<float>& y, float cell, const char* what,
+                    int expectSorted = -1) {
+  const CellGrid grid = computeCellGrid(x, y, cell);
+  const KeyResult s = keysOf<ScalarLanes>(grid, x, y), w = keysOf<WideLanes>(grid, x, y);
+  EXPECT_EQ(s.sorted, w.sorted) << what;
+  if (expectSorted >= 0) {
+    EXPECT_EQ(w.sorted, expectSorted == 1) << what;
+  }
+  EXPECT_EQ(s.narrow, w.narrow) << what << " narrow keys, first difference at " << firstDifference(s.narrow, w.narrow);
+  EXPECT_EQ(s.wide, w.wide) << what;
+  EXPECT_EQ(s.order, w.order) << what;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const std::uint64_t key = grid.narrowKeys ? w.narrow[i] : w.wide[i];
+    ASSERT_EQ(key, cellKeyOf(grid, x[i], y[i])) << what << " particle " << i;
+    ASSERT_EQ(w.order[i], i);
+  }
+  const std::uint64_t sentinel = grid.narrowKeys ? w.narrow[x.size()] : w.wide[x.size()];
+  EXPECT_EQ(sentinel, keySentinel(grid)) << what;
+  // The flag is exactly "keys non-decreasing".
+  bool sorted = true;
+  for (std::size_t i = 1; i < x.size(); ++i)
+    sorted &= (grid.narrowKeys ? w.narrow[i - 1] <= w.narrow[i] : w.wide[i - 1] <= w.wide[i]);
+  EXPECT_EQ(w.sorted, sorted) << what;
+}
+
+TEST(Kernels, CellKeysScalarMatchesSimd) {
+  std::mt19937 rng(4);
+  for (const auto& range : ranges()) {
+    const std::size_t n = range.second;  // Lengths around the vector width, and odd ones.
+    // Random, including negative coordinates and cell boundaries.
+    std::vector<float> x = randomFloats(rng, n, -3.0f, 5.0f), y = randomFloats(rng, n, -7.0f, 2.0f);
+    for (std::size_t i = 0; i < n; i += 5) x[i] = std::round(x[i] * 10.0f) / 10.0f;  // exact multiples of D
+    expectSameKeys(x, y, 0.1f, "random");
+    // Sorted input: row-major order of a lattice -> keys non-decreasing.
+    std::vector<float> sx(n), sy(n);
+    for (std::size_t i = 0; i < n; ++i) sx[i] = 0.1f * static_cast<float>(i % 7), sy[i] = 0.1f * static_cast<float>(i / 7);
+    expectSameKeys(sx, sy, 0.1f, "sorted", 1);
+  }
+  // Far coordinates: wide keys (both paths use the scalar key).
+  std::vector<float> fx{-1.0e6f, 3.0e6f, 0.0f}, fy{-2.0e5f, 1.0e6f, 0.0f};
+  expectSameKeys(fx, fy, 1.0f, "far");
+}
+
+// Above the 16384-key chunk: each chunk sorted but not the seam -> not sorted; all sorted ->
+// sorted.
+TEST(Kernels, CellKeysSortedFlagAcrossChunkSeams) {
+  const std::size_t n = 16384 + 2 * W + 3;
+  std::vector<float> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = 0.1f * static_cast<float>(i % 100) + 0.05f;
+    y[i] = 0.1f * static_cast<float>(i / 100) + 0.05f;
+  }
+  expectSameKeys(x, y, 0.1f, "sorted over two chunks", 1);
+  // Move the first chunk above the second: chunk 0 and chunk 1 stay internally sorted.
+  for (std::size_t i = 0; i < 16384; ++i) y[i] += 1000.0f;
+  expectSameKeys(x, y, 0.1f, "unsorted only at the seam", 0);
+  // One swap inside the tail (the part after the last full vector) of chunk 1.
+  for (std::size_t i = 0; i < 16384; ++i) y[i] -= 1000.0f;
+  std::swap(y[n - 1], y[n - 2]), std::swap(x[n - 1], x[n - 2]);
+  y[n - 2] += 1.0f;
+  expectSameKeys(x, y, 0.1f, "unsorted in the tail", 0);
+}
+#else
+TEST(Kernels, ScalarOnlyBuild) {
+  // SURGE_SIMD is off: only the hand-computed checks above run (for ScalarLanes).
+  EXPECT_FALSE(simd::kSimdEnabled);
+  EXPECT_EQ(simd::DefaultLanes::width, 1u);
+}
+#endif
+
+}  // namespace
+}  // namespace surge::detail
