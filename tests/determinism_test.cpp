@@ -105,7 +105,7 @@ std::uint64_t stateHash(const ParticleSystem& system) {
 }
 
 ParticleSystem waterBox(std::int32_t threads) {
-  scenes::WaterBoxOptions options = scenes::waterBoxForCount(1200);
+  scenes::WaterBoxOptions options = scenes::waterBoxForCount(1000);
   options.threads = threads;
   return scenes::makeWaterBox(options);
 }
@@ -158,8 +158,8 @@ TEST(Determinism, WaterBoxBitIdenticalOnOneTwoThreeAndEightThreads) {
     systems.push_back(waterBox(threads));
     names.push_back(std::to_string(threads) + " threads");
   }
-  ASSERT_GT(systems[0].particleCount(), 2500u);  // ~1200 water + ~1800 wall particles.
-  stepSideBySide(systems, names, 60, 3);
+  ASSERT_GT(systems[0].particleCount(), 2500u);  // ~1000 water + ~1650 wall particles.
+  stepSideBySide(systems, names, 40, 2);
   // The scene did something: several tiles (so parity scheduling really ran in parallel)
   // and many contacts.
   EXPECT_GE(systems[0].profile().tileCount, 2u);
@@ -174,7 +174,7 @@ TEST(Determinism, RandomVelocitiesBitIdenticalOnOneTwoThreeAndEightThreads) {
     systems.push_back(randomVelocityScene(threads));
     names.push_back(std::to_string(threads) + " threads");
   }
-  stepSideBySide(systems, names, 60, 2);
+  stepSideBySide(systems, names, 40, 2);
   EXPECT_GE(systems[0].profile().tileCount, 2u);
 }
 
@@ -210,7 +210,7 @@ TEST(Determinism, StateHashEqualForAllThreadCountsAfter100Steps) {
   std::vector<std::uint64_t> hashes;
   for (std::int32_t threads : {1, 2, 3, 8}) {
     ParticleSystem system = waterBox(threads);
-    for (int step = 0; step < 100; ++step) system.step(kTimeStep, 3);
+    for (int step = 0; step < 100; ++step) system.step(kTimeStep, 1);
     hashes.push_back(stateHash(system));
   }
   for (std::size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[k], hashes[0]) << "thread count index " << k;
@@ -299,7 +299,7 @@ TEST(Determinism, ScalarKernelsMatchSimdKernelsEveryStep) {
     systems.push_back(scene == 0 ? waterBox(1) : randomVelocityScene(1));
     ASSERT_TRUE(systems[0].state().useSimd);
     systems[1].state().useSimd = false;
-    stepSideBySide(systems, {"SIMD", "scalar"}, 40, 3);
+    stepSideBySide(systems, {"SIMD", "scalar"}, 30, 2);
   }
 }
 

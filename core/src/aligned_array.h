@@ -45,7 +45,14 @@ class AlignedArray {
   /// Grows capacity to at least n, keeping the contents. Never shrinks.
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
-    const std::size_t grown = std::max(n, capacity_ + capacity_ / 2);
+    // Headroom on every growth, so sizes that wander (contacts per tile) settle quickly
+    // and a steady-state step stops allocating.
+    reserveExact(std::max(n + n / 4, capacity_ + capacity_ / 2));
+  }
+  /// Grows capacity to n (rounded up to the padding), without headroom. Never shrinks.
+  void reserveExact(std::size_t n) {
+    if (n <= capacity_) return;
+    const std::size_t grown = n;
     const std::size_t padded = (grown + simd::kPadElements - 1) / simd::kPadElements * simd::kPadElements;
     // Extra kPadElements so a vector load starting at the last element stays in bounds.
     T* fresh = static_cast<T*>(::operator new((padded + simd::kPadElements) * sizeof(T),

@@ -23,6 +23,9 @@ struct ContactBuffer {
   void reserve(std::size_t n) {
     a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n);
   }
+  void reserveExact(std::size_t n) {
+    a.reserveExact(n), b.reserveExact(n), weight.reserveExact(n), normalX.reserveExact(n), normalY.reserveExact(n);
+  }
 };
 
 /// Contacts are solved in batches of kSolveBatch drawn from kSolveBatch segments of the

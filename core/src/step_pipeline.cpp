@@ -7,7 +7,10 @@
 // Every loop uses fixed chunks or tiles that depend on the data only, and every sum runs
 // in a fixed order, so the state after a step is the same bits for any thread count.
 
+#include <algorithm>
 #include <chrono>
+
+#include <oneapi/tbb/task_arena.h>
 #include <cmath>
 
 #include "contacts.h"
@@ -21,6 +24,7 @@ namespace surge::detail {
 namespace {
 
 constexpr std::size_t kParticleChunk = 16384;
+constexpr std::size_t kReservedContactsPerParticle = 8;
 
 // Runs f with the lane set the state selects.
 template <class F>
@@ -101,7 +105,6 @@ bool stageReorderCold(SystemState& s) {
 bool stageTiles(SystemState& s) {
   buildTiles(s.grid, s.keys, s.particles.size(), kTileTargetParticles, s.tiles);
   if (s.tileContacts.size() < s.tiles.size()) s.tileContacts.resize(s.tiles.size());
-  if (s.tileScratch.size() < s.tiles.size()) s.tileScratch.resize(s.tiles.size());
   s.profile.tileCount = static_cast<std::uint32_t>(s.tiles.size());
   return true;
 }
@@ -109,13 +112,33 @@ bool stageTiles(SystemState& s) {
 bool stageContacts(SystemState& s) {
   ParticleStore& p = s.particles;
   const ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter};
+  // The search output is scratch: one buffer per worker thread is enough, and which
+  // thread searches a tile does not change the tile's result.
+  const auto workers = static_cast<std::size_t>(s.executor.threadCount());
+  if (s.threadScratch.size() < workers) s.threadScratch.resize(workers);
+  // Every worker's scratch gets room for kReservedContactsPerParticle per particle of the
+  // largest tile, and all keep the same capacity, so whether one grows does not depend on
+  // which worker happened to search which tile.
+  std::size_t scratchCapacity = 0;
+  for (const Tile& tile : s.tiles)
+    scratchCapacity = std::max<std::size_t>(scratchCapacity, kReservedContactsPerParticle * (tile.end - tile.begin));
+  for (const ContactBuffer& scratch : s.threadScratch) scratchCapacity = std::max(scratchCapacity, scratch.a.capacity());
+  for (ContactBuffer& scratch : s.threadScratch) scratch.reserveExact(scratchCapacity);
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
-      findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], s.tileScratch[t], s.tileContacts[t]);
+      const int worker = tbb::this_task_arena::current_thread_index();
+      ContactBuffer& scratch = s.threadScratch[static_cast<std::size_t>(worker)];
+      // Room up front (a no-op once the buffer is that big), so buffers rarely grow
+      // contact by contact as the flow changes.
+      s.tileContacts[t].reserve(kReservedContactsPerParticle * (s.tiles[t].end - s.tiles[t].begin));
+      findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
     });
   });
   std::uint64_t total = 0;
-  for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileScratch[t].size();
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {
+    for (std::size_t k = 0; k < s.tileContacts[t].size(); ++k)
+      total += !isPaddingContact(s.tileContacts[t].a[k], s.tileContacts[t].b[k]);
+  }
   s.profile.contactCount = total;
   return true;
 }
@@ -232,11 +255,14 @@ bool stageLifetimes(SystemState& s, float timeStep) {
   ParticleStore& p = s.particles;
   float* lifetime = p.lifetime.data();
   std::uint32_t* flags = p.flags.data();
+  // Lifetimes are multiples of the granularity; less than half of one left is none (this
+  // absorbs the rounding of summing float steps).
+  const float expired = 0.5f * s.def.lifetimeGranularity;
   parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
     for (std::size_t i = begin; i < end; ++i) {
       if (!std::isfinite(lifetime[i])) continue;
       lifetime[i] -= timeStep;
-      if (lifetime[i] <= 0.0f) flags[i] |= kZombieParticle;
+      if (lifetime[i] < expired) flags[i] |= kZombieParticle;
     }
   });
   s.features |= kZombieParticle;  // Conservative: the zombie stage checks.

@@ -56,7 +56,7 @@ struct SystemState {
   parallel::RadixSorter sorter;
   std::vector<Tile> tiles;
   std::vector<ContactBuffer> tileContacts;  // One per tile, batched solve layout; grows only.
-  std::vector<ContactBuffer> tileScratch;   // Contact search output before batching.
+  std::vector<ContactBuffer> threadScratch; // Contact search output before batching, one per worker.
   AlignedArray<float> pressure;
   AlignedArray<std::uint8_t> keep;  // Compaction mask.
 

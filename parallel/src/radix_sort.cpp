@@ -1,5 +1,19 @@
 #include "surge/parallel/radix_sort.h"
 
+// How the sort works (all of it stable, so the result is unique):
+//
+//  1. Survey (parallel, fixed chunks): is the input already sorted, and which key
+//     bits vary at all? Sorted input returns untouched; constant bits get no pass.
+//  2. The varying bits are split into passes of at most kMaxDigitBits.
+//  3. Large inputs: one MSD pass on the top digit (fixed chunks: per-chunk
+//     histograms, serial prefix over (digit, chunk), parallel scatter into packed
+//     scratch), then each bucket is finished by LSD passes on the lower digits as
+//     its own task, while it sits in cache. Buckets too big for cache are finished
+//     by the chunked LSD passes instead.
+//     Smaller inputs: chunked LSD passes over the whole array.
+//
+// Work is split by data (fixed chunks, digit buckets), never by thread count.
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -13,16 +27,16 @@
 namespace surge::parallel {
 namespace {
 
-constexpr std::size_t kScratchAlignment = 64;  // whole cache lines per buffer start
-#ifdef SURGE_RADIX_DIGIT_BITS_OVERRIDE         // lets a benchmark build try other widths
-constexpr int kDigitBits = SURGE_RADIX_DIGIT_BITS_OVERRIDE;
-#else
+constexpr std::size_t kScratchAlignment = 64;  // buffers start on a cache line
 constexpr int kDigitBits = RadixSorter::kMaxDigitBits;
-#endif
 constexpr std::size_t kMaxRadix = std::size_t{1} << kDigitBits;
+constexpr std::size_t kChunk = RadixSorter::kChunkSize;
+constexpr int kMaxPasses = (64 + kDigitBits - 1) / kDigitBits;  // for 64-bit keys
 
-/// A (key, value) pair packed together so that intermediate passes read and write
-/// one stream instead of two.
+// ---------------------------------------------------------------------------
+// Data views
+
+/// A (key, value) pair packed together, so scratch passes move one stream, not two.
 template <class Key>
 struct KeyValue {
     Key key;
@@ -41,9 +55,10 @@ struct SplitArrays {
         keys[i] = pair.key;
         values[i] = pair.value;
     }
+    SplitArrays at(std::size_t offset) const { return {keys + offset, values + offset}; }
 };
 
-/// Scratch arrays: keys and values packed.
+/// Scratch: keys and values packed.
 template <class Key>
 struct PackedArray {
     KeyValue<Key>* pairs;
@@ -51,17 +66,39 @@ struct PackedArray {
     Key key(std::size_t i) const { return pairs[i].key; }
     KeyValue<Key> load(std::size_t i) const { return pairs[i]; }
     void store(std::size_t i, KeyValue<Key> pair) const { pairs[i] = pair; }
+    PackedArray at(std::size_t offset) const { return {pairs + offset}; }
 };
+
+template <class In, class Out>
+void copyRange(const In& in, const Out& out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) out.store(i, in.load(i));
+}
+
+template <class In, class Out>
+void copyAll(const In& in, const Out& out, std::size_t n) {
+    forEachChunk(n, kChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+        copyRange(in.at(begin), out.at(begin), end - begin);
+    });
+}
+
+// ---------------------------------------------------------------------------
+// Planning
 
 /// One counting-sort pass over the digit (key >> shift) & (2^bits - 1).
 struct DigitPass {
     int shift;
     int bits;
+
+    std::size_t radix() const { return std::size_t{1} << bits; }
+    template <class Key>
+    std::size_t digit(Key key) const {
+        return static_cast<std::size_t>(key >> shift) & (radix() - 1);
+    }
 };
 
-/// The passes a sort needs; at most 64 one-bit passes exist.
+/// The passes of a sort, least significant first.
 struct PassPlan {
-    DigitPass passes[64];
+    DigitPass passes[kMaxPasses];
     int count = 0;
 };
 
@@ -71,9 +108,9 @@ constexpr Key lowBitMask(int bits) {
 }
 
 /// Splits the bits that differ between keys into the fewest passes of at most
-/// kDigitBits, of nearly equal width (equal widths balance the passes' cost).
-/// Bits below the lowest or above the highest varying bit cannot affect the
-/// order, and a pass whose digit is the same for every key is dropped.
+/// kDigitBits, of nearly equal width (which balances their cost). Bits below the
+/// lowest or above the highest varying bit cannot affect the order, and a pass
+/// whose digit is the same for every key is dropped.
 PassPlan planPasses(std::uint64_t varyingBits) {
     PassPlan plan;
     if (varyingBits == 0) return plan;
@@ -100,26 +137,16 @@ void validate(std::size_t keyCount, std::size_t valueCount, int keyBits, int max
         throw std::invalid_argument("RadixSorter::sort: " + std::to_string(keyCount) + " keys but " +
                                     std::to_string(valueCount) + " values");
     }
-    // Digit counts and cursors are 32-bit; values could not index more anyway.
+    // Digit counts and cursors are 32-bit; 32-bit values could not index more anyway.
     if (keyCount > std::numeric_limits<std::uint32_t>::max()) {
         throw std::invalid_argument("RadixSorter::sort: more than 2^32 - 1 elements");
     }
 }
 
-/// Stable insertion sort by masked key; beats the radix passes on tiny inputs.
-template <class Key>
-void insertionSort(SplitArrays<Key> data, std::size_t n, Key mask) {
-    for (std::size_t i = 1; i < n; ++i) {
-        const KeyValue<Key> moving = data.load(i);
-        const Key movingKey = moving.key & mask;
-        std::size_t j = i;
-        // Strictly greater: equal keys stay behind, which keeps the sort stable.
-        for (; j > 0 && (data.keys[j - 1] & mask) > movingKey; --j) data.store(j, data.load(j - 1));
-        data.store(j, moving);
-    }
-}
+// ---------------------------------------------------------------------------
+// Survey
 
-/// OR, AND and order of the masked keys in [begin, end). Branch-free so the
+/// OR, AND and order of the masked keys in [begin, end). Branch-free so that the
 /// compiler vectorises it: the whole input is read once.
 template <class Key>
 void surveyChunk(const Key* keys, std::size_t begin, std::size_t end, Key mask, std::uint64_t& orBits,
@@ -139,95 +166,159 @@ void surveyChunk(const Key* keys, std::size_t begin, std::size_t end, Key mask, 
     sorted = descents == 0;
 }
 
-/// Counts the digits of [begin, end) into counts[0, radix).
+// ---------------------------------------------------------------------------
+// Counting-sort building blocks
+
+/// Stable insertion sort by masked key; beats the radix passes on tiny inputs.
+template <class Key>
+void insertionSort(SplitArrays<Key> data, std::size_t n, Key mask) {
+    for (std::size_t i = 1; i < n; ++i) {
+        const KeyValue<Key> moving = data.load(i);
+        const Key movingKey = moving.key & mask;
+        std::size_t j = i;
+        // Strictly greater: equal keys stay behind, which keeps the sort stable.
+        for (; j > 0 && (data.keys[j - 1] & mask) > movingKey; --j) data.store(j, data.load(j - 1));
+        data.store(j, moving);
+    }
+}
+
+/// Counts the digits of in[0, n) into counts[0, radix).
 template <class In>
-void countDigits(const In& in, std::size_t begin, std::size_t end, DigitPass pass, std::uint32_t* counts) {
+void countDigits(const In& in, std::size_t n, DigitPass pass, std::uint32_t* counts) {
     // Four interleaved histograms: runs of equal digits (common in nearly sorted
     // input) would otherwise serialise on the store-to-load latency of one counter.
     constexpr int kLanes = 4;
-    const std::size_t radix = std::size_t{1} << pass.bits;
-    const std::size_t mask = radix - 1;
+    const std::size_t radix = pass.radix();
     std::uint32_t lanes[kLanes][kMaxRadix];
     for (auto& lane : lanes) std::fill_n(lane, radix, 0u);
-    std::size_t i = begin;
-    for (; i + kLanes <= end; i += kLanes) {
-        for (int lane = 0; lane < kLanes; ++lane) {
-            ++lanes[lane][static_cast<std::size_t>(in.key(i + lane) >> pass.shift) & mask];
-        }
+    std::size_t i = 0;
+    for (; i + kLanes <= n; i += kLanes) {
+        for (int lane = 0; lane < kLanes; ++lane) ++lanes[lane][pass.digit(in.key(i + lane))];
     }
-    for (; i < end; ++i) ++lanes[0][static_cast<std::size_t>(in.key(i) >> pass.shift) & mask];
+    for (; i < n; ++i) ++lanes[0][pass.digit(in.key(i))];
+    for (std::size_t d = 0; d < radix; ++d) counts[d] = lanes[0][d] + lanes[1][d] + lanes[2][d] + lanes[3][d];
+}
+
+/// Turns counts into exclusive prefix sums in place; returns the total.
+std::uint32_t exclusivePrefix(std::uint32_t* counts, std::size_t radix) {
+    std::uint32_t running = 0;
     for (std::size_t d = 0; d < radix; ++d) {
-        counts[d] = lanes[0][d] + lanes[1][d] + lanes[2][d] + lanes[3][d];
+        const std::uint32_t count = counts[d];
+        counts[d] = running;
+        running += count;
     }
+    return running;
 }
 
 /// Turns the per-chunk digit counts table[chunk * radix + digit] into each
 /// chunk's first write position per digit: all smaller digits come first, then
-/// the same digit from earlier chunks. This order is what makes the pass stable.
-void countsToCursors(std::uint32_t* table, std::size_t chunks, std::size_t radix) {
-    std::uint32_t digitStart[kMaxRadix] = {};
-    // Row-wise (chunk-major) sweeps keep memory access sequential.
+/// the same digit from earlier chunks. That order is what makes a pass stable.
+/// If `digitStarts` is given, it receives where each digit's run begins
+/// (radix + 1 entries, the last being the total).
+void countsToCursors(std::uint32_t* table, std::size_t chunks, std::size_t radix, std::uint32_t* digitStarts) {
+    std::uint32_t next[kMaxRadix] = {};
+    // Chunk-major sweeps keep memory access sequential.
     for (std::size_t c = 0; c < chunks; ++c) {
-        for (std::size_t d = 0; d < radix; ++d) digitStart[d] += table[c * radix + d];
+        for (std::size_t d = 0; d < radix; ++d) next[d] += table[c * radix + d];
     }
-    std::uint32_t running = 0;
-    for (std::size_t d = 0; d < radix; ++d) {
-        const std::uint32_t total = digitStart[d];
-        digitStart[d] = running;
-        running += total;
+    const std::uint32_t total = exclusivePrefix(next, radix);
+    if (digitStarts != nullptr) {
+        std::copy_n(next, radix, digitStarts);
+        digitStarts[radix] = total;
     }
     for (std::size_t c = 0; c < chunks; ++c) {
         for (std::size_t d = 0; d < radix; ++d) {
             const std::uint32_t count = table[c * radix + d];
-            table[c * radix + d] = digitStart[d];
-            digitStart[d] += count;
+            table[c * radix + d] = next[d];
+            next[d] += count;
         }
     }
 }
 
-/// Moves [begin, end) of `in` to its place in `out`, advancing the chunk's cursors.
+/// Moves in[0, n) to out[cursor of its digit], advancing the cursors.
 template <class In, class Out>
-void scatterChunk(const In& in, const Out& out, std::size_t begin, std::size_t end, DigitPass pass,
-                  std::uint32_t* cursors) {
-    const std::size_t mask = (std::size_t{1} << pass.bits) - 1;
-    const auto digit = [&](const auto& pair) { return static_cast<std::size_t>(pair.key >> pass.shift) & mask; };
-    std::size_t i = begin;
+void scatter(const In& in, const Out& out, std::size_t n, DigitPass pass, std::uint32_t* cursors) {
+    std::size_t i = 0;
     // Loading four pairs before the first store lets the loads run ahead of the
-    // (data-dependent) stores; measured ~8% faster than the plain loop.
-    for (; i + 4 <= end; i += 4) {
+    // data-dependent stores; measured ~8% faster than the plain loop.
+    for (; i + 4 <= n; i += 4) {
         const auto a = in.load(i);
         const auto b = in.load(i + 1);
         const auto c = in.load(i + 2);
         const auto d = in.load(i + 3);
-        out.store(cursors[digit(a)]++, a);
-        out.store(cursors[digit(b)]++, b);
-        out.store(cursors[digit(c)]++, c);
-        out.store(cursors[digit(d)]++, d);
+        out.store(cursors[pass.digit(a.key)]++, a);
+        out.store(cursors[pass.digit(b.key)]++, b);
+        out.store(cursors[pass.digit(c.key)]++, c);
+        out.store(cursors[pass.digit(d.key)]++, d);
     }
-    for (; i < end; ++i) {
+    for (; i < n; ++i) {
         const auto pair = in.load(i);
-        out.store(cursors[digit(pair)]++, pair);
+        out.store(cursors[pass.digit(pair.key)]++, pair);
     }
 }
 
-/// One stable counting-sort pass from `in` to `out` (which must not overlap).
+/// One stable counting-sort pass from in[0, n) to out[0, n) (not overlapping),
+/// in parallel over fixed chunks. `table` holds chunkCount(n) * radix entries.
 template <class In, class Out>
-void runPass(const In& in, const Out& out, std::size_t n, DigitPass pass, std::uint32_t* table) {
-    const std::size_t radix = std::size_t{1} << pass.bits;
-    forEachChunk(n, RadixSorter::kChunkSize, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        countDigits(in, begin, end, pass, table + chunk * radix);
+void chunkedPass(const In& in, const Out& out, std::size_t n, DigitPass pass, std::uint32_t* table,
+                 std::uint32_t* digitStarts = nullptr) {
+    const std::size_t radix = pass.radix();
+    forEachChunk(n, kChunk, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        countDigits(in.at(begin), end - begin, pass, table + chunk * radix);
     });
-    countsToCursors(table, chunkCount(n, RadixSorter::kChunkSize), radix);
-    forEachChunk(n, RadixSorter::kChunkSize, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        scatterChunk(in, out, begin, end, pass, table + chunk * radix);
+    countsToCursors(table, chunkCount(n, kChunk), radix, digitStarts);
+    forEachChunk(n, kChunk, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+        scatter(in.at(begin), out, end - begin, pass, table + chunk * radix);
     });
 }
 
-template <class In, class Out>
-void copyAll(const In& in, const Out& out, std::size_t n) {
-    forEachChunk(n, RadixSorter::kChunkSize, [&](std::size_t begin, std::size_t end, std::size_t) {
-        for (std::size_t i = begin; i < end; ++i) out.store(i, in.load(i));
-    });
+/// Chunked LSD passes from packed `source` to the split `destination`, using
+/// `other` as the ping-pong partner; source and other are clobbered.
+template <class Key>
+void chunkedPassesToSplit(PackedArray<Key> source, PackedArray<Key> other, const SplitArrays<Key>& destination,
+                          std::size_t n, const DigitPass* passes, int passCount, std::uint32_t* table) {
+    for (int p = 0; p < passCount; ++p) {
+        if (p == passCount - 1) {
+            chunkedPass(source, destination, n, passes[p], table);
+        } else {
+            chunkedPass(source, other, n, passes[p], table);
+            std::swap(source, other);
+        }
+    }
+}
+
+/// Sorts one MSD bucket by the lower digits, serially and in cache: one read gives
+/// every pass's histogram (their order-independence is what a single bucket
+/// allows), passes whose digit is constant in the bucket are skipped, and passes
+/// alternate between the packed bucket and its final place in the caller's arrays.
+template <class Key>
+void sortBucketInCache(PackedArray<Key> packed, const SplitArrays<Key>& destination, std::size_t n,
+                       const DigitPass* passes, int passCount, Key mask) {
+    if (n <= RadixSorter::kInsertionSortLimit) {
+        copyRange(packed, destination, n);
+        insertionSort(destination, n, mask);
+        return;
+    }
+    std::uint32_t cursors[kMaxPasses][kMaxRadix];
+    int active[kMaxPasses];
+    int activeCount = 0;
+    for (int p = 0; p < passCount; ++p) {
+        countDigits(packed, n, passes[p], cursors[p]);
+        const std::size_t radix = passes[p].radix();
+        // A digit shared by the whole bucket shows up as one count equal to n.
+        if (std::find(cursors[p], cursors[p] + radix, static_cast<std::uint32_t>(n)) != cursors[p] + radix) continue;
+        exclusivePrefix(cursors[p], radix);
+        active[activeCount++] = p;
+    }
+    for (int a = 0; a < activeCount; ++a) {
+        const int p = active[a];
+        if (a % 2 == 0) {
+            scatter(packed, destination, n, passes[p], cursors[p]);
+        } else {
+            scatter(destination, packed, n, passes[p], cursors[p]);
+        }
+    }
+    if (activeCount % 2 == 0) copyRange(packed, destination, n);
 }
 
 template <class Key>
@@ -236,7 +327,7 @@ bool isSortedImpl(std::span<const Key> keys) {
     // still stopping soon after a descent is found anywhere.
     constexpr std::size_t kBlock = 2048;
     std::atomic<bool> descentFound{false};
-    forEachChunk(keys.size(), RadixSorter::kChunkSize, [&](std::size_t begin, std::size_t end, std::size_t) {
+    forEachChunk(keys.size(), kChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
         for (std::size_t block = begin; block < end; block += kBlock) {
             if (descentFound.load(std::memory_order_relaxed)) return;
             const std::size_t blockEnd = std::min(end, block + kBlock);
@@ -294,10 +385,10 @@ void RadixSorter::sortPairs(std::span<Key> keys, std::span<std::uint32_t> values
         return;
     }
 
-    // Survey: already sorted? Which bits vary at all?
-    const std::size_t chunks = chunkCount(n, kChunkSize);
+    // 1. Survey.
+    const std::size_t chunks = chunkCount(n, kChunk);
     if (surveys_.size() < chunks) surveys_.resize(chunks);
-    forEachChunk(n, kChunkSize, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+    forEachChunk(n, kChunk, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         ChunkSurvey& survey = surveys_[chunk];
         surveyChunk(keys.data(), begin, end, mask, survey.orBits, survey.andBits, survey.sorted);
     });
@@ -311,28 +402,43 @@ void RadixSorter::sortPairs(std::span<Key> keys, std::span<std::uint32_t> values
     }
     if (sorted) return;  // also covers all-equal keys
 
+    // 2. Plan. Not sorted means some bit varies, so there is at least one pass.
     const PassPlan plan = planPasses(anyBits ^ allBits);
     if (digitTable_.size() < chunks * kMaxRadix) digitTable_.resize(chunks * kMaxRadix);
     std::uint32_t* table = digitTable_.data();
-    const PackedArray<Key> scratch[2] = {
-        {static_cast<Pair*>(pairsA_.reserve(n * sizeof(Pair)))},
-        {plan.count >= 3 ? static_cast<Pair*>(pairsB_.reserve(n * sizeof(Pair))) : nullptr},
-    };
+    const PackedArray<Key> scratchA{static_cast<Pair*>(pairsA_.reserve(n * sizeof(Pair)))};
+    const auto scratchB = [&] { return PackedArray<Key>{static_cast<Pair*>(pairsB_.reserve(n * sizeof(Pair)))}; };
 
-    // Ping-pong: caller -> A -> B -> A ... -> caller. The first pass packs and the
-    // last unpacks, so no separate copy is needed unless there is a single pass.
-    const int last = plan.count - 1;
-    for (int p = 0; p < plan.count; ++p) {
-        const DigitPass pass = plan.passes[p];
-        if (p == 0) {
-            runPass(caller, scratch[0], n, pass, table);
-        } else if (p == last) {
-            runPass(scratch[(p - 1) % 2], caller, n, pass, table);
+    // 3a. Small inputs (they stay in cache anyway) and single passes: chunked LSD.
+    if (n < kBucketSortMinSize || plan.count == 1) {
+        chunkedPass(caller, scratchA, n, plan.passes[0], table);
+        if (plan.count == 1) {
+            copyAll(scratchA, caller, n);
         } else {
-            runPass(scratch[(p - 1) % 2], scratch[p % 2], n, pass, table);
+            chunkedPassesToSplit(scratchA, scratchB(), caller, n, plan.passes + 1, plan.count - 1, table);
         }
+        return;
     }
-    if (plan.count == 1) copyAll(scratch[0], caller, n);
+
+    // 3b. Large inputs: MSD pass on the top digit, then each bucket by itself.
+    const DigitPass top = plan.passes[plan.count - 1];
+    const std::size_t bucketCount = top.radix();
+    std::uint32_t bucketStarts[kMaxRadix + 1];
+    chunkedPass(caller, scratchA, n, top, table, bucketStarts);
+    const std::size_t cacheLimit = kBucketCacheBytes / (sizeof(Pair) + sizeof(Key) + sizeof(std::uint32_t));
+    const auto bucketSize = [&](std::size_t b) { return std::size_t{bucketStarts[b + 1]} - bucketStarts[b]; };
+    forEachTask(bucketCount, [&](std::size_t b) {
+        if (bucketSize(b) > cacheLimit) return;  // done below
+        sortBucketInCache(scratchA.at(bucketStarts[b]), caller.at(bucketStarts[b]), bucketSize(b), plan.passes,
+                          plan.count - 1, mask);
+    });
+    // Skewed keys can leave buckets too big for cache; they get the chunked LSD
+    // passes, one bucket at a time, each in parallel.
+    for (std::size_t b = 0; b < bucketCount; ++b) {
+        if (bucketSize(b) <= cacheLimit) continue;
+        chunkedPassesToSplit(scratchA.at(bucketStarts[b]), scratchB().at(bucketStarts[b]), caller.at(bucketStarts[b]),
+                             bucketSize(b), plan.passes, plan.count - 1, table);
+    }
 }
 
 bool isSorted(std::span<const std::uint32_t> keys) { return isSortedImpl(keys); }

@@ -7,6 +7,8 @@
 // thread count; outside, they use TBB's default arena.
 
 #include <algorithm>
+#include <array>
+#include <memory>
 #include <cstddef>
 #include <stdexcept>
 #include <utility>
@@ -68,12 +70,23 @@ void forEachTask(std::size_t taskCount, F&& f) {
 /// @throws std::invalid_argument if chunkSize is 0.
 template <class T, class Map, class Combine>
 T reduceChunks(std::size_t n, std::size_t chunkSize, T identity, Map map, Combine combine) {
-    std::vector<T> partials(chunkCount(n, chunkSize), identity);
+    // Up to kInlinePartials chunk results live on the stack, so a reduction inside a
+    // simulation step allocates nothing; an array of T (never std::vector<bool>, whose
+    // packed bits would make concurrent writes to neighbouring chunks a data race).
+    constexpr std::size_t kInlinePartials = 64;
+    const std::size_t chunks = chunkCount(n, chunkSize);
+    std::array<T, kInlinePartials> inlinePartials;
+    std::unique_ptr<T[]> heapPartials;
+    T* partials = inlinePartials.data();
+    if (chunks > kInlinePartials) {
+        heapPartials = std::make_unique<T[]>(chunks);
+        partials = heapPartials.get();
+    }
     forEachChunk(n, chunkSize, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
         partials[chunk] = map(begin, end);
     });
     T result = std::move(identity);
-    for (T& partial : partials) result = combine(std::move(result), std::move(partial));
+    for (std::size_t c = 0; c < chunks; ++c) result = combine(std::move(result), std::move(partials[c]));
     return result;
 }
 

@@ -29,8 +29,15 @@ public:
     /// (clearing and scanning histograms) would dominate.
     static constexpr std::size_t kInsertionSortLimit = 64;
     /// Widest digit of one pass; key bits are split into as few passes as this
-    /// allows, of nearly equal width.
+    /// allows, of nearly equal width. (8 measured faster than 11: a 2048-way
+    /// scatter costs more than the pass it saves.)
     static constexpr int kMaxDigitBits = 8;
+    /// From this size on, one MSD pass splits the input into buckets that are then
+    /// finished in cache; below it, LSD passes over the whole input are cheaper.
+    static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 40;
+    /// Buckets whose pairs (packed scratch plus final place) exceed this many
+    /// bytes are finished by chunked passes instead, in parallel.
+    static constexpr std::size_t kBucketCacheBytes = std::size_t{512} << 10;
 
     /// Creates a sorter with no scratch memory yet.
     RadixSorter();
