@@ -143,10 +143,65 @@ TEST(RadixSorter, MatchesStableSortForAllShapesSizesAndWidths64) {
     }
 }
 
-TEST(RadixSorter, LargeRandomInputs) {
-    for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(300'000, keyBits, Shape::Random);
-    expectMatchesStableSort<std::uint32_t>(300'000, 24, Shape::NearlySorted);
-    for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(200'000, keyBits, Shape::Random);
+TEST(RadixSorter, LargeInputsOnTheChunkedPath) {
+    const std::size_t n = RadixSorter::kBucketSortMinSize - 1000;
+    for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(n, keyBits, Shape::Random);
+    expectMatchesStableSort<std::uint32_t>(n, 24, Shape::NearlySorted);
+    for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(n, keyBits, Shape::Random);
+}
+
+TEST(RadixSorter, LargeInputsOnTheBucketPath) {
+    const std::size_t n = RadixSorter::kBucketSortMinSize + 4321;
+    for (Shape shape : {Shape::Random, Shape::Reverse, Shape::NearlySorted, Shape::FewDistinct}) {
+        for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(n, keyBits, shape);
+        for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(n, keyBits, shape);
+    }
+}
+
+/// Keys whose top-byte buckets exercise every way a bucket can be finished: one
+/// too big for cache, tiny ones, ones whose lower bits are all equal or equal in
+/// just one digit, and ordinary ones.
+template <class Key>
+Pairs<Key> skewedPairs(std::size_t n, int keyBits) {
+    std::mt19937_64 rng(99);
+    const int lowBits = keyBits - 8;
+    const Key lowMask = keyMask<Key>(lowBits);
+    const auto withTop = [&](Key top, Key low) { return static_cast<Key>((top << lowBits) | (low & lowMask)); };
+    Pairs<Key> p;
+    for (std::size_t i = 0; i < n; ++i) {
+        const unsigned pick = static_cast<unsigned>(rng() % 100);
+        Key key;
+        if (pick < 60) {
+            key = withTop(0x40, static_cast<Key>(rng()));  // one huge bucket
+        } else if (pick < 70) {
+            key = withTop(0x10, 0x1234);  // lower digits all equal
+        } else if (pick < 75) {
+            key = withTop(0x11, static_cast<Key>(rng() & ~Key{0xFF}));  // lowest digit equal
+        } else if (i % 1000 == 0) {
+            key = withTop(1 + rng() % 5, static_cast<Key>(rng()));  // a few tiny buckets
+        } else {
+            key = withTop(0x80 + rng() % 0x80, static_cast<Key>(rng()));
+        }
+        p.keys.push_back(key);
+        p.values.push_back(static_cast<std::uint32_t>(i));
+    }
+    return p;
+}
+
+TEST(RadixSorter, SkewedBucketsOnTheBucketPath) {
+    const std::size_t n = RadixSorter::kBucketSortMinSize + 777;
+    for (int threads : {1, 2}) {
+        Executor executor(threads);
+        RadixSorter sorter;
+        for (int keyBits : {24, 32}) {
+            const Pairs<std::uint32_t> in = skewedPairs<std::uint32_t>(n, keyBits);
+            EXPECT_EQ(executor.run([&] { return radixSorted(in, keyBits, sorter); }), reference(in, keyBits))
+                << keyBits << " bits, " << threads << " threads";
+        }
+        const Pairs<std::uint64_t> in64 = skewedPairs<std::uint64_t>(n, 48);
+        EXPECT_EQ(executor.run([&] { return radixSorted(in64, 48, sorter); }), reference(in64, 48))
+            << threads << " threads";
+    }
 }
 
 TEST(RadixSorter, SortsOnlyVaryingBitsWhenManyAreConstant) {
@@ -182,7 +237,7 @@ TEST(RadixSorter, AlreadySortedInputIsLeftAsIs) {
 
 TEST(RadixSorter, ReusedSorterHandlesGrowingAndShrinkingSizes) {
     RadixSorter sorter;
-    for (std::size_t n : {1000u, 200'000u, 5u, 70'000u, 300'000u, 100u}) {
+    for (std::size_t n : {1000u, 200'000u, 5u, 70'000u, 600'000u, 100u, 550'000u}) {
         const Pairs<std::uint32_t> in = makePairs<std::uint32_t>(n, 32, Shape::Random, n);
         EXPECT_EQ(radixSorted(in, 32, sorter), reference(in, 32)) << n;
         const Pairs<std::uint64_t> in64 = makePairs<std::uint64_t>(n, 64, Shape::Random, n);
@@ -193,8 +248,9 @@ TEST(RadixSorter, ReusedSorterHandlesGrowingAndShrinkingSizes) {
 TEST(RadixSorter, IdenticalResultsForAnyThreadCount) {
     // Let the wide executors really get their threads on a small machine.
     tbb::global_control allowThreads(tbb::global_control::max_allowed_parallelism, 8);
+    // One input per strategy: chunked LSD passes, and MSD pass plus buckets.
     const Pairs<std::uint32_t> in = makePairs<std::uint32_t>(5 * RadixSorter::kChunkSize + 123, 24, Shape::Random);
-    const Pairs<std::uint64_t> in64 = makePairs<std::uint64_t>(4 * RadixSorter::kChunkSize + 5, 40, Shape::FewDistinct);
+    const Pairs<std::uint64_t> in64 = makePairs<std::uint64_t>(RadixSorter::kBucketSortMinSize + 5, 40, Shape::Random);
     const Pairs<std::uint32_t> expected = reference(in, 24);
     const Pairs<std::uint64_t> expected64 = reference(in64, 40);
     for (int threads : {1, 2, 3, 8}) {

@@ -84,43 +84,50 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
   out.count = n;
 }
 
-// d^2 and offsets -> weight 1 - d/D and unit normal, element-wise (any width gives the
-// same bits); coincident particles get the normal +x instead of 0/0. Then scatters the
-// contacts into the batched solve layout of `out`.
+// Turns the search output (d^2 and offset per contact, in search order) into the batched
+// solve layout with weight w = 1 - d/D and unit normal, in one pass: slot i * 16 + s takes
+// contact s * rows + i (gathered), and slots past the last contact become padding.
+// Element-wise arithmetic, so any width gives the same bits. Coincident particles get the
+// normal +x instead of 0/0.
 template <class Lanes>
-void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex) {
+void finishTileContacts(const ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex) {
   using F = typename Lanes::F;
+  using I = typename Lanes::I;
+  constexpr std::size_t W = Lanes::width;
+  static_assert(kSolveBatch % W == 0, "a solve batch must hold whole vectors");
   const std::size_t n = c.size();
-  float* w = c.weight.data();
-  float* nx = c.normalX.data();
-  float* ny = c.normalY.data();
-  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), invD = Lanes::splat(inverseDiameter);
-  // The arrays are padded past n, so the last vector may run into the padding.
-  for (std::size_t k = 0; k < n; k += Lanes::width) {
-    const F d2 = Lanes::loadAligned(w + k);
-    const F d = Lanes::sqrt(d2);
-    const auto separated = d2 > zero;
-    const F inverse = one / Lanes::select(separated, d, one);
-    Lanes::storeAligned(w + k, one - d * invD);
-    Lanes::storeAligned(nx + k, Lanes::select(separated, Lanes::loadAligned(nx + k) * inverse, one));
-    Lanes::storeAligned(ny + k, Lanes::select(separated, Lanes::loadAligned(ny + k) * inverse, zero));
-  }
   const std::size_t rows = (n + kSolveBatch - 1) / kSolveBatch;
   const std::size_t slots = rows * kSolveBatch;
   out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
   out.normalX.resize(slots), out.normalY.resize(slots);
-  // Segment s is contacts [s * rows, (s + 1) * rows); its i-th contact goes to slot i * 16 + s.
-  for (std::size_t segment = 0; segment < kSolveBatch; ++segment) {
+  const auto* inA = reinterpret_cast<const std::int32_t*>(c.a.data());
+  const auto* inB = reinterpret_cast<const std::int32_t*>(c.b.data());
+  auto* outA = reinterpret_cast<std::int32_t*>(out.a.data());
+  auto* outB = reinterpret_cast<std::int32_t*>(out.b.data());
+  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), invD = Lanes::splat(inverseDiameter);
+  const I padding = Lanes::splatInt(static_cast<std::int32_t>(paddingIndex));
+  const I count = Lanes::splatInt(static_cast<std::int32_t>(n));
+  const I zeroIndex = Lanes::splatInt(0);
+  const I rowStride = Lanes::splatInt(static_cast<std::int32_t>(rows));
+  for (std::size_t lane0 = 0; lane0 < kSolveBatch; lane0 += W) {
+    // Source index of lane k in row i: (lane0 + k) * rows + i.
+    const I segmentStart = (Lanes::laneIndex() + Lanes::splatInt(static_cast<std::int32_t>(lane0))) * rowStride;
     for (std::size_t i = 0; i < rows; ++i) {
-      const std::size_t k = segment * rows + i;
-      const std::size_t slot = i * kSolveBatch + segment;
-      if (k < n) {
-        out.a[slot] = c.a[k], out.b[slot] = c.b[k], out.weight[slot] = w[k];
-        out.normalX[slot] = nx[k], out.normalY[slot] = ny[k];
-      } else {
-        out.a[slot] = paddingIndex, out.b[slot] = paddingIndex, out.weight[slot] = 0.0f;
-        out.normalX[slot] = 0.0f, out.normalY[slot] = 0.0f;
-      }
+      const I source = segmentStart + Lanes::splatInt(static_cast<std::int32_t>(i));
+      const auto real = Lanes::lessThan(source, count);
+      const I index = Lanes::select(real, source, zeroIndex);  // Padding lanes read contact 0.
+      const F d2 = Lanes::gather(c.weight.data(), index);
+      const F d = Lanes::sqrt(d2);
+      const auto separated = d2 > zero;
+      const F inverse = one / Lanes::select(separated, d, one);
+      const F nx = Lanes::select(separated, Lanes::gather(c.normalX.data(), index) * inverse, one);
+      const F ny = Lanes::select(separated, Lanes::gather(c.normalY.data(), index) * inverse, zero);
+      const std::size_t slot = i * kSolveBatch + lane0;
+      Lanes::storeAligned(out.weight.data() + slot, Lanes::select(real, one - d * invD, zero));
+      Lanes::storeAligned(out.normalX.data() + slot, Lanes::select(real, nx, zero));
+      Lanes::storeAligned(out.normalY.data() + slot, Lanes::select(real, ny, zero));
+      Lanes::storeAligned(outA + slot, Lanes::select(real, Lanes::gather(inA, index), padding));
+      Lanes::storeAligned(outB + slot, Lanes::select(real, Lanes::gather(inB, index), padding));
     }
   }
 }
@@ -152,6 +159,7 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
     cellBegin = cellEnd;
   }
   writer.setSize(writer.count);
+  if (writer.count == 0) return;
   finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin);
 }
 

@@ -22,6 +22,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <oneapi/tbb/task_arena.h>
+
 #include "surge/parallel/parallel_for.h"
 
 namespace surge::parallel {
@@ -288,12 +290,13 @@ void chunkedPassesToSplit(PackedArray<Key> source, PackedArray<Key> other, const
 }
 
 /// Sorts one MSD bucket by the lower digits, serially and in cache: one read gives
-/// every pass's histogram (their order-independence is what a single bucket
-/// allows), passes whose digit is constant in the bucket are skipped, and passes
-/// alternate between the packed bucket and its final place in the caller's arrays.
+/// every pass's histogram (within one serial bucket they do not depend on the
+/// order), passes whose digit is constant in the bucket are skipped, and passes
+/// alternate between the packed bucket and a thread-local buffer, the last one
+/// writing to the bucket's final place in the caller's arrays.
 template <class Key>
-void sortBucketInCache(PackedArray<Key> packed, const SplitArrays<Key>& destination, std::size_t n,
-                       const DigitPass* passes, int passCount, Key mask) {
+void sortBucketInCache(PackedArray<Key> packed, PackedArray<Key> local, const SplitArrays<Key>& destination,
+                       std::size_t n, const DigitPass* passes, int passCount, Key mask) {
     if (n <= RadixSorter::kInsertionSortLimit) {
         copyRange(packed, destination, n);
         insertionSort(destination, n, mask);
@@ -310,15 +313,19 @@ void sortBucketInCache(PackedArray<Key> packed, const SplitArrays<Key>& destinat
         exclusivePrefix(cursors[p], radix);
         active[activeCount++] = p;
     }
+    if (activeCount == 0) {
+        copyRange(packed, destination, n);
+        return;
+    }
     for (int a = 0; a < activeCount; ++a) {
         const int p = active[a];
-        if (a % 2 == 0) {
+        if (a == activeCount - 1) {
             scatter(packed, destination, n, passes[p], cursors[p]);
         } else {
-            scatter(destination, packed, n, passes[p], cursors[p]);
+            scatter(packed, local, n, passes[p], cursors[p]);
+            std::swap(packed, local);
         }
     }
-    if (activeCount % 2 == 0) copyRange(packed, destination, n);
 }
 
 template <class Key>
@@ -425,12 +432,18 @@ void RadixSorter::sortPairs(std::span<Key> keys, std::span<std::uint32_t> values
     const std::size_t bucketCount = top.radix();
     std::uint32_t bucketStarts[kMaxRadix + 1];
     chunkedPass(caller, scratchA, n, top, table, bucketStarts);
-    const std::size_t cacheLimit = kBucketCacheBytes / (sizeof(Pair) + sizeof(Key) + sizeof(std::uint32_t));
+    const std::size_t cacheLimit = kBucketCacheBytes / (2 * sizeof(Pair) + sizeof(Key) + sizeof(std::uint32_t));
     const auto bucketSize = [&](std::size_t b) { return std::size_t{bucketStarts[b + 1]} - bucketStarts[b]; };
+    // One cache-sized buffer per thread of the arena; a bucket task never waits
+    // on other tasks, so no two buckets on one thread use the buffer at once.
+    const auto slots = static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
+    if (bucketBuffers_.size() < slots) bucketBuffers_.resize(slots);
     forEachTask(bucketCount, [&](std::size_t b) {
         if (bucketSize(b) > cacheLimit) return;  // done below
-        sortBucketInCache(scratchA.at(bucketStarts[b]), caller.at(bucketStarts[b]), bucketSize(b), plan.passes,
-                          plan.count - 1, mask);
+        const auto slot = static_cast<std::size_t>(tbb::this_task_arena::current_thread_index());
+        const PackedArray<Key> local{static_cast<Pair*>(bucketBuffers_[slot].reserve(cacheLimit * sizeof(Pair)))};
+        sortBucketInCache(scratchA.at(bucketStarts[b]), local, caller.at(bucketStarts[b]), bucketSize(b),
+                          plan.passes, plan.count - 1, mask);
     });
     // Skewed keys can leave buckets too big for cache; they get the chunked LSD
     // passes, one bucket at a time, each in parallel.

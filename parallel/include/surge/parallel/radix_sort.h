@@ -34,9 +34,9 @@ public:
     static constexpr int kMaxDigitBits = 8;
     /// From this size on, one MSD pass splits the input into buckets that are then
     /// finished in cache; below it, LSD passes over the whole input are cheaper.
-    static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 40;
-    /// Buckets whose pairs (packed scratch plus final place) exceed this many
-    /// bytes are finished by chunked passes instead, in parallel.
+    static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 19;
+    /// Buckets whose working set (packed pairs, a packed buffer and the final
+    /// place) exceeds this many bytes are finished by chunked passes instead.
     static constexpr std::size_t kBucketCacheBytes = std::size_t{512} << 10;
 
     /// Creates a sorter with no scratch memory yet.
@@ -88,6 +88,7 @@ private:
     ScratchBlock pairsB_;
     std::vector<std::uint32_t> digitTable_;   // per chunk: digit counts, then write cursors
     std::vector<ChunkSurvey> surveys_;
+    std::vector<ScratchBlock> bucketBuffers_;  // one per arena thread, for in-cache buckets
 };
 
 /// True if `keys` is non-decreasing. Checked in parallel over fixed chunks, with

@@ -52,7 +52,9 @@ struct ScalarLanes {
   /// Lane indices 0..width-1 (here: 0).
   static I laneIndex() { return 0; }
   static F gather(const float* base, I index) { return base[index]; }
+  static I gather(const std::int32_t* base, I index) { return base[index]; }
   static F select(M m, F a, F b) { return m ? a : b; }
+  static I select(M m, I a, I b) { return m ? a : b; }
   static F sqrt(F v) { return std::sqrt(v); }
   static F min(F a, F b) { return a < b ? a : b; }
   static F max(F a, F b) { return a > b ? a : b; }
@@ -114,7 +116,21 @@ struct WideLanes {
     return F::load_aligned(out);
 #endif
   }
+  static I gather(const std::int32_t* base, I index) {
+#if defined(__AVX512F__)
+    return I(_mm512_i32gather_epi32(index, base, 4));
+#elif defined(__AVX2__)
+    return I(_mm256_i32gather_epi32(base, index, 4));
+#else
+    alignas(kAlignment) std::int32_t idx[width];
+    alignas(kAlignment) std::int32_t out[width];
+    index.store_aligned(idx);
+    for (std::size_t k = 0; k < width; ++k) out[k] = base[idx[k]];
+    return I::load_aligned(out);
+#endif
+  }
   static F select(M m, F a, F b) { return xsimd::select(m, a, b); }
+  static I select(M m, I a, I b) { return xsimd::select(xsimd::bool_cast(m), a, b); }
   static F sqrt(F v) { return xsimd::sqrt(v); }
   static F min(F a, F b) { return xsimd::min(a, b); }
   static F max(F a, F b) { return xsimd::max(a, b); }
