@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include "surge/parallel/executor.h"
@@ -80,6 +81,8 @@ TEST(JobGraph, ChainRunsInOrder) {
 }
 
 TEST(JobGraph, DiamondRespectsAllEdgesOverManyRuns) {
+    // Let the 4-thread executor really get its threads on a small machine.
+    tbb::global_control allowThreads(tbb::global_control::max_allowed_parallelism, 4);
     for (int threads : {1, 2, 4}) {
         Executor executor(threads);
         Timeline timeline(4);
@@ -155,6 +158,25 @@ TEST(JobGraph, RejectsCyclesAndBadIds) {
     Executor executor(2);
     graph.run(executor);
     EXPECT_EQ(calls.load(), 3);
+}
+
+TEST(JobGraph, MovedGraphKeepsItsJobsAndBuiltFlowGraph) {
+    Executor executor(2);
+    Timeline timeline(2);
+    JobGraph graph;
+    graph.add("first", timeline.job(0));
+    graph.add("second", timeline.job(1));
+    graph.depend(1, 0);
+    graph.run(executor);  // builds the flow graph, which the moves carry along
+    JobGraph moved(std::move(graph));
+    moved.run(executor);
+    JobGraph assigned;
+    assigned = std::move(moved);
+    assigned.run(executor);
+    EXPECT_EQ(assigned.size(), 2u);
+    EXPECT_EQ(assigned.name(1), "second");
+    EXPECT_TRUE(timeline.before(0, 1));
+    for (auto& r : timeline.runs) EXPECT_EQ(r.load(), 3);
 }
 
 TEST(JobGraph, EmptyGraphRuns) {

@@ -171,11 +171,12 @@ Pairs<Key> skewedPairs(std::size_t n, int keyBits) {
     for (std::size_t i = 0; i < n; ++i) {
         const unsigned pick = static_cast<unsigned>(rng() % 100);
         Key key;
+        // Shares of n chosen so that only the first bucket exceeds the cache limit.
         if (pick < 60) {
             key = withTop(0x40, static_cast<Key>(rng()));  // one huge bucket
-        } else if (pick < 70) {
+        } else if (pick < 62) {
             key = withTop(0x10, 0x1234);  // lower digits all equal
-        } else if (pick < 75) {
+        } else if (pick < 64) {
             key = withTop(0x11, static_cast<Key>(rng() & ~Key{0xFF}));  // lowest digit equal
         } else if (i % 1000 == 0) {
             key = withTop(1 + rng() % 5, static_cast<Key>(rng()));  // a few tiny buckets
@@ -243,6 +244,17 @@ TEST(RadixSorter, ReusedSorterHandlesGrowingAndShrinkingSizes) {
         const Pairs<std::uint64_t> in64 = makePairs<std::uint64_t>(n, 64, Shape::Random, n);
         EXPECT_EQ(radixSorted(in64, 64, sorter), reference(in64, 64)) << n;
     }
+}
+
+TEST(RadixSorter, MovedSorterKeepsWorking) {
+    RadixSorter first;
+    const Pairs<std::uint32_t> in = makePairs<std::uint32_t>(50'000, 20, Shape::Random);
+    EXPECT_EQ(radixSorted(in, 20, first), reference(in, 20));
+    RadixSorter second(std::move(first));
+    EXPECT_EQ(radixSorted(in, 20, second), reference(in, 20));
+    RadixSorter third;
+    third = std::move(second);
+    EXPECT_EQ(radixSorted(in, 20, third), reference(in, 20));
 }
 
 TEST(RadixSorter, IdenticalResultsForAnyThreadCount) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "surge/particle_flags.h"
 #include "surge/simd/wide.h"
 
 namespace surge::detail {
@@ -29,12 +30,26 @@ void computePressureField(std::size_t begin, std::size_t end, const float* weigh
 
 namespace {
 
-// Applies one batch's impulses in slot order: v_a += f, v_b -= f.
+// Applies one batch's impulses in slot order: v_a += f, v_b -= f. With wall particles in
+// the scene (`flags` not null), a pair's exchange is shared by inverse mass: a wall
+// particle (inverse mass 0) takes none and its partner takes all of it (2f), as a particle
+// against a static body does in LiquidFun's body contacts; equal masses take f each,
+// which is LiquidFun's particle-particle rule exactly.
 inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const float* fx, const float* fy, float* vx,
-                       float* vy) {
+                       float* vy, const std::uint32_t* flags) {
+  if (flags == nullptr) {
+    for (std::size_t k = 0; k < kSolveBatch; ++k) {
+      vx[ia[k]] += fx[k], vy[ia[k]] += fy[k];
+      vx[ib[k]] -= fx[k], vy[ib[k]] -= fy[k];
+    }
+    return;
+  }
   for (std::size_t k = 0; k < kSolveBatch; ++k) {
-    vx[ia[k]] += fx[k], vy[ia[k]] += fy[k];
-    vx[ib[k]] -= fx[k], vy[ib[k]] -= fy[k];
+    const bool wallA = (flags[ia[k]] & kWallParticle) != 0, wallB = (flags[ib[k]] & kWallParticle) != 0;
+    const float shareA = wallA ? 0.0f : (wallB ? 2.0f : 1.0f);
+    const float shareB = wallB ? 0.0f : (wallA ? 2.0f : 1.0f);
+    vx[ia[k]] += shareA * fx[k], vy[ia[k]] += shareA * fy[k];
+    vx[ib[k]] -= shareB * fx[k], vy[ib[k]] -= shareB * fy[k];
   }
 }
 
@@ -42,7 +57,7 @@ inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const f
 
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p) {
+                             const ContactSolveParams& p, const std::uint32_t* wallFlags) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
@@ -67,7 +82,7 @@ void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressur
       Lanes::storeAligned(fx + lane, f * Lanes::loadAligned(nx + c));
       Lanes::storeAligned(fy + lane, f * Lanes::loadAligned(ny + c));
     }
-    applyBatch(ia + base, ib + base, fx, fy, vx, vy);
+    applyBatch(ia + base, ib + base, fx, fy, vx, vy, wallFlags);
   }
 
   // Damping of approaching pairs (vn < 0), from the velocities as they are when the batch
@@ -87,19 +102,19 @@ void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressur
       Lanes::storeAligned(fx + lane, impulse * normalX);
       Lanes::storeAligned(fy + lane, impulse * normalY);
     }
-    applyBatch(ia + base, ib + base, fx, fy, vx, vy);
+    applyBatch(ia + base, ib + base, fx, fy, vx, vy, wallFlags);
   }
 }
 
 template void computePressureField<simd::ScalarLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,
                                                       const PressureFieldParams&);
 template void solvePressureAndDamping<simd::ScalarLanes>(const ContactBuffer&, const float*, float*, float*,
-                                                         const ContactSolveParams&);
+                                                         const ContactSolveParams&, const std::uint32_t*);
 #if SURGE_SIMD
 template void computePressureField<simd::WideLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,
                                                     const PressureFieldParams&);
 template void solvePressureAndDamping<simd::WideLanes>(const ContactBuffer&, const float*, float*, float*,
-                                                       const ContactSolveParams&);
+                                                       const ContactSolveParams&, const std::uint32_t*);
 #endif
 
 }  // namespace surge::detail

@@ -33,9 +33,11 @@ struct ContactSolveParams {
   float quadraticDamping = 0.0f;     // 1 / v_c.
 };
 
-/// Pressure then damping over one tile's contacts (batched solve layout).
+/// Pressure then damping over one tile's contacts (batched solve layout). `wallFlags` is
+/// the particle flags when the scene has wall particles (shares impulses by inverse mass),
+/// else null.
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p);
+                             const ContactSolveParams& p, const std::uint32_t* wallFlags = nullptr);
 
 }  // namespace surge::detail

@@ -178,10 +178,11 @@ bool stagePressureDamping(SystemState& s) {
   params.velocityPerPressure = c.dt / (s.def.density * c.diameter);
   params.linearDamping = s.def.dampingStrength;
   params.quadraticDamping = 1.0f / c.criticalVelocity;
+  const std::uint32_t* wallFlags = (s.features & kWallParticle) ? p.flags.data() : nullptr;
   withLanes(s.useSimd, [&](auto lanes) {
     forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
       solvePressureAndDamping<decltype(lanes)>(s.tileContacts[t], s.pressure.data(), p.velocityX.data(),
-                                               p.velocityY.data(), params);
+                                               p.velocityY.data(), params, wallFlags);
     });
   });
   return true;

@@ -8,18 +8,21 @@
 
 namespace surge::parallel {
 
-/// Stable LSD radix sort of (key, value) pairs, reusing its scratch memory between
-/// calls.
+/// Stable radix sort of (key, value) pairs, reusing its scratch memory between
+/// calls: LSD passes over 8-bit digits, except that large inputs begin with one
+/// MSD pass and finish each bucket in cache (see radix_sort.cpp).
 ///
 /// Keys are ordered by their low `keyBits` bits; higher bits are ignored for the
 /// order but carried along unchanged (callers normally keep them zero). Equal keys
-/// keep their input order. Because a stable sort has exactly one correct result,
-/// and the work is cut into chunks of a fixed size, the output is identical for any
-/// thread count. Parallelism is that of the calling TBB arena: call `sort` inside
-/// `Executor::run` to choose the thread count.
+/// keep their input order. A stable sort has exactly one correct result, and the
+/// work is divided by the data (fixed-size chunks, digit buckets), so the output is
+/// identical for any thread count. Parallelism is that of the calling TBB arena:
+/// call `sort` inside `Executor::run` to choose the thread count.
 ///
-/// A call allocates only when its size exceeds every earlier call's. One sorter
-/// must not be used by two threads at once.
+/// Scratch memory grows to the largest size sorted and is then reused, so a call
+/// allocates only when its size exceeds every earlier call's (or when a thread of
+/// the arena first helps with a large sort: each gets a cache-sized buffer). One
+/// sorter must not be used by two threads at once.
 class RadixSorter {
 public:
     /// Keys per chunk of parallel work. Fixed, so chunk boundaries (and hence the

@@ -1,0 +1,133 @@
+// Validation against physical data and LiquidFun's measured behaviour
+// (../shared/anchors/liquidfun_scenes.md): the dam-break front and the compression of
+// water at rest. These pin the model's behaviour, including the damping scheme: a
+// simultaneous (Jacobi) damping with LiquidFun's coefficient clumps and fails both.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "water_box.h"
+
+namespace surge {
+namespace {
+
+struct FrontSample {
+  float T = 0.0f;  // t sqrt(2 g / w)
+  float Z = 0.0f;  // front / w
+};
+
+std::vector<FrontSample> readMartinMoyce() {
+  std::ifstream file(std::string(SURGE_TEST_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
+  std::vector<FrontSample> samples;
+  std::string line;
+  while (std::getline(file, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
+    std::istringstream row(line);
+    FrontSample s;
+    char comma = 0;
+    row >> s.T >> comma >> s.Z;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+float waterFront(const ParticleSystem& system) {
+  float front = 0.0f;
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i)
+    if (!(system.flags()[i] & kWallParticle)) front = std::max(front, system.positionX()[i]);
+  return front;
+}
+
+// Z at time T by linear interpolation of a sampled curve.
+float interpolate(const std::vector<FrontSample>& curve, float T) {
+  for (std::size_t k = 1; k < curve.size(); ++k) {
+    if (curve[k].T >= T) {
+      const float f = (T - curve[k - 1].T) / (curve[k].T - curve[k - 1].T);
+      return curve[k - 1].Z + f * (curve[k].Z - curve[k - 1].Z);
+    }
+  }
+  return curve.back().Z;
+}
+
+// LiquidFun's dam_break at 10k (71 x 142 particles, r = 0.05, dt 1/60, 3 iterations), with
+// walls of particles instead of Box2D edges.
+TEST(Validation, DamBreakFrontFollowsLiquidFunAndExperiment) {
+  const std::vector<FrontSample> experiment = readMartinMoyce();
+  ASSERT_EQ(experiment.size(), 15u);
+  const scenes::WaterBoxOptions options = scenes::damBreakForCount(10000);
+  ParticleSystem system = scenes::makeWaterBox(options);
+  const float w = options.waterWidth;
+  const float timeScale = std::sqrt(2.0f * 10.0f / w);
+  std::vector<FrontSample> curve;
+  for (int step = 1; step <= 140; ++step) {
+    system.step(1.0f / 60.0f, 3);
+    curve.push_back({static_cast<float>(step) / 60.0f * timeScale, waterFront(system) / w});
+  }
+  // LiquidFun 1.1 on the same scene: Z = 1.56, 2.18, 3.01 at T = 1.55, 2.33, 3.11.
+  const FrontSample liquidFun[] = {{1.55f, 1.56f}, {2.33f, 2.18f}, {3.11f, 3.01f}};
+  for (const FrontSample& reference : liquidFun) {
+    const float z = interpolate(curve, reference.T);
+    EXPECT_NEAR(z, reference.Z, 0.08f * reference.Z) << "T = " << reference.T;
+  }
+  // RMS relative error against Martin & Moyce before the front reaches the far wall.
+  double sum = 0.0;
+  int samples = 0;
+  for (const FrontSample& e : experiment) {
+    const float z = interpolate(curve, e.T);
+    if (z >= 3.9f) continue;
+    sum += std::pow((z - e.Z) / e.Z, 2.0);
+    ++samples;
+  }
+  const double rms = std::sqrt(sum / samples);
+  RecordProperty("front_rms_error", std::to_string(rms));
+  EXPECT_LT(rms, 0.25) << "LiquidFun's own error here is 0.165";
+  EXPECT_GT(rms, 0.05) << "suspiciously exact: is the front measured?";
+  std::uint32_t nonFinite = 0;
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i)
+    nonFinite += !std::isfinite(system.positionX()[i]) || !std::isfinite(system.velocityY()[i]);
+  EXPECT_EQ(nonFinite, 0u);
+}
+
+// LiquidFun's bodies scene without the bodies: a water layer [0, 4w] x [0, 0.5w] (30,380
+// particles) settled for 10 s. LiquidFun: surface (99th percentile of y) at 0.64 of the
+// initial lattice height, mean contact weight 2.27.
+TEST(Validation, WaterAtRestCompressesLikeLiquidFun) {
+  scenes::WaterBoxOptions options;
+  options.radius = 0.05f;
+  const float w = std::sqrt(30000.0f / 2.0f) * 0.075f;
+  options.waterWidth = 4.0f * w;
+  options.waterHeight = 0.5f * w;
+  options.boxWidth = 4.0f * w;
+  options.boxHeight = 1.5f * w;
+  options.threads = 2;
+  ParticleSystem system = scenes::makeWaterBox(options);
+  for (int step = 0; step < 600; ++step) system.step(1.0f / 60.0f, 3);
+  std::vector<float> heights;
+  double weightSum = 0.0;
+  float maxSpeed = 0.0f;
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i) {
+    if (system.flags()[i] & kWallParticle) continue;
+    heights.push_back(system.positionY()[i]);
+    weightSum += system.weights()[i];
+    maxSpeed = std::max(maxSpeed, std::hypot(system.velocityX()[i], system.velocityY()[i]));
+  }
+  ASSERT_EQ(heights.size(), 30380u);
+  std::sort(heights.begin(), heights.end());
+  const float surface = heights[static_cast<std::size_t>(0.99 * static_cast<double>(heights.size()))];
+  const float lattice = static_cast<float>(heights.size()) * 0.075f * 0.075f / (4.0f * w);
+  const float ratio = surface / lattice;
+  const double meanWeight = weightSum / static_cast<double>(heights.size());
+  RecordProperty("surface_ratio", std::to_string(ratio));
+  EXPECT_NEAR(ratio, 0.64f, 0.05f);
+  EXPECT_NEAR(meanWeight, 2.27, 0.3);
+  EXPECT_LT(maxSpeed, 1.0f) << "not at rest after 10 s";
+}
+
+}  // namespace
+}  // namespace surge

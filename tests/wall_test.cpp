@@ -1,0 +1,71 @@
+
+// Wall particles: infinitely massive (inverse mass 0), so a pair's whole exchange goes to
+// the moving particle, as against a static body in LiquidFun's body contacts.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pressure.h"
+#include "surge/simd/wide.h"
+#include "water_box.h"
+
+namespace surge {
+namespace {
+
+// One water-wall contact in a solve batch (the other slots are padding on particle 2).
+detail::ContactBuffer oneContact(std::uint32_t a, std::uint32_t b, float weight) {
+  detail::ContactBuffer c;
+  for (std::size_t k = 0; k < detail::kSolveBatch; ++k) {
+    const bool real = k == 0;
+    c.a.push_back(real ? a : 2), c.b.push_back(real ? b : 2), c.weight.push_back(real ? weight : 0.0f);
+    c.normalX.push_back(real ? 1.0f : 0.0f), c.normalY.push_back(0.0f);
+  }
+  return c;
+}
+
+TEST(WallParticles, PartnerTakesTheWholePairImpulse) {
+  const detail::ContactBuffer c = oneContact(0, 1, 0.5f);
+  const std::vector<float> pressure{2.0f, 2.0f, 0.0f};
+  detail::ContactSolveParams params;
+  params.velocityPerPressure = 0.1f;  // f = 0.1 * 0.5 * 4 = 0.2 along +x.
+  params.linearDamping = 0.0f;
+  params.quadraticDamping = 0.0f;
+  std::vector<float> vx{0, 0, 0, 0}, vy{0, 0, 0, 0};
+  const std::vector<std::uint32_t> waterAndWall{0, kWallParticle, 0};
+  detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params,
+                                                     waterAndWall.data());
+  EXPECT_FLOAT_EQ(vx[0], -0.4f);  // Twice the equal-mass share.
+  EXPECT_FLOAT_EQ(vx[1], 0.0f);   // The wall takes nothing.
+  // Two water particles: f each, equal and opposite (LiquidFun's rule).
+  std::fill(vx.begin(), vx.end(), 0.0f);
+  const std::vector<std::uint32_t> water{0, 0, 0};
+  detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params, water.data());
+  EXPECT_FLOAT_EQ(vx[0], -0.2f);
+  EXPECT_FLOAT_EQ(vx[1], 0.2f);
+}
+
+// Eight metres of water stay inside a box of wall particles. Pressure is capped at
+// 0.25 p_c; with walls taking half of each exchange (equal masses) this column leaks
+// (9 particles by 4 s, measured), with infinitely massive walls it holds.
+TEST(WallParticles, HoldEightMetresOfWater) {
+  scenes::WaterBoxOptions options;
+  options.waterWidth = 4.0f;
+  options.waterHeight = 8.0f;
+  options.boxWidth = 6.0f;
+  options.boxHeight = 16.0f;
+  ParticleSystem system = scenes::makeWaterBox(options);
+  for (int step = 0; step < 240; ++step) system.step(1.0f / 60.0f, 3);
+  std::uint32_t escaped = 0, water = 0;
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i) {
+    if (system.flags()[i] & kWallParticle) continue;
+    ++water;
+    const float x = system.positionX()[i], y = system.positionY()[i];
+    escaped += !(x > -0.05f && x < options.boxWidth + 0.05f && y > -0.05f);
+  }
+  EXPECT_GT(water, 4000u);
+  EXPECT_EQ(escaped, 0u);
+}
+
+}  // namespace
+}  // namespace surge
