@@ -6,7 +6,6 @@
 #include <benchmark/benchmark.h>
 
 #include "surge/particle_system.h"
-#include "system_state.h"
 #include "water_box.h"
 
 namespace {
@@ -18,7 +17,7 @@ void waterStep(benchmark::State& state) {
   surge::scenes::WaterBoxOptions options = surge::scenes::waterBoxForCount(water);
   options.threads = threads;
   surge::ParticleSystem system = surge::scenes::makeWaterBox(options);
-  system.state().useSimd = simd;
+  system.setSimdEnabled(simd);
   for (int k = 0; k < 60; ++k) system.step(1.0f / 60.0f, 3);
   std::array<double, surge::kStageCount> stageTotals{};
   std::uint64_t contacts = 0;

@@ -159,13 +159,13 @@ void expectNoAllocationsInSteadyState(ParticleSystem& system, std::int32_t itera
   if (count != 0) printRecords(count);
 }
 
-// LIBRARY BUG (fails until fixed): every step calls operator new 2 + 2 * substeps times:
-// parallel::reduceChunks (parallel/include/surge/parallel/parallel_for.h) builds a fresh
-// std::vector<T> partials(chunkCount) on every call, and the step calls it from
-// collectFeatures (core/src/step_pipeline.cpp, twice per step), computeCellGrid and
-// computeCellKeys (core/src/cell_grid.cpp, once each per substep). Measured: 400 of the 405
-// allocations of the one-thread water box below. A scene at rest isolates this bug: nothing
-// grows there, so every allocation is a per-step one.
+// Regression test for a bug fixed in 27a02c4: every step called operator new 2 + 2 * substeps
+// times, because parallel::reduceChunks (parallel/include/surge/parallel/parallel_for.h)
+// built a fresh std::vector of per-chunk partials on every call, from collectFeatures
+// (core/src/step_pipeline.cpp, twice per step), computeCellGrid and computeCellKeys
+// (core/src/cell_grid.cpp, once each per substep): 400 of the 405 allocations of the
+// one-thread water box below. A scene at rest isolates that kind of bug: nothing grows
+// there, so every allocation is a per-step one.
 TEST(Allocation, SceneAtRestStepsAllocateNothing) {
   ParticleSystemDef def;
   def.radius = 0.05f;
@@ -180,10 +180,9 @@ TEST(Allocation, SceneAtRestStepsAllocateNothing) {
   expectNoAllocationsInSteadyState(system, 3, 5);
 }
 
-// Fails with the bug above. In the water box (still flowing after 20 steps) the 5 remaining
-// allocations are one tile's ContactBuffer growing its 5 arrays when that tile reaches a new
-// contact-count maximum (testRange -> ContactWriter::ensure in core/src/contacts.cpp):
-// capacity follows demand, so a flow that is not yet settled can still allocate.
+// A water box still flowing after 20 steps. Before 27a02c4 it also allocated when a tile's
+// ContactBuffer reached a new contact-count maximum (5 arrays grown on demand in
+// core/src/contacts.cpp); contact room is now reserved ahead of demand.
 TEST(Allocation, SteadyStateStepsAllocateNothingOneThread) {
   scenes::WaterBoxOptions options = scenes::waterBoxForCount(1500);
   options.threads = 1;

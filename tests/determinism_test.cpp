@@ -274,8 +274,13 @@ ParticleSystem goldenScene(std::int32_t threads) {
 // the model on purpose, regenerate: run
 //   surge_tests --gtest_filter='Determinism.GoldenHash*'
 // and copy the "measured" value printed in the failure message here (and note the change in
-// docs/). Measured on x86-64 AVX-512, gcc 12, Release, SURGE_SIMD=ON.
-constexpr std::uint64_t kGoldenHash60Steps = 0x68427e6a287b04f7ull;
+// docs/), after checking that a SURGE_SIMD=OFF build and another thread count measure the
+// same value. Measured at 610c222 with gcc 12, Release: SURGE_SIMD=ON (AVX-512) and
+// SURGE_SIMD=OFF agree, on 1 and 3 threads.
+// History: 0x68427e6a287b04f7 at 8f03d0a (contact-by-contact Gauss-Seidel damping); changed on
+// purpose by a86b1e4 (batched solve layout) and 610c222 (wall particles take no share of a
+// pair exchange; the golden scene stands on a wall floor).
+constexpr std::uint64_t kGoldenHash60Steps = 0xa44ad044c237315bull;
 
 TEST(Determinism, GoldenHashAfter60Steps) {
   const auto control = allowThreads(3);

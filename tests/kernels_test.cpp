@@ -1,6 +1,7 @@
 // The step's kernels one by one: the scalar instantiation against the SIMD one on random
-// input (bitwise, with odd lengths and unaligned starts so the tails run), and each kernel
-// against a tiny hand-computed case. The hand-computed checks run for every lane set that is
+// input (bitwise, with odd lengths and unaligned starts so the tails run; for the contact
+// solve, contact counts that leave the last batch partly padding), and each kernel against a
+// tiny hand-computed case. The hand-computed checks run for every lane set that is
 // built, so a scalar-only build (SURGE_SIMD=OFF) still tests the kernels' physics.
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include "contact_buffer.h"
 #include "integrate.h"
 #include "pressure.h"
+#include "surge/particle_flags.h"
 #include "surge/particle_system.h"
 #include "surge/simd/wide.h"
 #include "system_state.h"
@@ -45,21 +47,39 @@ std::vector<float> randomFloats(std::mt19937& rng, std::size_t n, float lo, floa
   return v;
 }
 
-ContactBuffer randomContacts(std::mt19937& rng, std::size_t count, std::uint32_t particles) {
+struct RawContact {
+  std::uint32_t a, b;
+  float w, nx, ny;
+};
+
+// Lays contacts out as the solver expects (contact_buffer.h): kSolveBatch segments of
+// consecutive contacts, slot i * kSolveBatch + s holding contact i of segment s, and unused
+// slots of the last rows filled with padding contacts (a == b == `pad`, zero weight/normal).
+ContactBuffer batchedLayout(const std::vector<RawContact>& list, std::uint32_t pad) {
+  const std::size_t rows = (list.size() + kSolveBatch - 1) / kSolveBatch;
   ContactBuffer c;
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t segment = 0; segment < kSolveBatch; ++segment) {
+      const std::size_t k = segment * rows + i;
+      const RawContact r = k < list.size() ? list[k] : RawContact{pad, pad, 0.0f, 0.0f, 0.0f};
+      c.a.push_back(r.a), c.b.push_back(r.b), c.weight.push_back(r.w);
+      c.normalX.push_back(r.nx), c.normalY.push_back(r.ny);
+    }
+  }
+  return c;
+}
+
+ContactBuffer randomContacts(std::mt19937& rng, std::size_t count, std::uint32_t particles) {
+  std::vector<RawContact> list;
   std::uniform_int_distribution<std::uint32_t> index(0, particles - 2);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f), angle(0.0f, 6.2831853f);
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint32_t a = index(rng);
     std::uniform_int_distribution<std::uint32_t> above(a + 1, particles - 1);
     const float t = angle(rng);
-    c.a.push_back(a);
-    c.b.push_back(above(rng));
-    c.weight.push_back(unit(rng));
-    c.normalX.push_back(std::cos(t));
-    c.normalY.push_back(std::sin(t));
+    list.push_back({a, above(rng), unit(rng), std::cos(t), std::sin(t)});
   }
-  return c;
+  return batchedLayout(list, 0);
 }
 
 // ---- Hand-computed physics (every built lane set) ---------------------------------------
@@ -90,9 +110,10 @@ void checkPressureFieldByHand() {
 template <class Lanes>
 void checkPairPressureByHand() {
   const double dt = 0.01, density = 1.5, diameter = 0.1, w = 0.4, ha = 2.0, hb = 3.0;
-  ContactBuffer c;
-  c.a.push_back(0), c.b.push_back(1), c.weight.push_back(0.4f), c.normalX.push_back(0.6f), c.normalY.push_back(0.8f);
-  std::vector<float> pressure{2.0f, 3.0f}, vx(2, 0.0f), vy(2, 0.0f);
+  // Padding contacts name particle 2, which must stay untouched.
+  const ContactBuffer c = batchedLayout({{0, 1, 0.4f, 0.6f, 0.8f}}, 2);
+  ASSERT_EQ(c.size(), kSolveBatch);
+  std::vector<float> pressure{2.0f, 3.0f, 7.0f}, vx{0.0f, 0.0f, 0.25f}, vy{0.0f, 0.0f, -0.25f};
   ContactSolveParams p;
   p.velocityPerPressure = static_cast<float>(dt / (density * diameter));
   p.linearDamping = 1.0f;
@@ -105,6 +126,8 @@ void checkPairPressureByHand() {
   // Equal and opposite, to the bit.
   EXPECT_EQ(bits(vx[0]), bits(-vx[1]));
   EXPECT_EQ(bits(vy[0]), bits(-vy[1]));
+  EXPECT_EQ(vx[2], 0.25f);  // Padding contacts add nothing.
+  EXPECT_EQ(vy[2], -0.25f);
 }
 
 // Damping: v_a = (u, 0), v_b = (-u, 0), n = (1, 0), so vn = -2u; the factor is
@@ -118,8 +141,7 @@ void checkDampingByHand() {
   // v_c = 10: (w 0.3, u 1): max(0.3, 0.2) = 0.3 -> 1 - 0.6; (w 0.05, u 1): max(0.05, 0.2) = 0.2
   // -> 1 - 0.4; (w 0.05, u 10): max(0.05, min(2, 0.5)) = 0.5 -> 10 - 10 = 0 (fully inelastic).
   for (const Case k : {Case{0.3f, 1.0f, 0.4f}, Case{0.05f, 1.0f, 0.6f}, Case{0.05f, 10.0f, 0.0f}}) {
-    ContactBuffer c;
-    c.a.push_back(0), c.b.push_back(1), c.weight.push_back(k.w), c.normalX.push_back(1.0f), c.normalY.push_back(0.0f);
+    const ContactBuffer c = batchedLayout({{0, 1, k.w, 1.0f, 0.0f}}, 0);
     std::vector<float> pressure{0.0f, 0.0f}, vx{k.u, -k.u}, vy{0.5f, 0.5f};
     ContactSolveParams p;
     p.velocityPerPressure = 0.1f;
@@ -133,8 +155,7 @@ void checkDampingByHand() {
   }
   // Separating or sliding pairs are not damped at all.
   for (const auto& v : {std::vector<float>{-1.0f, 1.0f}, std::vector<float>{0.0f, 0.0f}}) {
-    ContactBuffer c;
-    c.a.push_back(0), c.b.push_back(1), c.weight.push_back(0.9f), c.normalX.push_back(1.0f), c.normalY.push_back(0.0f);
+    const ContactBuffer c = batchedLayout({{0, 1, 0.9f, 1.0f, 0.0f}}, 0);
     std::vector<float> pressure{0.0f, 0.0f}, vx = v, vy{3.0f, -3.0f};
     ContactSolveParams p;
     p.linearDamping = 1.0f;
@@ -142,6 +163,68 @@ void checkDampingByHand() {
     solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p);
     EXPECT_EQ(vx, v);
     EXPECT_EQ(vy, (std::vector<float>{3.0f, -3.0f}));
+  }
+}
+
+// The batched Gauss-Seidel of contact_buffer.h: contacts of one batch take their damping
+// from the velocities at the start of the batch; a later batch sees the earlier batch's
+// result. Particles 0, 1, 2 on a line, v = (1, 0, -1), contacts (0, 1) and (1, 2) with w 0.3,
+// n = +x, v_c = 10 (factor max(0.3, min(-vn / 10, 0.5))).
+template <class Lanes>
+void checkBatchOrderByHand() {
+  ContactSolveParams p;
+  p.linearDamping = 1.0f;
+  p.quadraticDamping = 0.1f;
+  const std::vector<float> pressure(3, 0.0f);
+  {  // Same batch (two segments of one row): both see v = (1, 0, -1).
+    const ContactBuffer c = batchedLayout({{0, 1, 0.3f, 1.0f, 0.0f}, {1, 2, 0.3f, 1.0f, 0.0f}}, 0);
+    ASSERT_EQ(c.size(), kSolveBatch);
+    std::vector<float> vx{1.0f, 0.0f, -1.0f}, vy(3, 0.0f);
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p);
+    EXPECT_NEAR(vx[0], 0.7f, 1e-6f);
+    EXPECT_NEAR(vx[1], 0.0f, 1e-6f);
+    EXPECT_NEAR(vx[2], -0.7f, 1e-6f);
+  }
+  {  // Two batches: (0, 1) first, then (1, 2) sees v_1 = 0.3: vn = -1.3, f = 0.3 * -1.3.
+    ContactBuffer c = batchedLayout({{0, 1, 0.3f, 1.0f, 0.0f}}, 0);
+    const ContactBuffer second = batchedLayout({{1, 2, 0.3f, 1.0f, 0.0f}}, 0);
+    for (std::size_t k = 0; k < second.size(); ++k) {
+      c.a.push_back(second.a[k]), c.b.push_back(second.b[k]), c.weight.push_back(second.weight[k]);
+      c.normalX.push_back(second.normalX[k]), c.normalY.push_back(second.normalY[k]);
+    }
+    std::vector<float> vx{1.0f, 0.0f, -1.0f}, vy(3, 0.0f);
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p);
+    EXPECT_NEAR(vx[0], 0.7f, 1e-6f);
+    EXPECT_NEAR(vx[1], -0.09f, 1e-6f);
+    EXPECT_NEAR(vx[2], -0.61f, 1e-6f);
+  }
+}
+
+// With wall flags a wall particle (inverse mass 0) takes no share and its partner takes the
+// whole exchange (2f).
+template <class Lanes>
+void checkWallShareByHand() {
+  const std::vector<std::uint32_t> flags{0u, kWallParticle};
+  ContactSolveParams p;
+  p.velocityPerPressure = 0.1f;
+  p.linearDamping = 1.0f;
+  p.quadraticDamping = 0.1f;
+  {  // Pressure at rest: f = 0.1 * 0.4 * (2 + 3) = 0.2 along n = +x, all of it on particle 0.
+    const ContactBuffer c = batchedLayout({{0, 1, 0.4f, 1.0f, 0.0f}}, 0);
+    const std::vector<float> pressure{2.0f, 3.0f};
+    std::vector<float> vx(2, 0.0f), vy(2, 0.0f);
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, flags.data());
+    EXPECT_NEAR(vx[0], -0.4f, 1e-6f);
+    EXPECT_EQ(vx[1], 0.0f);
+    EXPECT_EQ(vy[1], 0.0f);
+  }
+  {  // Damping of particle 0 running into the wall at 1 m/s: factor 0.3, v_0 = 1 - 2 * 0.3.
+    const ContactBuffer c = batchedLayout({{0, 1, 0.3f, 1.0f, 0.0f}}, 0);
+    const std::vector<float> pressure{0.0f, 0.0f};
+    std::vector<float> vx{1.0f, 0.0f}, vy(2, 0.0f);
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, flags.data());
+    EXPECT_NEAR(vx[0], 0.4f, 1e-6f);
+    EXPECT_EQ(vx[1], 0.0f);
   }
 }
 
@@ -177,6 +260,8 @@ void checkVelocityLimitByHand() {
 TEST(Kernels, PressureFieldByHandScalar) { checkPressureFieldByHand<ScalarLanes>(); }
 TEST(Kernels, PairPressureImpulseByHandScalar) { checkPairPressureByHand<ScalarLanes>(); }
 TEST(Kernels, DampingByHandScalar) { checkDampingByHand<ScalarLanes>(); }
+TEST(Kernels, BatchOrderByHandScalar) { checkBatchOrderByHand<ScalarLanes>(); }
+TEST(Kernels, WallShareByHandScalar) { checkWallShareByHand<ScalarLanes>(); }
 TEST(Kernels, VelocityLimitByHandScalar) { checkVelocityLimitByHand<ScalarLanes>(); }
 
 TEST(Kernels, CellKeysByHandScalar) {
@@ -207,6 +292,8 @@ constexpr std::size_t W = WideLanes::width;
 TEST(Kernels, PressureFieldByHandSimd) { checkPressureFieldByHand<WideLanes>(); }
 TEST(Kernels, PairPressureImpulseByHandSimd) { checkPairPressureByHand<WideLanes>(); }
 TEST(Kernels, DampingByHandSimd) { checkDampingByHand<WideLanes>(); }
+TEST(Kernels, BatchOrderByHandSimd) { checkBatchOrderByHand<WideLanes>(); }
+TEST(Kernels, WallShareByHandSimd) { checkWallShareByHand<WideLanes>(); }
 TEST(Kernels, VelocityLimitByHandSimd) { checkVelocityLimitByHand<WideLanes>(); }
 
 // Lengths around the vector width and a few odd larger ones, with unaligned starts.
@@ -243,7 +330,10 @@ TEST(Kernels, PressureFieldScalarMatchesSimd) {
 
 TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
   std::mt19937 rng(2);
-  for (std::size_t count : {std::size_t{0}, std::size_t{1}, W - 1, W, W + 1, 2 * W + 3, std::size_t{1237}}) {
+  // Contact counts around the batch size (the last row partly padding) and larger odd ones.
+  const std::size_t batch = kSolveBatch;
+  for (std::size_t count : {std::size_t{0}, std::size_t{1}, batch - 1, batch, batch + 1, 3 * batch + 5,
+                            std::size_t{1237}}) {
     for (std::uint32_t particles : {2u, 7u, 500u}) {  // Few particles: many contacts share one.
       const ContactBuffer contacts = randomContacts(rng, count, particles);
       const std::vector<float> pressure = randomFloats(rng, particles, 0.0f, 800.0f);
@@ -253,21 +343,29 @@ TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
       p.velocityPerPressure = (1.0f / 180.0f) / (1.0f * 0.1f);
       p.linearDamping = 1.0f;
       p.quadraticDamping = 1.0f / 18.0f;
-      std::vector<float> vxS = vx, vyS = vy, vxW = vx, vyW = vy;
-      solvePressureAndDamping<ScalarLanes>(contacts, pressure.data(), vxS.data(), vyS.data(), p);
-      solvePressureAndDamping<WideLanes>(contacts, pressure.data(), vxW.data(), vyW.data(), p);
-      EXPECT_TRUE(sameBits(vxS, vxW)) << count << " contacts, " << particles << " particles: vx at "
-                                      << firstDifference(vxS, vxW);
-      EXPECT_TRUE(sameBits(vyS, vyW)) << count << " contacts, " << particles << " particles: vy at "
-                                      << firstDifference(vyS, vyW);
-      if (count > 0) {
-        EXPECT_FALSE(sameBits(vx, vxW));  // The kernel did something.
+      // Every third particle is a wall, for the inverse-mass-sharing variant.
+      std::vector<std::uint32_t> flags(particles, 0u);
+      for (std::uint32_t i = 0; i < particles; i += 3) flags[i] = kWallParticle;
+      const std::uint32_t* const variants[] = {nullptr, flags.data()};
+      for (const std::uint32_t* wallFlags : variants) {
+        std::vector<float> vxS = vx, vyS = vy, vxW = vx, vyW = vy;
+        solvePressureAndDamping<ScalarLanes>(contacts, pressure.data(), vxS.data(), vyS.data(), p, wallFlags);
+        solvePressureAndDamping<WideLanes>(contacts, pressure.data(), vxW.data(), vyW.data(), p, wallFlags);
+        const char* variant = wallFlags ? " (walls)" : "";
+        EXPECT_TRUE(sameBits(vxS, vxW)) << count << " contacts, " << particles << " particles" << variant
+                                        << ": vx at " << firstDifference(vxS, vxW);
+        EXPECT_TRUE(sameBits(vyS, vyW)) << count << " contacts, " << particles << " particles" << variant
+                                        << ": vy at " << firstDifference(vyS, vyW);
+        if (count > 0) {
+          EXPECT_FALSE(sameBits(vx, vxW));  // The kernel did something.
+        }
       }
     }
   }
 }
 
-// The same on the real contacts and pressures of a water box in motion.
+// The same on the real contacts (in the layout the contact stage writes) and pressures of a
+// compressed block in motion.
 TEST(Kernels, PressureAndDampingScalarMatchesSimdOnSceneContacts) {
   ParticleSystemDef def;
   def.radius = 0.05f;
@@ -294,6 +392,7 @@ TEST(Kernels, PressureAndDampingScalarMatchesSimdOnSceneContacts) {
   std::vector<float> vyS(s.particles.velocityY.begin(), s.particles.velocityY.end());
   std::vector<float> vxW = vxS, vyW = vyS;
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {
+    ASSERT_EQ(s.tileContacts[t].size() % kSolveBatch, 0u);
     solvePressureAndDamping<ScalarLanes>(s.tileContacts[t], pressure.data(), vxS.data(), vyS.data(), p);
     solvePressureAndDamping<WideLanes>(s.tileContacts[t], pressure.data(), vxW.data(), vyW.data(), p);
   }

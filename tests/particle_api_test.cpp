@@ -560,12 +560,11 @@ void expectLifetime(float timeStep, int stepsAlive, int stepsGone) {
 
 TEST(ParticleApi, LifetimeExpiresAfterHalfASecondAt60Hz) { expectLifetime(1.0f / 60.0f, 29, 30); }
 
-// LIBRARY BUG (fails until fixed): at 10 Hz a 0.5 s particle survives to 0.6 s. The remaining
-// lifetime is a float decremented every step (core/src/step_pipeline.cpp, stageLifetimes:
-// `lifetime[i] -= timeStep; if (lifetime[i] <= 0.0f) ...`), and the rounding of the five
-// subtractions of 0.1f leaves +1.49e-8 although 5 * 0.1f = 0.5000000075 > 0.5, so the particle
-// lives a whole extra step. Counting time in integer granularity ticks (LiquidFun's fixed-point
-// expiration times) or comparing expiration times against the double simulation time fixes it.
+// Regression test for a bug fixed in 27a02c4: at 10 Hz a 0.5 s particle survived to 0.6 s. The
+// remaining lifetime is a float decremented every step (core/src/step_pipeline.cpp,
+// stageLifetimes), and the rounding of five subtractions of 0.1f left +1.49e-8 although
+// 5 * 0.1f = 0.5000000075 > 0.5, so with the old test `lifetime <= 0` the particle lived a
+// whole extra step (now: expired below half a lifetime granularity).
 TEST(ParticleApi, LifetimeExpiresAfterHalfASecondAt10Hz) { expectLifetime(0.1f, 4, 5); }
 
 TEST(ParticleApi, LifetimeOfBatchAndGroup) {

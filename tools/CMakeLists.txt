@@ -23,10 +23,7 @@ add_executable(surge_cli
   cli/main.cpp
   cli/demo_command.cpp
   cli/progress.cpp
-  cli/simd_switch.cpp
   cli/step_stats.cpp
   cli/water_box_metrics.cpp)
 set_target_properties(surge_cli PROPERTIES OUTPUT_NAME surge)
 target_link_libraries(surge_cli PRIVATE surge::surge surge_scenes surge_render CLI11::CLI11 nlohmann_json::nlohmann_json)
-# simd_switch.cpp reaches the private SystemState (see cli/simd_switch.h).
-target_include_directories(surge_cli PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

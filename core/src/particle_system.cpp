@@ -393,37 +393,38 @@ void ParticleSystem::setThreadCount(std::int32_t threads) {
 
 std::int32_t ParticleSystem::threadCount() const { return state_->def.threadCount; }
 
-void ParticleSystem::setRadius(float radius) {
-  checkNotStepping(*state_);
-  ParticleSystemDef d = state_->def;
-  d.radius = radius;
-  validate(d);
-  state_->def = d;
+namespace {
+
+// Applies a change to a copy of the def, validates it, and only then keeps it.
+template <class Change>
+void updateDef(SystemState& s, Change change) {
+  checkNotStepping(s);
+  ParticleSystemDef def = s.def;
+  change(def);
+  validate(def);
+  s.def = def;
 }
 
+}  // namespace
+
+void ParticleSystem::setRadius(float radius) { updateDef(*state_, [&](ParticleSystemDef& d) { d.radius = radius; }); }
+
 void ParticleSystem::setDamping(float dampingStrength) {
-  checkNotStepping(*state_);
-  ParticleSystemDef d = state_->def;
-  d.dampingStrength = dampingStrength;
-  validate(d);
-  state_->def = d;
+  updateDef(*state_, [&](ParticleSystemDef& d) { d.dampingStrength = dampingStrength; });
 }
 
 void ParticleSystem::setGravityScale(float gravityScale) {
-  checkNotStepping(*state_);
-  ParticleSystemDef d = state_->def;
-  d.gravityScale = gravityScale;
-  validate(d);
-  state_->def = d;
+  updateDef(*state_, [&](ParticleSystemDef& d) { d.gravityScale = gravityScale; });
 }
 
-void ParticleSystem::setGravity(Vec2 gravity) {
+void ParticleSystem::setGravity(Vec2 gravity) { updateDef(*state_, [&](ParticleSystemDef& d) { d.gravity = gravity; }); }
+
+void ParticleSystem::setSimdEnabled(bool enabled) {
   checkNotStepping(*state_);
-  ParticleSystemDef d = state_->def;
-  d.gravity = gravity;
-  validate(d);
-  state_->def = d;
+  state_->useSimd = enabled && simd::kSimdEnabled;
 }
+
+bool ParticleSystem::simdEnabled() const { return state_->useSimd; }
 
 double ParticleSystem::time() const { return state_->time; }
 

@@ -30,34 +30,49 @@ void computePressureField(std::size_t begin, std::size_t end, const float* weigh
 
 namespace {
 
-// Applies one batch's impulses in slot order: v_a += f, v_b -= f. With wall particles in
-// the scene (`flags` not null), a pair's exchange is shared by inverse mass: a wall
-// particle (inverse mass 0) takes none and its partner takes all of it (2f), as a particle
-// against a static body does in LiquidFun's body contacts; equal masses take f each,
-// which is LiquidFun's particle-particle rule exactly.
-inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const float* fx, const float* fy, float* vx,
-                       float* vy, const std::uint32_t* flags) {
-  if (flags == nullptr) {
-    for (std::size_t k = 0; k < kSolveBatch; ++k) {
-      vx[ia[k]] += fx[k], vy[ia[k]] += fy[k];
-      vx[ib[k]] -= fx[k], vy[ib[k]] -= fy[k];
-    }
-    return;
-  }
+// Impulses of one batch: v_a += (fxA, fyA), v_b -= (fxB, fyB), applied in slot order.
+struct BatchImpulses {
+  alignas(simd::kAlignment) float fxA[kSolveBatch], fyA[kSolveBatch];
+  alignas(simd::kAlignment) float fxB[kSolveBatch], fyB[kSolveBatch];
+};
+
+inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const BatchImpulses& f, float* vx,
+                       float* vy) {
   for (std::size_t k = 0; k < kSolveBatch; ++k) {
-    const bool wallA = (flags[ia[k]] & kWallParticle) != 0, wallB = (flags[ib[k]] & kWallParticle) != 0;
-    const float shareA = wallA ? 0.0f : (wallB ? 2.0f : 1.0f);
-    const float shareB = wallB ? 0.0f : (wallA ? 2.0f : 1.0f);
-    vx[ia[k]] += shareA * fx[k], vy[ia[k]] += shareA * fy[k];
-    vx[ib[k]] -= shareB * fx[k], vy[ib[k]] -= shareB * fy[k];
+    vx[ia[k]] += f.fxA[k], vy[ia[k]] += f.fyA[k];
+    vx[ib[k]] -= f.fxB[k], vy[ib[k]] -= f.fyB[k];
   }
 }
 
-}  // namespace
+// Stores one vector of pair impulses (magnitude along the normal). With wall particles in
+// the scene a pair's exchange is shared by inverse mass: a wall particle (inverse mass 0)
+// takes none and its partner all of it (2f), as a particle against a static body in
+// LiquidFun's body contacts; equal masses take f each, LiquidFun's particle rule exactly.
+template <class Lanes, bool kWalls>
+inline void storeImpulses(typename Lanes::F impulse, typename Lanes::F normalX, typename Lanes::F normalY,
+                          typename Lanes::I a, typename Lanes::I b, const std::uint32_t* flags, BatchImpulses& out,
+                          std::size_t lane) {
+  using F = typename Lanes::F;
+  const F fx = impulse * normalX, fy = impulse * normalY;
+  if constexpr (kWalls) {
+    const auto* f = reinterpret_cast<const std::int32_t*>(flags);
+    const auto movableA = Lanes::noBitsSet(Lanes::gather(f, a), static_cast<std::int32_t>(kWallParticle));
+    const auto movableB = Lanes::noBitsSet(Lanes::gather(f, b), static_cast<std::int32_t>(kWallParticle));
+    const F zero = Lanes::splat(0.0f), one = Lanes::splat(1.0f), two = Lanes::splat(2.0f);
+    const F shareA = Lanes::select(movableA, Lanes::select(movableB, one, two), zero);
+    const F shareB = Lanes::select(movableB, Lanes::select(movableA, one, two), zero);
+    Lanes::storeAligned(out.fxA + lane, shareA * fx), Lanes::storeAligned(out.fyA + lane, shareA * fy);
+    Lanes::storeAligned(out.fxB + lane, shareB * fx), Lanes::storeAligned(out.fyB + lane, shareB * fy);
+  } else {
+    (void)a, (void)b, (void)flags;
+    Lanes::storeAligned(out.fxA + lane, fx), Lanes::storeAligned(out.fyA + lane, fy);
+    Lanes::storeAligned(out.fxB + lane, fx), Lanes::storeAligned(out.fyB + lane, fy);
+  }
+}
 
-template <class Lanes>
-void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p, const std::uint32_t* wallFlags) {
+template <class Lanes, bool kWalls>
+void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
+                const ContactSolveParams& p, const std::uint32_t* flags) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
@@ -68,7 +83,7 @@ void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressur
   const float* w = contacts.weight.data();
   const float* nx = contacts.normalX.data();
   const float* ny = contacts.normalY.data();
-  alignas(simd::kAlignment) float fx[kSolveBatch], fy[kSolveBatch];
+  BatchImpulses impulses;
 
   // Pressure: impulses depend only on this substep's pressures. v_a -= f, v_b += f with
   // f = dt / (density D) * w * (h_a + h_b) * n, applied as v_a += (-f).
@@ -79,10 +94,10 @@ void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressur
       const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
       const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
       const F f = scale * Lanes::loadAligned(w + c) * (Lanes::gather(pressure, a) + Lanes::gather(pressure, b));
-      Lanes::storeAligned(fx + lane, f * Lanes::loadAligned(nx + c));
-      Lanes::storeAligned(fy + lane, f * Lanes::loadAligned(ny + c));
+      storeImpulses<Lanes, kWalls>(f, Lanes::loadAligned(nx + c), Lanes::loadAligned(ny + c), a, b, flags, impulses,
+                                   lane);
     }
-    applyBatch(ia + base, ib + base, fx, fy, vx, vy, wallFlags);
+    applyBatch(ia + base, ib + base, impulses, vx, vy);
   }
 
   // Damping of approaching pairs (vn < 0), from the velocities as they are when the batch
@@ -99,10 +114,21 @@ void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressur
                    (Lanes::gather(vy, b) - Lanes::gather(vy, a)) * normalY;
       const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
       const F impulse = Lanes::select(vn < zero, damping * vn, zero);
-      Lanes::storeAligned(fx + lane, impulse * normalX);
-      Lanes::storeAligned(fy + lane, impulse * normalY);
+      storeImpulses<Lanes, kWalls>(impulse, normalX, normalY, a, b, flags, impulses, lane);
     }
-    applyBatch(ia + base, ib + base, fx, fy, vx, vy, wallFlags);
+    applyBatch(ia + base, ib + base, impulses, vx, vy);
+  }
+}
+
+}  // namespace
+
+template <class Lanes>
+void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
+                             const ContactSolveParams& p, const std::uint32_t* wallFlags) {
+  if (wallFlags != nullptr) {
+    solveTyped<Lanes, true>(contacts, pressure, vx, vy, p, wallFlags);
+  } else {
+    solveTyped<Lanes, false>(contacts, pressure, vx, vy, p, nullptr);
   }
 }
 

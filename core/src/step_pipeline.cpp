@@ -2,7 +2,8 @@
 //
 //   cellKeys -> sort -> reorderHot -> tiles -> contacts -> weights -> pressureField
 //                  \                            -> pressureDamping -> wall -> integrate
-//                   -> reorderCold (slots, groups, colours ...; concurrent with the rest)
+//                   -> composeColdOrder (concurrent with the rest; the cold arrays - slots,
+//                      groups, colours ... - are reordered once, after the last substep)
 //
 // Every loop uses fixed chunks or tiles that depend on the data only, and every sum runs
 // in a fixed order, so the state after a step is the same bits for any thread count.
@@ -89,10 +90,37 @@ bool stageReorderHot(SystemState& s) {
   return true;
 }
 
-bool stageReorderCold(SystemState& s) {
+// Nothing reads the cold arrays during a step, so they are reordered once per step: each
+// substep only composes its sort order into `coldOrder` (one array instead of five).
+bool stageComposeColdOrder(SystemState& s) {
   if (s.keysWereSorted) return false;
+  const std::size_t n = s.particles.size();
+  const std::uint32_t* order = s.keys.order.data();
+  if (!s.coldPending) {
+    s.coldOrder.resize(n);
+    std::uint32_t* composed = s.coldOrder.data();
+    parallel::forEachChunk(n, kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) composed[i] = order[i];
+    });
+    s.coldPending = true;
+    return true;
+  }
+  s.coldOrderSpare.resize(n);
+  const std::uint32_t* previous = s.coldOrder.data();
+  std::uint32_t* composed = s.coldOrderSpare.data();
+  parallel::forEachChunk(n, kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) composed[i] = previous[order[i]];
+  });
+  s.coldOrder.swap(s.coldOrderSpare);
+  return true;
+}
+
+// After the last substep: cold arrays and the handle table follow the hot ones.
+bool stageReorderCold(SystemState& s) {
+  if (!s.coldPending) return false;
   ParticleStore& p = s.particles;
-  gatherCold(p, s.spare, std::span(s.keys.order.data(), p.size()));
+  gatherCold(p, s.spare, std::span(s.coldOrder.data(), p.size()));
+  s.coldPending = false;
   std::uint32_t* slotToIndex = s.particleHandles.indexData();
   const std::uint32_t* slot = p.slot.data();
   // Slots are unique, so chunks write disjoint entries.
@@ -216,7 +244,7 @@ void buildSubstepGraph(SystemState& s) {
   const auto keys = job("cellKeys", Stage::kCellKeys, stageCellKeys);
   const auto sort = job("sort", Stage::kSort, stageSort);
   const auto reorderHot = job("reorderHot", Stage::kReorder, stageReorderHot);
-  const auto reorderCold = job("reorderCold", Stage::kReorderCold, stageReorderCold);
+  const auto reorderCold = job("composeColdOrder", Stage::kReorderCold, stageComposeColdOrder);
   const auto tiles = job("tiles", Stage::kTiles, stageTiles);
   const auto contacts = job("contacts", Stage::kContacts, stageContacts);
   const auto weights = job("weights", Stage::kWeights, stageWeights);
@@ -299,6 +327,7 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     s.substep.criticalVelocity = s.substep.diameter / s.substep.dt;
     s.substep.criticalPressure = s.def.density * s.substep.criticalVelocity * s.substep.criticalVelocity;
     for (std::int32_t k = 0; k < iterations; ++k) s.substepGraph.run(s.executor);
+    runStage(s, Stage::kReorderCold, [&] { return stageReorderCold(s); });
   });
   s.time += timeStep;
   s.profile.particleCount = static_cast<std::uint32_t>(s.particles.size());

@@ -53,6 +53,8 @@ struct SystemState {
   CellGrid grid;
   CellKeys keys;
   bool keysWereSorted = false;
+  AlignedArray<std::uint32_t> coldOrder, coldOrderSpare;  // Sort orders of this step, composed.
+  bool coldPending = false;  // Cold arrays lag the hot ones by coldOrder.
   parallel::RadixSorter sorter;
   std::vector<Tile> tiles;
   std::vector<ContactBuffer> tileContacts;  // One per tile, batched solve layout; grows only.

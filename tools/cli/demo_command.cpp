@@ -12,7 +12,6 @@
 
 #include "particle_picture.h"
 #include "progress.h"
-#include "simd_switch.h"
 #include "step_stats.h"
 #include "water_box.h"
 #include "water_box_metrics.h"
@@ -51,7 +50,7 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
   scenes::WaterBoxOptions scene = scenes::waterBoxForCount(o.particles);
   scene.threads = o.threads;
   ParticleSystem system = scenes::makeWaterBox(scene);
-  if (o.scalar) setSimdEnabled(system, false);
+  if (o.scalar) system.setSimdEnabled(false);
 
   const int warmup = o.steps / 10;
   std::vector<double> stepMs;
@@ -91,7 +90,7 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
       {"scene", "water_box"},
       {"particles", {{"total", system.particleCount()}, {"water", metrics.water}}},
       {"threads", system.threadCount()},
-      {"simd", simdEnabled(system)},
+      {"simd", system.simdEnabled()},
       {"steps", o.steps},
       {"dt", o.dt},
       {"iterations", o.iterations},

@@ -22,10 +22,10 @@ ParticleSystem makeWaterBox(const WaterBoxOptions& o);
 
 /// Options for about `particles` water particles: a block at most `maxDepth` tall (2:1
 /// tall:wide when that fits) collapsing in a box 1.5 times its width, 2 depths high.
-/// Wall particles hold water only up to a depth of about 0.25 v_c^2 / g (pressure is
-/// capped at 0.25 p_c): 8 m for r = 0.05 at 1/60 s in 3 substeps; deeper water is squeezed
-/// through the walls, as in LiquidFun. Hence the default cap of 4 m.
-WaterBoxOptions waterBoxForCount(std::uint32_t particles, float radius = 0.05f, float maxDepth = 4.0f);
+/// Pressure is capped at 0.25 p_c, so walls of particles hold a limited depth of water:
+/// about 10 m for r = 0.05 at 1/60 s in 3 substeps (tests/wall_test.cpp holds 8 m); the
+/// default cap of 6 m keeps a margin.
+WaterBoxOptions waterBoxForCount(std::uint32_t particles, float radius = 0.05f, float maxDepth = 6.0f);
 
 /// LiquidFun's dam_break geometry (../shared/anchors/liquidfun_scenes.md) with walls of
 /// particles: block [0, w] x [0, 2w], w = sqrt(N / 2) * 0.75 D, in a 4w x 3w box.

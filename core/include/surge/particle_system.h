@@ -135,6 +135,11 @@ class ParticleSystem {
   void setDamping(float dampingStrength);
   void setGravityScale(float gravityScale);
   void setGravity(Vec2 gravity);
+  /// Runs the SIMD kernels (true, the default in a SIMD build) or their scalar
+  /// instantiation (false). Both give bit-identical results; the switch is for measuring
+  /// and testing. Ignored (always scalar) in a build with SURGE_SIMD off.
+  void setSimdEnabled(bool enabled);
+  bool simdEnabled() const;
   /// Total simulated time (unit: second).
   double time() const;
 

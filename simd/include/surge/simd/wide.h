@@ -62,6 +62,8 @@ struct ScalarLanes {
   /// Truncates toward zero, like a C cast; callers clamp the range first.
   static I toInt(F v) { return static_cast<std::int32_t>(v); }
   static M lessThan(I a, I b) { return a < b; }
+  /// True where none of `bits` is set in v.
+  static M noBitsSet(I v, std::int32_t bits) { return (v & bits) == 0; }
   /// Bit k set when lane k is true.
   static std::uint32_t bits(M m) { return m ? 1u : 0u; }
   static bool any(M m) { return m; }
@@ -137,6 +139,7 @@ struct WideLanes {
   static F floor(F v) { return xsimd::floor(v); }
   static I toInt(F v) { return xsimd::batch_cast<std::int32_t>(v); }
   static M lessThan(I a, I b) { return xsimd::bool_cast(a < b); }
+  static M noBitsSet(I v, std::int32_t bits) { return xsimd::bool_cast((v & I(bits)) == I(0)); }
   static std::uint32_t bits(M m) {
 #if defined(__AVX512F__)
     return static_cast<std::uint32_t>(static_cast<__mmask16>(m));
