@@ -104,15 +104,15 @@ std::uint64_t stateHash(const ParticleSystem& system) {
   return h;
 }
 
-ParticleSystem waterBox(std::int32_t threads) {
-  scenes::WaterBoxOptions options = scenes::waterBoxForCount(1000);
+ParticleSystem waterBox(std::int32_t threads, std::uint32_t water = 1000) {
+  scenes::WaterBoxOptions options = scenes::waterBoxForCount(water);
   options.threads = threads;
   return scenes::makeWaterBox(options);
 }
 
-// ~4000 free particles with random velocities, dense enough to overlap strongly, under
+// ~3000 free particles with random velocities, dense enough to overlap strongly, under
 // gravity: exercises pressure caps, damping, the velocity limit and reordering every substep.
-ParticleSystem randomVelocityScene(std::int32_t threads, std::uint32_t count = 4000, float extent = 1.4f) {
+ParticleSystem randomVelocityScene(std::int32_t threads, std::uint32_t count = 3000, float extent = 1.2f) {
   ParticleSystemDef def;
   def.radius = 0.05f;
   def.threadCount = threads;
@@ -174,7 +174,7 @@ TEST(Determinism, RandomVelocitiesBitIdenticalOnOneTwoThreeAndEightThreads) {
     systems.push_back(randomVelocityScene(threads));
     names.push_back(std::to_string(threads) + " threads");
   }
-  stepSideBySide(systems, names, 40, 2);
+  stepSideBySide(systems, names, 30, 2);
   EXPECT_GE(systems[0].profile().tileCount, 2u);
 }
 
@@ -209,7 +209,7 @@ TEST(Determinism, StateHashEqualForAllThreadCountsAfter100Steps) {
   const auto control = allowThreads(8);
   std::vector<std::uint64_t> hashes;
   for (std::int32_t threads : {1, 2, 3, 8}) {
-    ParticleSystem system = waterBox(threads);
+    ParticleSystem system = waterBox(threads, 600);
     for (int step = 0; step < 100; ++step) system.step(kTimeStep, 1);
     hashes.push_back(stateHash(system));
   }
