@@ -30,8 +30,11 @@ if(SURGE_MARCH)
   target_compile_options(surge_options INTERFACE -march=${SURGE_MARCH})
 endif()
 if(SURGE_SANITIZE STREQUAL "address")
-  target_compile_options(surge_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(surge_options INTERFACE -fsanitize=address,undefined)
+  # vptr is off: it fails inside TBB's own flow-graph header (a type check across the
+  # uninstrumented libtbb), not in Surge.
+  target_compile_options(surge_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(surge_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 elseif(SURGE_SANITIZE STREQUAL "thread")
   target_compile_options(surge_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(surge_options INTERFACE -fsanitize=thread)

@@ -118,43 +118,61 @@ const std::vector<std::size_t>& testSizes() {
 const Shape kShapes[] = {Shape::Random, Shape::Sorted,   Shape::Reverse,
                          Shape::NearlySorted, Shape::AllEqual, Shape::FewDistinct};
 
+/// Sorts inside `executor`: its thread count picks the strategy (chunked LSD passes
+/// or MSD pass plus buckets) for sizes between the two thresholds.
 template <class Key>
-void expectMatchesStableSort(std::size_t n, int keyBits, Shape shape) {
+void expectMatchesStableSort(Executor& executor, std::size_t n, int keyBits, Shape shape) {
     const Pairs<Key> in = makePairs<Key>(n, keyBits, shape);
     const Pairs<Key> expected = reference(in, keyBits);
-    const Pairs<Key> actual = radixSorted(in, keyBits);
-    EXPECT_EQ(actual.keys, expected.keys) << "n=" << n << " keyBits=" << keyBits << " " << shapeName(shape);
-    EXPECT_EQ(actual.values, expected.values) << "n=" << n << " keyBits=" << keyBits << " " << shapeName(shape);
+    const Pairs<Key> actual = executor.run([&] { return radixSorted(in, keyBits); });
+    const auto where = [&] {
+        return "n=" + std::to_string(n) + " keyBits=" + std::to_string(keyBits) + " " + shapeName(shape) + " " +
+               std::to_string(executor.threadCount()) + " threads";
+    };
+    EXPECT_EQ(actual.keys, expected.keys) << where();
+    EXPECT_EQ(actual.values, expected.values) << where();
 }
 
 TEST(RadixSorter, MatchesStableSortForAllShapesSizesAndWidths32) {
-    for (int keyBits : {0, 1, 7, 8, 11, 16, 24, 32}) {
-        for (std::size_t n : testSizes()) {
-            for (Shape shape : kShapes) expectMatchesStableSort<std::uint32_t>(n, keyBits, shape);
+    for (int threads : {1, 2}) {
+        Executor executor(threads);
+        for (int keyBits : {0, 1, 7, 8, 11, 16, 24, 32}) {
+            for (std::size_t n : testSizes()) {
+                for (Shape shape : kShapes) expectMatchesStableSort<std::uint32_t>(executor, n, keyBits, shape);
+            }
         }
     }
 }
 
 TEST(RadixSorter, MatchesStableSortForAllShapesSizesAndWidths64) {
-    for (int keyBits : {0, 1, 24, 33, 40, 64}) {
-        for (std::size_t n : testSizes()) {
-            for (Shape shape : kShapes) expectMatchesStableSort<std::uint64_t>(n, keyBits, shape);
+    for (int threads : {1, 2}) {
+        Executor executor(threads);
+        for (int keyBits : {0, 1, 24, 33, 40, 64}) {
+            for (std::size_t n : testSizes()) {
+                for (Shape shape : kShapes) expectMatchesStableSort<std::uint64_t>(executor, n, keyBits, shape);
+            }
         }
     }
 }
 
 TEST(RadixSorter, LargeInputsOnTheChunkedPath) {
+    Executor oneThread(1);  // below kBucketSortMinSize one thread uses LSD passes
     const std::size_t n = RadixSorter::kBucketSortMinSize - 1000;
-    for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(n, keyBits, Shape::Random);
-    expectMatchesStableSort<std::uint32_t>(n, 24, Shape::NearlySorted);
-    for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(n, keyBits, Shape::Random);
+    for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(oneThread, n, keyBits, Shape::Random);
+    expectMatchesStableSort<std::uint32_t>(oneThread, n, 24, Shape::NearlySorted);
+    for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(oneThread, n, keyBits, Shape::Random);
 }
 
 TEST(RadixSorter, LargeInputsOnTheBucketPath) {
-    const std::size_t n = RadixSorter::kBucketSortMinSize + 4321;
+    Executor oneThread(1);
+    Executor twoThreads(2);
     for (Shape shape : {Shape::Random, Shape::Reverse, Shape::NearlySorted, Shape::FewDistinct}) {
-        for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(n, keyBits, shape);
-        for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(n, keyBits, shape);
+        const std::size_t n = RadixSorter::kBucketSortMinSize + 4321;
+        for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(oneThread, n, keyBits, shape);
+        for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(oneThread, n, keyBits, shape);
+        const std::size_t m = RadixSorter::kParallelBucketSortMinSize + 4321;
+        for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(twoThreads, m, keyBits, shape);
+        for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(twoThreads, m, keyBits, shape);
     }
 }
 
@@ -260,7 +278,8 @@ TEST(RadixSorter, MovedSorterKeepsWorking) {
 TEST(RadixSorter, IdenticalResultsForAnyThreadCount) {
     // Let the wide executors really get their threads on a small machine.
     tbb::global_control allowThreads(tbb::global_control::max_allowed_parallelism, 8);
-    // One input per strategy: chunked LSD passes, and MSD pass plus buckets.
+    // With one thread the first input takes the chunked LSD passes, with more the
+    // MSD pass plus buckets; the second input always takes the latter.
     const Pairs<std::uint32_t> in = makePairs<std::uint32_t>(5 * RadixSorter::kChunkSize + 123, 24, Shape::Random);
     const Pairs<std::uint64_t> in64 = makePairs<std::uint64_t>(RadixSorter::kBucketSortMinSize + 5, 40, Shape::Random);
     const Pairs<std::uint32_t> expected = reference(in, 24);

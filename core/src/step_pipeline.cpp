@@ -94,7 +94,8 @@ bool stageReorderHot(SystemState& s) {
 // substep only composes its sort order into `coldOrder` (one array instead of five).
 bool stageComposeColdOrder(SystemState& s) {
   if (s.keysWereSorted) return false;
-  const std::size_t n = s.particles.size();
+  // Not s.particles.size(): reorderHot swaps those arrays concurrently.
+  const std::size_t n = s.keys.order.size();
   const std::uint32_t* order = s.keys.order.data();
   if (!s.coldPending) {
     s.coldOrder.resize(n);

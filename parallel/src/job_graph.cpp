@@ -6,6 +6,8 @@
 
 #include <oneapi/tbb/flow_graph.h>
 
+#include "surge/parallel/tsan_sync.h"
+
 namespace surge::parallel {
 
 /// The jobs as a tbb::flow::graph: one continue_node per job, an edge per
@@ -20,15 +22,28 @@ struct JobGraph::FlowGraph {
     // The arena the graph attached to when it was constructed; it runs its tasks
     // there, so a graph from another (or a re-initialised) arena must be rebuilt.
     std::uint64_t arenaId;
+    // ThreadSanitizer edges (tsan_sync.h): run() releases `start`, each job releases its
+    // own token when done and acquires its prerequisites' tokens (or `start`) first.
+    char start = 0;
+    std::unique_ptr<char[]> done;
 
-    FlowGraph(const std::vector<Job>& jobs, std::uint64_t arena) : arenaId(arena) {
+    FlowGraph(const std::vector<Job>& jobs, std::uint64_t arena)
+        : arenaId(arena), done(std::make_unique<char[]>(jobs.size() + 1)) {
         nodes.reserve(jobs.size());
-        for (const Job& job : jobs) {
-            // Pointer to the body, not a copy: jobs_ does not change while this
-            // graph is alive (add() and depend() discard it first).
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+            const Job& job = jobs[j];
+            // Pointers to the body and prerequisites, not copies: jobs_ does not change
+            // while this graph is alive (add() and depend() discard it first).
             const std::function<void()>* body = &job.body;
-            nodes.push_back(std::make_unique<Node>(graph, [body](const tbb::flow::continue_msg&) {
+            const std::vector<JobId>* prerequisites = &job.prerequisites;
+            char* tokens = done.get();
+            char* startToken = &start;
+            nodes.push_back(std::make_unique<Node>(graph, [body, prerequisites, tokens, startToken,
+                                                           j](const tbb::flow::continue_msg&) {
+                tsanAcquire(startToken);
+                for (const JobId p : *prerequisites) tsanAcquire(&tokens[p]);
                 (*body)();
+                tsanRelease(&tokens[j]);
                 return tbb::flow::continue_msg{};
             }));
             if (job.prerequisites.empty()) roots.push_back(nodes.back().get());
@@ -75,9 +90,11 @@ void JobGraph::run(Executor& executor) {
             flow_.reset();
             flow_ = std::make_unique<FlowGraph>(jobs_, executor.arenaId());
         }
+        tsanRelease(&flow_->start);
         for (FlowGraph::Node* root : flow_->roots) root->try_put(tbb::flow::continue_msg{});
         try {
             flow_->graph.wait_for_all();  // rethrows a job's exception once all tasks ended
+            for (std::size_t j = 0; j < jobs_.size(); ++j) tsanAcquire(&flow_->done[j]);
         } catch (...) {
             // Jobs downstream of the failure were skipped, leaving continue_nodes
             // with partial predecessor counts; reset() zeroes them for the next run.

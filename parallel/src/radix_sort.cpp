@@ -12,7 +12,11 @@
 //     by the chunked LSD passes instead.
 //     Smaller inputs: chunked LSD passes over the whole array.
 //
-// Work is split by data (fixed chunks, digit buckets), never by thread count.
+// Work is split by data (fixed chunks, digit buckets), never by thread count; only
+// the size threshold between the two strategies looks at the thread count.
+// Measured on a 2-core VM, 1M random 24-bit keys: 3 chunked LSD passes scale badly
+// across threads (each pass reads what the other thread wrote: 1 thread 3.7 ms,
+// 2 threads 4.4 ms), MSD + in-cache buckets scale (3.5 ms -> 2.6 ms).
 
 #include <algorithm>
 #include <atomic>
@@ -187,10 +191,17 @@ void insertionSort(SplitArrays<Key> data, std::size_t n, Key mask) {
 /// Counts the digits of in[0, n) into counts[0, radix).
 template <class In>
 void countDigits(const In& in, std::size_t n, DigitPass pass, std::uint32_t* counts) {
+    const std::size_t radix = pass.radix();
+    // Few keys: clearing and summing extra histograms would cost more than they save.
+    constexpr std::size_t kFewKeys = 2048;
+    if (n < kFewKeys) {
+        std::fill_n(counts, radix, 0u);
+        for (std::size_t i = 0; i < n; ++i) ++counts[pass.digit(in.key(i))];
+        return;
+    }
     // Four interleaved histograms: runs of equal digits (common in nearly sorted
     // input) would otherwise serialise on the store-to-load latency of one counter.
     constexpr int kLanes = 4;
-    const std::size_t radix = pass.radix();
     std::uint32_t lanes[kLanes][kMaxRadix];
     for (auto& lane : lanes) std::fill_n(lane, radix, 0u);
     std::size_t i = 0;
@@ -416,8 +427,10 @@ void RadixSorter::sortPairs(std::span<Key> keys, std::span<std::uint32_t> values
     const PackedArray<Key> scratchA{static_cast<Pair*>(pairsA_.reserve(n * sizeof(Pair)))};
     const auto scratchB = [&] { return PackedArray<Key>{static_cast<Pair*>(pairsB_.reserve(n * sizeof(Pair)))}; };
 
-    // 3a. Small inputs (they stay in cache anyway) and single passes: chunked LSD.
-    if (n < kBucketSortMinSize || plan.count == 1) {
+    // 3a. Small inputs and single passes: chunked LSD. The strategy may depend on
+    // the thread count; the result cannot (a stable sort has one result).
+    const bool parallel = tbb::this_task_arena::max_concurrency() > 1;
+    if (n < (parallel ? kParallelBucketSortMinSize : kBucketSortMinSize) || plan.count == 1) {
         chunkedPass(caller, scratchA, n, plan.passes[0], table);
         if (plan.count == 1) {
             copyAll(scratchA, caller, n);

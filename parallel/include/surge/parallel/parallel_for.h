@@ -18,6 +18,8 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
 
+#include "surge/parallel/tsan_sync.h"
+
 namespace surge::parallel {
 
 /// Number of chunks of `chunkSize` items needed to cover `n` items (the last chunk
@@ -43,15 +45,21 @@ void forEachChunk(std::size_t n, std::size_t chunkSize, F&& f) {
     }
     // simple_partitioner with grain 1 hands out single chunks, so a chunk is the
     // unit of both work and load balancing.
+    // Fork/join edges for ThreadSanitizer (tsan_sync.h); no code in other builds.
+    char forkToken = 0, joinToken = 0;
+    tsanRelease(&forkToken);
+    // The index form hands each task its chunk by value, so Surge's code never reads the
+    // range objects TBB passes between threads.
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, chunks, 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t c = range.begin(); c != range.end(); ++c) {
-                const std::size_t begin = c * chunkSize;
-                f(begin, std::min(n, begin + chunkSize), c);
-            }
+        std::size_t{0}, chunks,
+        [&](std::size_t c) {
+            tsanAcquire(&forkToken);
+            const std::size_t begin = c * chunkSize;
+            f(begin, std::min(n, begin + chunkSize), c);
+            tsanRelease(&joinToken);
         },
         tbb::simple_partitioner());
+    tsanAcquire(&joinToken);
 }
 
 /// Calls `f(task)` for every task in [0, taskCount); each call is a separate TBB

@@ -36,8 +36,13 @@ public:
     /// scatter costs more than the pass it saves.)
     static constexpr int kMaxDigitBits = 8;
     /// From this size on, one MSD pass splits the input into buckets that are then
-    /// finished in cache; below it, LSD passes over the whole input are cheaper.
+    /// finished in cache; below it, LSD passes over the whole input are cheaper
+    /// on one thread.
     static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 19;
+    /// The same threshold when the arena has more than one thread: each LSD pass
+    /// makes every thread read what the others wrote, while a bucket stays with
+    /// one thread, so buckets win much earlier. (Either way the result is the same.)
+    static constexpr std::size_t kParallelBucketSortMinSize = std::size_t{1} << 15;
     /// Buckets whose working set (packed pairs, a packed buffer and the final
     /// place) exceeds this many bytes are finished by chunked passes instead.
     static constexpr std::size_t kBucketCacheBytes = std::size_t{512} << 10;
