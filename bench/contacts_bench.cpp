@@ -5,7 +5,6 @@
 //   ./bench/contacts_bench --benchmark_format=json
 
 #include <benchmark/benchmark.h>
-
 #include <oneapi/tbb/task_arena.h>
 
 #include "contacts.h"
@@ -44,9 +43,19 @@ void findContacts(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(system.particleCount()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_TEMPLATE(findContacts, surge::simd::ScalarLanes)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(findContacts, surge::simd::ScalarLanes)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 #if SURGE_SIMD
-BENCHMARK_TEMPLATE(findContacts, surge::simd::WideLanes)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(findContacts, surge::simd::WideLanes)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 #endif
 
 }  // namespace

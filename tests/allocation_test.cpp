@@ -5,9 +5,8 @@
 // plain, array, nothrow, aligned, sized) with counting versions. Only one translation unit of
 // the test binary may do that: this one. Counting is off unless g_counting is set, so the
 // rest of the test binary is unaffected (apart from a relaxed atomic load per allocation).
-#include <gtest/gtest.h>
-
 #include <execinfo.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -139,9 +138,9 @@ TEST(Allocation, CounterSeesEveryKindOfNew) {
     Big* e = new Big[2];  // aligned new[]
     g_sink = e;
     delete[] e;
-    void* f = ::operator new(64, std::align_val_t{64}, std::nothrow);
+    void* f = ::operator new (64, std::align_val_t{64}, std::nothrow);
     g_sink = f;
-    ::operator delete(f, std::align_val_t{64});
+    ::operator delete (f, std::align_val_t{64});
     std::vector<int> v(10);
     g_sink = v.data();
   });

@@ -38,12 +38,12 @@ constexpr int kSteps = 200;
 constexpr double kTolerance = 1e-3;
 
 struct Invariants {
-  double comX = 0, comY = 0;         // m
-  double px = 0, py = 0;             // kg m/s
-  double angular = 0;                // kg m^2/s, about the origin
-  double kinetic = 0;                // J
-  double momentumScale = 0;          // sum m |v|
-  double angularScale = 0;           // sum m |r x v|
+  double comX = 0, comY = 0;  // m
+  double px = 0, py = 0;      // kg m/s
+  double angular = 0;         // kg m^2/s, about the origin
+  double kinetic = 0;         // J
+  double momentumScale = 0;   // sum m |v|
+  double angularScale = 0;    // sum m |r x v|
 };
 
 Invariants measure(const ParticleSystem& system) {
@@ -121,11 +121,12 @@ void runConservation(const Case& c) {
   }
   const Invariants end = measure(system);
   std::printf(
-      "[conservation] iterations %d, pressureStrength %.2f: max |COM drift| %.3g m, max momentum error %.3g (relative to sum m|v| = %.4g), "
+      "[conservation] iterations %d, pressureStrength %.2f: max |COM drift| %.3g m, max momentum error %.3g (relative "
+      "to sum m|v| = %.4g), "
       "max angular momentum error %.3g (relative to sum m|r x v| = %.4g), worst step-to-step KE change %+.3g "
       "(step %d), KE %.6g -> %.6g J\n",
-      c.iterations, static_cast<double>(c.pressureStrength), comError, momentumError, start.momentumScale, angularError, start.angularScale, worstKineticRise,
-      worstKineticStep, start.kinetic, end.kinetic);
+      c.iterations, static_cast<double>(c.pressureStrength), comError, momentumError, start.momentumScale, angularError,
+      start.angularScale, worstKineticRise, worstKineticStep, start.kinetic, end.kinetic);
   // The blocks really collided (else conservation is trivial): the lattice alone has
   // 2 * 2 * 19 * 20 = 1520 contacts (and, at w_i = 1, no pressure); damping took energy.
   EXPECT_GT(maxContacts, 1600u);

@@ -1,4 +1,6 @@
 // Contact generation against brute force, and the scalar against the SIMD kernel.
+#include "contacts.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,7 +8,6 @@
 #include <set>
 #include <utility>
 
-#include "contacts.h"
 #include "surge/parallel/executor.h"
 #include "surge/particle_system.h"
 #include "system_state.h"

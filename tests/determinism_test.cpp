@@ -2,22 +2,21 @@
 // (and with the scalar instead of the SIMD kernels) must give the same bits after every
 // step. Plus a slot-order state hash and a golden hash that pins the model's arithmetic.
 #include <gtest/gtest.h>
+#include <oneapi/tbb/global_control.h>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <span>
-#include <type_traits>
 #include <cstdint>
 #include <cstring>
 #include <memory>
 #include <random>
+#include <span>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <oneapi/tbb/global_control.h>
 
 #include "surge/particle_system.h"
 #include "system_state.h"
@@ -289,8 +288,8 @@ TEST(Determinism, GoldenHashAfter60Steps) {
     ASSERT_EQ(system.particleCount(), 48u * 3u + 24u * 16u);
     for (int step = 0; step < 60; ++step) system.step(kTimeStep, 3);
     const std::uint64_t measured = stateHash(system);
-    EXPECT_EQ(measured, kGoldenHash60Steps) << "threads " << threads << ", measured 0x" << std::hex << measured
-                                            << "ull";
+    EXPECT_EQ(measured, kGoldenHash60Steps)
+        << "threads " << threads << ", measured 0x" << std::hex << measured << "ull";
   }
 }
 

@@ -150,7 +150,7 @@ void checkDampingByHand() {
     solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p);
     EXPECT_NEAR(vx[0], k.expectedA, 1e-6) << "w " << k.w << " u " << k.u;
     EXPECT_EQ(vx[1], -vx[0]);  // Equal and opposite (value, so +0 and -0 compare equal).
-    EXPECT_EQ(vy[0], 0.5f);  // Only the normal component is damped.
+    EXPECT_EQ(vy[0], 0.5f);    // Only the normal component is damped.
     EXPECT_EQ(vy[1], 0.5f);
   }
   // Separating or sliding pairs are not damped at all.
@@ -332,8 +332,8 @@ TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
   std::mt19937 rng(2);
   // Contact counts around the batch size (the last row partly padding) and larger odd ones.
   const std::size_t batch = kSolveBatch;
-  for (std::size_t count : {std::size_t{0}, std::size_t{1}, batch - 1, batch, batch + 1, 3 * batch + 5,
-                            std::size_t{1237}}) {
+  for (std::size_t count :
+       {std::size_t{0}, std::size_t{1}, batch - 1, batch, batch + 1, 3 * batch + 5, std::size_t{1237}}) {
     for (std::uint32_t particles : {2u, 7u, 500u}) {  // Few particles: many contacts share one.
       const ContactBuffer contacts = randomContacts(rng, count, particles);
       const std::vector<float> pressure = randomFloats(rng, particles, 0.0f, 800.0f);
@@ -352,10 +352,10 @@ TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
         solvePressureAndDamping<ScalarLanes>(contacts, pressure.data(), vxS.data(), vyS.data(), p, wallFlags);
         solvePressureAndDamping<WideLanes>(contacts, pressure.data(), vxW.data(), vyW.data(), p, wallFlags);
         const char* variant = wallFlags ? " (walls)" : "";
-        EXPECT_TRUE(sameBits(vxS, vxW)) << count << " contacts, " << particles << " particles" << variant
-                                        << ": vx at " << firstDifference(vxS, vxW);
-        EXPECT_TRUE(sameBits(vyS, vyW)) << count << " contacts, " << particles << " particles" << variant
-                                        << ": vy at " << firstDifference(vyS, vyW);
+        EXPECT_TRUE(sameBits(vxS, vxW)) << count << " contacts, " << particles << " particles" << variant << ": vx at "
+                                        << firstDifference(vxS, vxW);
+        EXPECT_TRUE(sameBits(vyS, vyW)) << count << " contacts, " << particles << " particles" << variant << ": vy at "
+                                        << firstDifference(vyS, vyW);
         if (count > 0) {
           EXPECT_FALSE(sameBits(vx, vxW));  // The kernel did something.
         }
@@ -413,14 +413,12 @@ TEST(Kernels, VelocityLimitAndMoveScalarMatchesSimd) {
     std::vector<float> xS = x, yS = y, vxS = vx, vyS = vy, xW = x, yW = y, vxW = vx, vyW = vy;
     limitVelocityAndMove<ScalarLanes>(begin, end, xS.data(), yS.data(), vxS.data(), vyS.data(), 1.0f / 180.0f,
                                       maxSpeed);
-    limitVelocityAndMove<WideLanes>(begin, end, xW.data(), yW.data(), vxW.data(), vyW.data(), 1.0f / 180.0f,
-                                    maxSpeed);
+    limitVelocityAndMove<WideLanes>(begin, end, xW.data(), yW.data(), vxW.data(), vyW.data(), 1.0f / 180.0f, maxSpeed);
     EXPECT_TRUE(sameBits(vxS, vxW)) << "[" << begin << ", " << end << ") vx at " << firstDifference(vxS, vxW);
     EXPECT_TRUE(sameBits(vyS, vyW)) << "[" << begin << ", " << end << ") vy at " << firstDifference(vyS, vyW);
     EXPECT_TRUE(sameBits(xS, xW)) << "[" << begin << ", " << end << ") x at " << firstDifference(xS, xW);
     EXPECT_TRUE(sameBits(yS, yW)) << "[" << begin << ", " << end << ") y at " << firstDifference(yS, yW);
-    for (std::size_t i = begin; i < end; ++i)
-      ASSERT_LE(std::hypot(vxW[i], vyW[i]), maxSpeed * (1.0 + 1e-6)) << i;
+    for (std::size_t i = begin; i < end; ++i) ASSERT_LE(std::hypot(vxW[i], vyW[i]), maxSpeed * (1.0 + 1e-6)) << i;
     for (std::size_t i = end; i < size; ++i) ASSERT_EQ(vxW[i], vx[i]);  // Outside untouched.
   }
 }
@@ -437,8 +435,10 @@ KeyResult keysOf(const CellGrid& grid, const std::vector<float>& x, const std::v
   KeyResult r;
   r.sorted = computeCellKeys<Lanes>(grid, x, y, keys);
   const std::size_t n = x.size();
-  if (grid.narrowKeys) r.narrow.assign(keys.narrow.data(), keys.narrow.data() + n + 1);
-  else r.wide.assign(keys.wide.data(), keys.wide.data() + n + 1);
+  if (grid.narrowKeys)
+    r.narrow.assign(keys.narrow.data(), keys.narrow.data() + n + 1);
+  else
+    r.wide.assign(keys.wide.data(), keys.wide.data() + n + 1);
   r.order.assign(keys.order.data(), keys.order.data() + n);
   return r;
 }
@@ -478,7 +478,8 @@ TEST(Kernels, CellKeysScalarMatchesSimd) {
     expectSameKeys(x, y, 0.1f, "random");
     // Sorted input: row-major order of a lattice -> keys non-decreasing.
     std::vector<float> sx(n), sy(n);
-    for (std::size_t i = 0; i < n; ++i) sx[i] = 0.1f * static_cast<float>(i % 7), sy[i] = 0.1f * static_cast<float>(i / 7);
+    for (std::size_t i = 0; i < n; ++i)
+      sx[i] = 0.1f * static_cast<float>(i % 7), sy[i] = 0.1f * static_cast<float>(i / 7);
     expectSameKeys(sx, sy, 0.1f, "sorted", 1);
   }
   // Far coordinates: wide keys (both paths use the scalar key).

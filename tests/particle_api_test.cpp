@@ -21,17 +21,17 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kTimeStep = 1.0f / 60.0f;
 
 // Expects `statement` to throw surge::Error with `expected` code.
-#define EXPECT_SURGE_ERROR(statement, expected)                                            \
-  do {                                                                                     \
-    try {                                                                                  \
-      statement;                                                                           \
-      ADD_FAILURE() << #statement << " did not throw";                                     \
-    } catch (const ::surge::Error& error_) {                                               \
-      EXPECT_EQ(static_cast<int>(error_.code()), static_cast<int>(expected))               \
-          << #statement << " threw the wrong code: " << error_.what();                     \
-    } catch (...) {                                                                        \
-      ADD_FAILURE() << #statement << " threw something other than surge::Error";           \
-    }                                                                                      \
+#define EXPECT_SURGE_ERROR(statement, expected)                                  \
+  do {                                                                           \
+    try {                                                                        \
+      statement;                                                                 \
+      ADD_FAILURE() << #statement << " did not throw";                           \
+    } catch (const ::surge::Error& error_) {                                     \
+      EXPECT_EQ(static_cast<int>(error_.code()), static_cast<int>(expected))     \
+          << #statement << " threw the wrong code: " << error_.what();           \
+    } catch (...) {                                                              \
+      ADD_FAILURE() << #statement << " threw something other than surge::Error"; \
+    }                                                                            \
   } while (0)
 
 ParticleSystemDef defaultDef(float radius = 0.05f) {
@@ -93,10 +93,10 @@ Snapshot snapshot(const ParticleSystem& s) {
 }
 
 // Expects the statement to throw `code` and to leave the system exactly as it was.
-#define EXPECT_REJECTED(system, statement, code)                      \
-  do {                                                                \
-    const Snapshot before_ = snapshot(system);                        \
-    EXPECT_SURGE_ERROR(statement, code);                              \
+#define EXPECT_REJECTED(system, statement, code)                                  \
+  do {                                                                            \
+    const Snapshot before_ = snapshot(system);                                    \
+    EXPECT_SURGE_ERROR(statement, code);                                          \
     EXPECT_TRUE(before_ == snapshot(system)) << #statement " changed the system"; \
   } while (0)
 
@@ -552,8 +552,8 @@ void expectLifetime(float timeStep, int stepsAlive, int stepsGone) {
     EXPECT_NEAR(system.lifetime(m), 0.5 - stepsAlive * static_cast<double>(timeStep), 1e-5);
   }
   for (; step < stepsGone; ++step) system.step(timeStep, 1);
-  EXPECT_FALSE(system.isValid(m)) << "still alive after " << step << " steps of " << timeStep << " s = "
-                                  << step * timeStep << " s";
+  EXPECT_FALSE(system.isValid(m)) << "still alive after " << step << " steps of " << timeStep
+                                  << " s = " << step * timeStep << " s";
   EXPECT_TRUE(system.isValid(forever));
   EXPECT_EQ(system.particleCount(), 1u);
 }
@@ -841,14 +841,19 @@ TEST(ParticleApi, InvalidSystemDefsAreRejected) {
   add("threadCount -1", [](ParticleSystemDef& d) { d.threadCount = -1; });
   add("threadCount 257", [](ParticleSystemDef& d) { d.threadCount = 257; });
   add("staticPressureIterations -1", [](ParticleSystemDef& d) { d.staticPressureIterations = -1; });
-  float ParticleSystemDef::*strengths[] = {
-      &ParticleSystemDef::pressureStrength,          &ParticleSystemDef::dampingStrength,
-      &ParticleSystemDef::elasticStrength,           &ParticleSystemDef::springStrength,
-      &ParticleSystemDef::viscousStrength,           &ParticleSystemDef::surfaceTensionPressureStrength,
-      &ParticleSystemDef::surfaceTensionNormalStrength, &ParticleSystemDef::repulsiveStrength,
-      &ParticleSystemDef::powderStrength,            &ParticleSystemDef::ejectionStrength,
-      &ParticleSystemDef::staticPressureStrength,    &ParticleSystemDef::staticPressureRelaxation,
-      &ParticleSystemDef::colorMixingStrength};
+  float ParticleSystemDef::*strengths[] = {&ParticleSystemDef::pressureStrength,
+                                           &ParticleSystemDef::dampingStrength,
+                                           &ParticleSystemDef::elasticStrength,
+                                           &ParticleSystemDef::springStrength,
+                                           &ParticleSystemDef::viscousStrength,
+                                           &ParticleSystemDef::surfaceTensionPressureStrength,
+                                           &ParticleSystemDef::surfaceTensionNormalStrength,
+                                           &ParticleSystemDef::repulsiveStrength,
+                                           &ParticleSystemDef::powderStrength,
+                                           &ParticleSystemDef::ejectionStrength,
+                                           &ParticleSystemDef::staticPressureStrength,
+                                           &ParticleSystemDef::staticPressureRelaxation,
+                                           &ParticleSystemDef::colorMixingStrength};
   for (auto field : strengths) {
     for (float value : {kNaN, kInf, -0.5f}) {
       ParticleSystemDef d;

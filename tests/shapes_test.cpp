@@ -48,8 +48,7 @@ void expectRowMajor(const std::vector<Vec2>& pts) {
   for (std::size_t k = 1; k < pts.size(); ++k) {
     const Vec2 a = pts[k - 1], b = pts[k];
     ASSERT_TRUE(a.y < b.y || (a.y == b.y && a.x < b.x))
-        << "order broken at " << k << ": (" << a.x << ", " << a.y << ") then (" << b.x << ", "
-        << b.y << ")";
+        << "order broken at " << k << ": (" << a.x << ", " << a.y << ") then (" << b.x << ", " << b.y << ")";
   }
 }
 
@@ -149,7 +148,7 @@ TEST(ShapesFill, BoxExactCount100k) {
 TEST(ShapesFill, BoundaryOnLatticeIsIncluded) {
   // Every edge lies exactly on lattice lines (up to float rounding of i * 0.1f).
   EXPECT_EQ(fill(Shape::box(0.15f, 0.1f, {0.15f, 0.1f}), Transform{}, 0.1f).size(), 12u);  // 4x3
-  EXPECT_EQ(fill(Shape::box(1.0f, 1.0f), Transform{}, 0.5f).size(), 25u);                 // 5x5
+  EXPECT_EQ(fill(Shape::box(1.0f, 1.0f), Transform{}, 0.5f).size(), 25u);                  // 5x5
   EXPECT_EQ(fill(Shape::box(1.0f, 1.0f), Transform{{0.25f, 0.0f}, 0.0f}, 0.5f).size(), 20u);
   // A box smaller than the stride around a lattice point holds just that point.
   const auto one = fill(Shape::box(0.01f, 0.01f, {0.5f, 0.5f}), Transform{}, 0.5f);
@@ -184,9 +183,7 @@ TEST(ShapesFill, CircleMatchesAreaAndBruteForce) {
   // Lattice-count error of a disc is far below its perimeter in lattice steps (~214).
   EXPECT_NEAR(static_cast<double>(pts.size()), expected, 30.0);
   for (const Vec2& p : pts) EXPECT_LE(std::hypot(p.x - c.x, p.y - c.y), r + 2e-4 * s);
-  expectMatchesOracle(circle, Transform{}, s, [&](double x, double y) {
-    return r - std::hypot(x - c.x, y - c.y);
-  });
+  expectMatchesOracle(circle, Transform{}, s, [&](double x, double y) { return r - std::hypot(x - c.x, y - c.y); });
   // Rotated and translated: the centre moves, the lattice stays world-aligned.
   const Transform xf{{-3.3f, 2.1f}, 0.7f};
   expectMatchesOracle(circle, xf, s, [&](double x, double y) {
@@ -218,8 +215,7 @@ TEST(ShapesFill, RotatedBoxMatchesBruteForce) {
 
 TEST(ShapesFill, RotatedTranslatedPolygonMatchesBruteForce) {
   // Irregular convex hexagon given clockwise: the factory must normalise it.
-  std::vector<Vec2> cw = {{0.0f, 1.0f}, {0.9f, 0.6f}, {1.1f, -0.4f},
-                          {0.2f, -1.2f}, {-0.8f, -0.7f}, {-1.0f, 0.3f}};
+  std::vector<Vec2> cw = {{0.0f, 1.0f}, {0.9f, 0.6f}, {1.1f, -0.4f}, {0.2f, -1.2f}, {-0.8f, -0.7f}, {-1.0f, 0.3f}};
   const Shape poly = Shape::polygon(cw);
   std::vector<Vec2> ccw(cw.rbegin(), cw.rend());
   ASSERT_GT(polygonMargin(poly.vertices, 0.0, 0.0), 0.0) << "not stored counter-clockwise";
@@ -247,27 +243,37 @@ TEST(ShapesFill, InvalidArguments) {
   const Shape box = Shape::box(1.0f, 1.0f);
   std::vector<Vec2> out = {{7.0f, 7.0f}};
   for (float stride : {0.0f, -0.1f, kNaN, kInf}) {
-    expectError([&] { fillShape(box, Transform{}, stride, out); }, ErrorCode::kInvalidArgument,
-                "stride");
+    expectError([&] { fillShape(box, Transform{}, stride, out); }, ErrorCode::kInvalidArgument, "stride");
   }
-  expectError([&] { fillShape(box, Transform{{kNaN, 0.0f}, 0.0f}, 0.1f, out); },
-              ErrorCode::kInvalidArgument, "transform");
-  expectError([&] { fillShape(box, Transform{{}, kInf}, 0.1f, out); },
-              ErrorCode::kInvalidArgument, "transform");
+  expectError(
+      [&] {
+        fillShape(box, Transform{{kNaN, 0.0f}, 0.0f}, 0.1f, out);
+      },
+      ErrorCode::kInvalidArgument, "transform");
+  expectError([&] { fillShape(box, Transform{{}, kInf}, 0.1f, out); }, ErrorCode::kInvalidArgument, "transform");
   // 4e8 points > 2^28: refused before allocating.
-  expectError([&] { fillShape(Shape::box(5000.0f, 5000.0f), Transform{}, 0.5f, out); },
-              ErrorCode::kInvalidArgument, "lattice points");
+  expectError([&] { fillShape(Shape::box(5000.0f, 5000.0f), Transform{}, 0.5f, out); }, ErrorCode::kInvalidArgument,
+              "lattice points");
   // Lattice indices too large for float coordinates.
-  expectError([&] { fillShape(Shape::circle({1e6f, 0.0f}, 1.0f), Transform{}, 1e-3f, out); },
-              ErrorCode::kInvalidArgument, "lattice index");
+  expectError(
+      [&] {
+        fillShape(Shape::circle({1e6f, 0.0f}, 1.0f), Transform{}, 1e-3f, out);
+      },
+      ErrorCode::kInvalidArgument, "lattice index");
   // Too many stroke points.
-  expectError([&] { fillShape(Shape::edge({0, 0}, {1e6f, 0}), Transform{}, 1e-3f, out); },
-              ErrorCode::kInvalidArgument, "stroke");
+  expectError(
+      [&] {
+        fillShape(Shape::edge({0, 0}, {1e6f, 0}), Transform{}, 1e-3f, out);
+      },
+      ErrorCode::kInvalidArgument, "stroke");
   ASSERT_EQ(out.size(), 1u);  // unchanged on error
   EXPECT_EQ(out[0].x, 7.0f);
   // An invalid hand-built shape is rejected by fillShape too.
-  expectInvalidShape([&] { fillShape(Shape{ShapeType::kCircle, {}, -1.0f, {}, false}, Transform{}, 0.1f, out); },
-                     "radius");
+  expectInvalidShape(
+      [&] {
+        fillShape(Shape{ShapeType::kCircle, {}, -1.0f, {}, false}, Transform{}, 0.1f, out);
+      },
+      "radius");
 }
 
 // ---------------------------------------------------------------- containment
@@ -319,8 +325,7 @@ TEST(ShapesContains, CircleEdgesChainsAndArguments) {
   EXPECT_FALSE(shapeContains(Shape::chain({{0, 0}, {1, 0}, {1, 1}}, true), Transform{}, {0.9f, 0.1f}));
   expectError([&] { shapeContains(c, xf, {0, 0}, -1.0f); }, ErrorCode::kInvalidArgument, "tolerance");
   expectError([&] { shapeContains(c, xf, {0, 0}, kNaN); }, ErrorCode::kInvalidArgument, "tolerance");
-  expectError([&] { shapeContains(c, Transform{{}, kNaN}, {0, 0}); }, ErrorCode::kInvalidArgument,
-              "transform");
+  expectError([&] { shapeContains(c, Transform{{}, kNaN}, {0, 0}); }, ErrorCode::kInvalidArgument, "transform");
   EXPECT_TRUE(isFilled(c));
   EXPECT_TRUE(isFilled(Shape::box(1, 1)));
   EXPECT_FALSE(isFilled(Shape::edge({0, 0}, {1, 0})));
@@ -479,21 +484,34 @@ TEST(ShapesValidation, HandBuiltShapes) {
   EXPECT_NO_THROW(validateShape(Shape{ShapeType::kCircle, {1, 1}, 2.0f, {}, false}));
   EXPECT_NO_THROW(validateShape(Shape{ShapeType::kPolygon, {}, 0, {{0, 0}, {1, 0}, {0, 1}}, false}));
   expectInvalidShape([] { validateShape(Shape{}); }, "radius");  // default circle: radius 0
-  expectInvalidShape([] { validateShape(Shape{ShapeType::kPolygon, {}, 0, {{0, 0}, {0, 1}, {1, 0}}, false}); },
-                     "clockwise");
+  expectInvalidShape(
+      [] {
+        validateShape(Shape{ShapeType::kPolygon, {}, 0, {{0, 0}, {0, 1}, {1, 0}}, false});
+      },
+      "clockwise");
   expectInvalidShape([] { validateShape(Shape{ShapeType::kPolygon, {}, 0, {}, false}); }, "fewer than 3");
   expectInvalidShape(
-      [] { validateShape(Shape{ShapeType::kPolygon, {}, 0, {{0, 0}, {2, 1}, {0, 2}, {1, 1}}, false}); },
+      [] {
+        validateShape(Shape{ShapeType::kPolygon, {}, 0, {{0, 0}, {2, 1}, {0, 2}, {1, 1}}, false});
+      },
       "not convex");
-  expectInvalidShape([] { validateShape(Shape{ShapeType::kEdge, {}, 0, {{0, 0}, {1, 0}, {2, 0}}, false}); },
-                     "exactly 2");
-  expectInvalidShape([] { validateShape(Shape{ShapeType::kChain, {}, 0, {{0, 0}, {1, 0}}, true}); },
-                     "at least 3");
+  expectInvalidShape(
+      [] {
+        validateShape(Shape{ShapeType::kEdge, {}, 0, {{0, 0}, {1, 0}, {2, 0}}, false});
+      },
+      "exactly 2");
+  expectInvalidShape([] { validateShape(Shape{ShapeType::kChain, {}, 0, {{0, 0}, {1, 0}}, true}); }, "at least 3");
   // The other entry points validate too.
-  expectInvalidShape([] { shapeAabb(Shape{ShapeType::kEdge, {}, 0, {{0, 0}, {0, 0}}, false}, Transform{}); },
-                     "zero length");
-  expectInvalidShape([] { shapeContains(Shape{ShapeType::kPolygon, {}, 0, {}, false}, Transform{}, {0, 0}); },
-                     "fewer than 3");
+  expectInvalidShape(
+      [] {
+        shapeAabb(Shape{ShapeType::kEdge, {}, 0, {{0, 0}, {0, 0}}, false}, Transform{});
+      },
+      "zero length");
+  expectInvalidShape(
+      [] {
+        shapeContains(Shape{ShapeType::kPolygon, {}, 0, {}, false}, Transform{}, {0, 0});
+      },
+      "fewer than 3");
 }
 
 }  // namespace

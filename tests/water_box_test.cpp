@@ -1,8 +1,8 @@
+#include "water_box.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "water_box.h"
 
 namespace surge {
 namespace {

@@ -55,8 +55,8 @@ class AlignedArray {
     const std::size_t grown = n;
     const std::size_t padded = (grown + simd::kPadElements - 1) / simd::kPadElements * simd::kPadElements;
     // Extra kPadElements so a vector load starting at the last element stays in bounds.
-    T* fresh = static_cast<T*>(::operator new((padded + simd::kPadElements) * sizeof(T),
-                                              std::align_val_t{simd::kAlignment}));
+    T* fresh =
+        static_cast<T*>(::operator new ((padded + simd::kPadElements) * sizeof(T), std::align_val_t{simd::kAlignment}));
     std::memset(static_cast<void*>(fresh), 0, (padded + simd::kPadElements) * sizeof(T));
     if (size_ != 0) std::memcpy(static_cast<void*>(fresh), data_, size_ * sizeof(T));
     release();
@@ -89,7 +89,7 @@ class AlignedArray {
 
  private:
   void release() {
-    if (data_ != nullptr) ::operator delete(static_cast<void*>(data_), std::align_val_t{simd::kAlignment});
+    if (data_ != nullptr) ::operator delete (static_cast<void*>(data_), std::align_val_t{simd::kAlignment});
     data_ = nullptr;
     capacity_ = 0;
   }

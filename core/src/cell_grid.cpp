@@ -125,9 +125,11 @@ bool computeCellKeys(const CellGrid& grid, std::span<const float> x, std::span<c
   return true;
 }
 
-template bool computeCellKeys<simd::ScalarLanes>(const CellGrid&, std::span<const float>, std::span<const float>, CellKeys&);
+template bool computeCellKeys<simd::ScalarLanes>(const CellGrid&, std::span<const float>, std::span<const float>,
+                                                 CellKeys&);
 #if SURGE_SIMD
-template bool computeCellKeys<simd::WideLanes>(const CellGrid&, std::span<const float>, std::span<const float>, CellKeys&);
+template bool computeCellKeys<simd::WideLanes>(const CellGrid&, std::span<const float>, std::span<const float>,
+                                               CellKeys&);
 #endif
 
 }  // namespace surge::detail

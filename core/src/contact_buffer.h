@@ -12,17 +12,13 @@
 namespace surge::detail {
 
 struct ContactBuffer {
-  AlignedArray<std::uint32_t> a, b;    // Particle indices, a < b.
-  AlignedArray<float> weight;          // 1 - d / D.
+  AlignedArray<std::uint32_t> a, b;      // Particle indices, a < b.
+  AlignedArray<float> weight;            // 1 - d / D.
   AlignedArray<float> normalX, normalY;  // Unit vector from a to b.
 
   std::size_t size() const { return a.size(); }
-  void clear() {
-    a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear();
-  }
-  void reserve(std::size_t n) {
-    a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n);
-  }
+  void clear() { a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(); }
+  void reserve(std::size_t n) { a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n); }
   void reserveExact(std::size_t n) {
     a.reserveExact(n), b.reserveExact(n), weight.reserveExact(n), normalX.reserveExact(n), normalY.reserveExact(n);
   }

@@ -22,11 +22,11 @@ struct ParticleStore {
   AlignedArray<float> weight;  // Sum of contact weights, recomputed each substep.
 
   // Cold: bookkeeping and API.
-  AlignedArray<std::uint32_t> slot;        // Handle slot (stable identity).
-  AlignedArray<std::int32_t> group;        // Group slot or kNoGroup.
+  AlignedArray<std::uint32_t> slot;  // Handle slot (stable identity).
+  AlignedArray<std::int32_t> group;  // Group slot or kNoGroup.
   AlignedArray<Color> color;
   AlignedArray<std::uintptr_t> userData;
-  AlignedArray<float> lifetime;            // Seconds left; +inf for forever.
+  AlignedArray<float> lifetime;  // Seconds left; +inf for forever.
 
   std::size_t size() const { return positionX.size(); }
   void reserve(std::size_t n);
@@ -38,7 +38,6 @@ struct ParticleStore {
   /// Returns the new count.
   std::size_t compact(std::span<const std::uint8_t> keep);
 };
-
 
 /// newArray[i] = array[order[i]] for the hot arrays (positions, velocities, flags).
 void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order);

@@ -20,7 +20,8 @@ namespace {
 [[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
 
 void checkFlags(std::uint32_t flags, const char* where) {
-  if ((flags & ~kAllParticleFlags) != 0) fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
+  if ((flags & ~kAllParticleFlags) != 0)
+    fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
 }
 
 void checkLifetime(float lifetime, const char* where) {
@@ -184,7 +185,8 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   SystemState& s = *state_;
   checkNotStepping(s);
   checkFlags(def.flags, "createGroup");
-  if ((def.groupFlags & ~kAllGroupFlags) != 0) fail(ErrorCode::kInvalidArgument, "createGroup: unknown group flag bits");
+  if ((def.groupFlags & ~kAllGroupFlags) != 0)
+    fail(ErrorCode::kInvalidArgument, "createGroup: unknown group flag bits");
   checkLifetime(def.lifetime, "createGroup");
   if (!isFinite(def.position) || !std::isfinite(def.angle) || !isFinite(def.linearVelocity) ||
       !std::isfinite(def.angularVelocity))
@@ -222,8 +224,8 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   detail::GroupRecord& group = s.groups[slot];
   group = detail::GroupRecord{def.flags, def.groupFlags, def.strength, def.userData, {}, true};
   ++s.liveGroupCount;
-  const std::size_t first =
-      appendParticles(s, points.size(), def.flags, def.color, def.userData, def.lifetime, static_cast<std::int32_t>(slot));
+  const std::size_t first = appendParticles(s, points.size(), def.flags, def.color, def.userData, def.lifetime,
+                                            static_cast<std::int32_t>(slot));
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::size_t i = first + k;
     s.particles.positionX[i] = points[k].x, s.particles.positionY[i] = points[k].y;
@@ -407,7 +409,9 @@ void updateDef(SystemState& s, Change change) {
 
 }  // namespace
 
-void ParticleSystem::setRadius(float radius) { updateDef(*state_, [&](ParticleSystemDef& d) { d.radius = radius; }); }
+void ParticleSystem::setRadius(float radius) {
+  updateDef(*state_, [&](ParticleSystemDef& d) { d.radius = radius; });
+}
 
 void ParticleSystem::setDamping(float dampingStrength) {
   updateDef(*state_, [&](ParticleSystemDef& d) { d.dampingStrength = dampingStrength; });
@@ -417,7 +421,9 @@ void ParticleSystem::setGravityScale(float gravityScale) {
   updateDef(*state_, [&](ParticleSystemDef& d) { d.gravityScale = gravityScale; });
 }
 
-void ParticleSystem::setGravity(Vec2 gravity) { updateDef(*state_, [&](ParticleSystemDef& d) { d.gravity = gravity; }); }
+void ParticleSystem::setGravity(Vec2 gravity) {
+  updateDef(*state_, [&](ParticleSystemDef& d) { d.gravity = gravity; });
+}
 
 void ParticleSystem::setSimdEnabled(bool enabled) {
   checkNotStepping(*state_);

@@ -36,8 +36,7 @@ struct BatchImpulses {
   alignas(simd::kAlignment) float fxB[kSolveBatch], fyB[kSolveBatch];
 };
 
-inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const BatchImpulses& f, float* vx,
-                       float* vy) {
+inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const BatchImpulses& f, float* vx, float* vy) {
   for (std::size_t k = 0; k < kSolveBatch; ++k) {
     vx[ia[k]] += f.fxA[k], vy[ia[k]] += f.fyA[k];
     vx[ib[k]] -= f.fxB[k], vy[ib[k]] -= f.fyB[k];
@@ -71,8 +70,8 @@ inline void storeImpulses(typename Lanes::F impulse, typename Lanes::F normalX, 
 }
 
 template <class Lanes, bool kWalls>
-void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                const ContactSolveParams& p, const std::uint32_t* flags) {
+void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy, const ContactSolveParams& p,
+                const std::uint32_t* flags) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;

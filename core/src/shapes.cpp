@@ -35,17 +35,12 @@ std::string fmt(Vec2 v) {
   return os.str();
 }
 
-[[noreturn]] void failShape(const std::string& message) {
-  throw Error(ErrorCode::kInvalidShape, message);
-}
-[[noreturn]] void failArg(const std::string& message) {
-  throw Error(ErrorCode::kInvalidArgument, message);
-}
+[[noreturn]] void failShape(const std::string& message) { throw Error(ErrorCode::kInvalidShape, message); }
+[[noreturn]] void failArg(const std::string& message) { throw Error(ErrorCode::kInvalidArgument, message); }
 
 void checkTransform(const Transform& xf) {
   if (!isFinite(xf.position) || !std::isfinite(xf.angle)) {
-    failArg("transform is not finite: position " + fmt(xf.position) + ", angle " +
-            fmt(xf.angle));
+    failArg("transform is not finite: position " + fmt(xf.position) + ", angle " + fmt(xf.angle));
   }
 }
 
@@ -100,9 +95,8 @@ int checkPolygon(const std::vector<Vec2>& v, const std::string& what) {
 
   for (std::size_t i = 0; i < n; ++i) {
     if (std::hypot(edgeX(i), edgeY(i)) <= kRelTol * diag) {
-      failShape(what + ": consecutive vertices " + std::to_string(i) + " " + fmt(v[i]) +
-                " and " + std::to_string((i + 1) % n) + " " + fmt(v[(i + 1) % n]) +
-                " are duplicates (or nearly coincident)");
+      failShape(what + ": consecutive vertices " + std::to_string(i) + " " + fmt(v[i]) + " and " +
+                std::to_string((i + 1) % n) + " " + fmt(v[(i + 1) % n]) + " are duplicates (or nearly coincident)");
     }
   }
 
@@ -119,9 +113,8 @@ int checkPolygon(const std::vector<Vec2>& v, const std::string& what) {
     failShape(what + ": all vertices are collinear (degenerate, zero area)");
   }
   if (firstPos != n && firstNeg != n) {
-    failShape(what + ": is not convex (it turns left at vertex " + std::to_string(firstPos) +
-              " and right at vertex " + std::to_string(firstNeg) +
-              "; self-intersecting or concave)");
+    failShape(what + ": is not convex (it turns left at vertex " + std::to_string(firstPos) + " and right at vertex " +
+              std::to_string(firstNeg) + "; self-intersecting or concave)");
   }
   const int sign = firstPos != n ? 1 : -1;
 
@@ -134,15 +127,13 @@ int checkPolygon(const std::vector<Vec2>& v, const std::string& what) {
     const double ax = edgeX(p), ay = edgeY(p), bx = edgeX(i), by = edgeY(i);
     const double cr = sign * (ax * by - ay * bx), dt = ax * bx + ay * by;
     if (std::abs(cr) <= kSinTol * std::hypot(ax, ay) * std::hypot(bx, by) && dt < 0.0) {
-      failShape(what + ": is not convex: it folds back on itself at vertex " +
-                std::to_string(i) + " " + fmt(v[i]));
+      failShape(what + ": is not convex: it folds back on itself at vertex " + std::to_string(i) + " " + fmt(v[i]));
     }
     turning += std::atan2(cr, dt);
   }
   if (turning > 3.0 * std::numbers::pi) {
     failShape(what + ": is self-intersecting (non-convex): the outline winds around " +
-              std::to_string(static_cast<long>(std::lround(turning / (2.0 * std::numbers::pi)))) +
-              " times");
+              std::to_string(static_cast<long>(std::lround(turning / (2.0 * std::numbers::pi)))) + " times");
   }
 
   // Shoelace relative to vertex 0 (better conditioned far from the origin).
@@ -191,13 +182,13 @@ void checkChain(const Shape& shape) {
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (v[i] == v[i + 1]) {
-      failShape(what + ": segment " + std::to_string(i) + " has zero length (duplicate vertices " +
-                std::to_string(i) + " and " + std::to_string(i + 1) + " at " + fmt(v[i]) + ")");
+      failShape(what + ": segment " + std::to_string(i) + " has zero length (duplicate vertices " + std::to_string(i) +
+                " and " + std::to_string(i + 1) + " at " + fmt(v[i]) + ")");
     }
   }
   if (shape.loop && v[n - 1] == v[0]) {
-    failShape(what + ": closing segment has zero length (the last vertex repeats the first " +
-              fmt(v[0]) + "; a loop closes implicitly)");
+    failShape(what + ": closing segment has zero length (the last vertex repeats the first " + fmt(v[0]) +
+              "; a loop closes implicitly)");
   }
 }
 
@@ -333,8 +324,7 @@ class Region {
     for (std::size_t k = 0; k < n; ++k) {
       const Vec2 a = v[k], b = v[(k + 1) % n];
       const double ex = double{b.x} - a.x, ey = double{b.y} - a.y;
-      clip(ex * (ay - a.y) - ey * (ax - a.x) + tol_ * std::sqrt(ex * ex + ey * ey),
-           ex * dy - ey * dx);
+      clip(ex * (ay - a.y) - ey * (ax - a.x) + tol_ * std::sqrt(ex * ex + ey * ey), ex * dy - ey * dx);
     }
   }
 
@@ -357,9 +347,8 @@ double latticeCoord(std::int64_t i, double stride) {
 
 std::int64_t latticeIndex(double v, const char* axis) {
   if (!(std::abs(v) <= kMaxLatticeIndex)) {
-    failArg(std::string("fillShape: lattice index along ") + axis + " would be " + fmt(v) +
-            ", beyond +-" + fmt(kMaxLatticeIndex) +
-            " (shape too far from the origin for this stride)");
+    failArg(std::string("fillShape: lattice index along ") + axis + " would be " + fmt(v) + ", beyond +-" +
+            fmt(kMaxLatticeIndex) + " (shape too far from the origin for this stride)");
   }
   return static_cast<std::int64_t>(v);
 }
@@ -403,8 +392,8 @@ void fillRegion(const Shape& shape, const Transform& xf, float stride, std::vect
     rowRange(y, lo, hi);
     if (hi >= lo) count += static_cast<std::size_t>(hi - lo + 1);
     if (count > kMaxFillPoints) {
-      failArg("fillShape: more than " + std::to_string(kMaxFillPoints) +
-              " lattice points (stride " + fmt(stride) + " is too small for this shape)");
+      failArg("fillShape: more than " + std::to_string(kMaxFillPoints) + " lattice points (stride " + fmt(stride) +
+              " is too small for this shape)");
     }
   }
   // Pass 2: emit, row-major (j ascending, then i ascending).
@@ -444,8 +433,8 @@ void strokeShape(const Shape& shape, const Transform& xf, float stride, std::vec
     total += intervals[k];
   }
   if (total > static_cast<double>(kMaxFillPoints)) {
-    failArg("fillShape: stroke would have " + fmt(total) + " points, more than " +
-            std::to_string(kMaxFillPoints) + " (stride " + fmt(stride) + " is too small)");
+    failArg("fillShape: stroke would have " + fmt(total) + " points, more than " + std::to_string(kMaxFillPoints) +
+            " (stride " + fmt(stride) + " is too small)");
   }
   out.reserve(out.size() + static_cast<std::size_t>(total));
   for (std::size_t k = 0; k < segments; ++k) {
@@ -533,8 +522,9 @@ void validateShape(const Shape& shape) {
       return;
     case ShapeType::kPolygon:
       if (checkPolygon(shape.vertices, "polygon") < 0) {
-        failShape("polygon: vertices are clockwise; a stored polygon must be counter-clockwise "
-                  "(Shape::polygon normalises the winding)");
+        failShape(
+            "polygon: vertices are clockwise; a stored polygon must be counter-clockwise "
+            "(Shape::polygon normalises the winding)");
       }
       return;
     case ShapeType::kEdge:
@@ -547,9 +537,7 @@ void validateShape(const Shape& shape) {
   failShape("shape: unknown type " + std::to_string(static_cast<int>(shape.type)));
 }
 
-bool isFilled(const Shape& shape) {
-  return shape.type == ShapeType::kCircle || shape.type == ShapeType::kPolygon;
-}
+bool isFilled(const Shape& shape) { return shape.type == ShapeType::kCircle || shape.type == ShapeType::kPolygon; }
 
 Aabb shapeAabb(const Shape& shape, const Transform& xf) {
   validateShape(shape);

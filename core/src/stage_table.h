@@ -41,10 +41,12 @@ constexpr bool stageNeeded(Stage stage, std::uint32_t features) {
   return need == 0 || (features & need) != 0;
 }
 
-static_assert([] {
-  for (std::size_t i = 0; i < kStageCount; ++i)
-    if (static_cast<std::size_t>(kStageTable[i].stage) != i) return false;
-  return true;
-}(), "kStageTable must list the stages in enum order");
+static_assert(
+    [] {
+      for (std::size_t i = 0; i < kStageCount; ++i)
+        if (static_cast<std::size_t>(kStageTable[i].stage) != i) return false;
+      return true;
+    }(),
+    "kStageTable must list the stages in enum order");
 
 }  // namespace surge::detail

@@ -8,10 +8,10 @@
 // Every loop uses fixed chunks or tiles that depend on the data only, and every sum runs
 // in a fixed order, so the state after a step is the same bits for any thread count.
 
+#include <oneapi/tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
-
-#include <oneapi/tbb/task_arena.h>
 #include <cmath>
 
 #include "contacts.h"
@@ -67,8 +67,7 @@ bool stageCellKeys(SystemState& s) {
   ParticleStore& p = s.particles;
   s.grid = computeCellGrid(p.positionX.span(), p.positionY.span(), s.substep.diameter);
   withLanes(s.useSimd, [&](auto lanes) {
-    s.keysWereSorted =
-        computeCellKeys<decltype(lanes)>(s.grid, p.positionX.span(), p.positionY.span(), s.keys);
+    s.keysWereSorted = computeCellKeys<decltype(lanes)>(s.grid, p.positionX.span(), p.positionY.span(), s.keys);
   });
   return true;
 }
@@ -151,7 +150,8 @@ bool stageContacts(SystemState& s) {
   std::size_t scratchCapacity = 0;
   for (const Tile& tile : s.tiles)
     scratchCapacity = std::max<std::size_t>(scratchCapacity, kReservedContactsPerParticle * (tile.end - tile.begin));
-  for (const ContactBuffer& scratch : s.threadScratch) scratchCapacity = std::max(scratchCapacity, scratch.a.capacity());
+  for (const ContactBuffer& scratch : s.threadScratch)
+    scratchCapacity = std::max(scratchCapacity, scratch.a.capacity());
   for (ContactBuffer& scratch : s.threadScratch) scratch.reserveExact(scratchCapacity);
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {

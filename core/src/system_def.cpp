@@ -54,20 +54,34 @@ std::int32_t recommendedParticleIterations(Vec2 gravity, float radius, float tim
 
 std::string_view stageName(Stage stage) {
   switch (stage) {
-    case Stage::kLifetimes: return "lifetimes";
-    case Stage::kZombies: return "zombies";
-    case Stage::kCellKeys: return "cellKeys";
-    case Stage::kSort: return "sort";
-    case Stage::kReorder: return "reorder";
-    case Stage::kReorderCold: return "reorderCold";
-    case Stage::kTiles: return "tiles";
-    case Stage::kContacts: return "contacts";
-    case Stage::kWeights: return "weights";
-    case Stage::kPressureField: return "pressureField";
-    case Stage::kPressureDamping: return "pressureDamping";
-    case Stage::kWall: return "wall";
-    case Stage::kIntegrate: return "integrate";
-    case Stage::kCount: break;
+    case Stage::kLifetimes:
+      return "lifetimes";
+    case Stage::kZombies:
+      return "zombies";
+    case Stage::kCellKeys:
+      return "cellKeys";
+    case Stage::kSort:
+      return "sort";
+    case Stage::kReorder:
+      return "reorder";
+    case Stage::kReorderCold:
+      return "reorderCold";
+    case Stage::kTiles:
+      return "tiles";
+    case Stage::kContacts:
+      return "contacts";
+    case Stage::kWeights:
+      return "weights";
+    case Stage::kPressureField:
+      return "pressureField";
+    case Stage::kPressureDamping:
+      return "pressureDamping";
+    case Stage::kWall:
+      return "wall";
+    case Stage::kIntegrate:
+      return "integrate";
+    case Stage::kCount:
+      break;
   }
   return "unknown";
 }

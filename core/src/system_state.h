@@ -54,11 +54,11 @@ struct SystemState {
   CellKeys keys;
   bool keysWereSorted = false;
   AlignedArray<std::uint32_t> coldOrder, coldOrderSpare;  // Sort orders of this step, composed.
-  bool coldPending = false;  // Cold arrays lag the hot ones by coldOrder.
+  bool coldPending = false;                               // Cold arrays lag the hot ones by coldOrder.
   parallel::RadixSorter sorter;
   std::vector<Tile> tiles;
-  std::vector<ContactBuffer> tileContacts;  // One per tile, batched solve layout; grows only.
-  std::vector<ContactBuffer> threadScratch; // Contact search output before batching, one per worker.
+  std::vector<ContactBuffer> tileContacts;   // One per tile, batched solve layout; grows only.
+  std::vector<ContactBuffer> threadScratch;  // Contact search output before batching, one per worker.
   AlignedArray<float> pressure;
   AlignedArray<std::uint8_t> keep;  // Compaction mask.
 

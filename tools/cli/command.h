@@ -4,15 +4,14 @@
 /// the command line is parsed the one that was chosen runs.
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 
 namespace surge::cli {
 
 /// A registered subcommand.
 struct Command {
-  CLI::App* app = nullptr;    ///< The CLI11 subcommand (parsed() tells whether it was chosen).
-  std::function<int()> run;   ///< Runs it; returns the process exit code.
+  CLI::App* app = nullptr;   ///< The CLI11 subcommand (parsed() tells whether it was chosen).
+  std::function<int()> run;  ///< Runs it; returns the process exit code.
 };
 
 }  // namespace surge::cli

@@ -76,7 +76,7 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (std::size_t s = 0; s < kStageCount; ++s) {
     stages[std::string(stageName(static_cast<Stage>(s)))] = {{"median_ms", tidy(quantile(stageMs[s], 0.5))},
-                                                              {"runs", last.stageRuns[s]}};
+                                                             {"runs", last.stageRuns[s]}};
   }
   const double substepsPerSecond =
       perStep.median > 0.0 ? double(system.particleCount()) * last.substeps / (perStep.median * 1e-3) : 0.0;

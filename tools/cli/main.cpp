@@ -3,7 +3,6 @@
 // Exit codes: 0 success, 2 bad arguments, 1 an error while running (message on stderr).
 
 #include <CLI/CLI.hpp>
-
 #include <exception>
 #include <iostream>
 #include <vector>

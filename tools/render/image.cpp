@@ -19,13 +19,15 @@ Image::Image(int width, int height, Rgba fill) : width_(width), height_(height) 
 }
 
 Rgba Image::at(int x, int y) const {
-  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 4;
+  const std::size_t i =
+      (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 4;
   return {bytes_[i], bytes_[i + 1], bytes_[i + 2], bytes_[i + 3]};
 }
 
 void Image::set(int x, int y, Rgba c) {
   if (x < 0 || y < 0 || x >= width_ || y >= height_) return;
-  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 4;
+  const std::size_t i =
+      (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 4;
   bytes_[i] = c.r;
   bytes_[i + 1] = c.g;
   bytes_[i + 2] = c.b;

@@ -14,19 +14,19 @@ namespace surge::render {
 
 /// How to draw a picture.
 struct PictureOptions {
-  int width = 1200;                    ///< Image width (pixel), >= 32.
-  int maxHeight = 4800;                ///< Cap on the image height (pixel); tall scenes shrink.
-  int marginPixels = 24;               ///< Empty border around the particles (pixel), >= 0.
+  int width = 1200;       ///< Image width (pixel), >= 32.
+  int maxHeight = 4800;   ///< Cap on the image height (pixel); tall scenes shrink.
+  int marginPixels = 24;  ///< Empty border around the particles (pixel), >= 0.
   Rgba background{255, 255, 255, 255};
-  Rgba ink{40, 40, 40, 255};           ///< Scale bar and text.
-  bool annotate = true;                ///< Draw the scale bar and time strip at the bottom.
+  Rgba ink{40, 40, 40, 255};  ///< Scale bar and text.
+  bool annotate = true;       ///< Draw the scale bar and time strip at the bottom.
 };
 
 /// The world-to-image mapping of a picture: world (x, y) in metres to image coordinates in
 /// pixels, x to the right, y downwards (pixel (i, j) covers [i, i+1) x [j, j+1)).
 struct PictureFrame {
-  double worldLeft = 0.0;       ///< World x (metre) at the image's left edge.
-  double worldTop = 0.0;        ///< World y (metre) at the image's top edge.
+  double worldLeft = 0.0;  ///< World x (metre) at the image's left edge.
+  double worldTop = 0.0;   ///< World y (metre) at the image's top edge.
   double pixelsPerMetre = 1.0;
 
   double toImageX(double x) const { return (x - worldLeft) * pixelsPerMetre; }

@@ -34,14 +34,22 @@ constexpr Glyph kUnknown = {0b11111, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001
 const Glyph& glyphFor(char c) {
   if (c >= '0' && c <= '9') return kDigits[static_cast<std::size_t>(c - '0')];
   switch (c) {
-    case '.': return kDot;
-    case '-': return kMinus;
-    case '=': return kEquals;
-    case 's': return kS;
-    case 'm': return kM;
-    case 't': return kT;
-    case ' ': return kSpace;
-    default: return kUnknown;
+    case '.':
+      return kDot;
+    case '-':
+      return kMinus;
+    case '=':
+      return kEquals;
+    case 's':
+      return kS;
+    case 'm':
+      return kM;
+    case 't':
+      return kT;
+    case ' ':
+      return kSpace;
+    default:
+      return kUnknown;
   }
 }
 

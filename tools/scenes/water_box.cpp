@@ -29,12 +29,12 @@ ParticleSystem makeWaterBox(const WaterBoxOptions& o) {
   }
   ParticleGroupDef water;
   water.color = {40, 120, 230, 255};
-  const Shape block = Shape::box(0.5f * o.waterWidth, 0.5f * o.waterHeight, {0.5f * o.waterWidth, 0.5f * o.waterHeight});
+  const Shape block =
+      Shape::box(0.5f * o.waterWidth, 0.5f * o.waterHeight, {0.5f * o.waterWidth, 0.5f * o.waterHeight});
   water.shape = &block;
   system.createGroup(water);
   return system;
 }
-
 
 WaterBoxOptions waterBoxForCount(std::uint32_t particles, float radius, float maxDepth) {
   WaterBoxOptions o;

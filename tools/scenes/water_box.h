@@ -8,9 +8,9 @@ namespace surge::scenes {
 
 struct WaterBoxOptions {
   float radius = 0.05f;
-  float boxWidth = 2.0f;     // Inner width of the container (m).
-  float boxHeight = 2.0f;    // Inner height (m).
-  float waterWidth = 0.8f;   // Water block, in the lower-left corner (m).
+  float boxWidth = 2.0f;    // Inner width of the container (m).
+  float boxHeight = 2.0f;   // Inner height (m).
+  float waterWidth = 0.8f;  // Water block, in the lower-left corner (m).
   float waterHeight = 1.2f;
   std::int32_t threads = 1;
   float wallStride = 1.0f;  // In radii.

@@ -19,9 +19,9 @@ struct Color {
 
 /// One particle to create.
 struct ParticleDef {
-  std::uint32_t flags = 0;      ///< ParticleFlag bits.
-  Vec2 position;                ///< unit: metre; finite.
-  Vec2 velocity;                ///< unit: m/s; finite.
+  std::uint32_t flags = 0;  ///< ParticleFlag bits.
+  Vec2 position;            ///< unit: metre; finite.
+  Vec2 velocity;            ///< unit: m/s; finite.
   Color color;
   std::uintptr_t userData = 0;  ///< Opaque to Surge.
   float lifetime = 0.0f;        ///< unit: second; 0 means forever; >= 0 and finite.
@@ -42,18 +42,18 @@ struct ParticleBatchDef {
 /// A particle group: particles on a world-aligned lattice filling `shape` (circle, polygon)
 /// or stroking it (edge, chain), or at explicit `positions` (local coordinates) if given.
 struct ParticleGroupDef {
-  std::uint32_t flags = 0;        ///< ParticleFlag bits of every particle.
-  std::uint32_t groupFlags = 0;   ///< ParticleGroupFlag bits.
-  Vec2 position;                  ///< Group origin (unit: metre).
-  float angle = 0.0f;             ///< unit: radian.
-  Vec2 linearVelocity;            ///< unit: m/s, at the origin.
-  float angularVelocity = 0.0f;   ///< unit: rad/s about the origin.
+  std::uint32_t flags = 0;       ///< ParticleFlag bits of every particle.
+  std::uint32_t groupFlags = 0;  ///< ParticleGroupFlag bits.
+  Vec2 position;                 ///< Group origin (unit: metre).
+  float angle = 0.0f;            ///< unit: radian.
+  Vec2 linearVelocity;           ///< unit: m/s, at the origin.
+  float angularVelocity = 0.0f;  ///< unit: rad/s about the origin.
   Color color;
-  float strength = 1.0f;          ///< Cohesion strength of pairs/triads; >= 0.
-  float stride = 0.0f;            ///< Lattice pitch (unit: metre); 0 means 0.75 diameter.
-  float lifetime = 0.0f;          ///< unit: second; 0 means forever.
+  float strength = 1.0f;  ///< Cohesion strength of pairs/triads; >= 0.
+  float stride = 0.0f;    ///< Lattice pitch (unit: metre); 0 means 0.75 diameter.
+  float lifetime = 0.0f;  ///< unit: second; 0 means forever.
   std::uintptr_t userData = 0;
-  const Shape* shape = nullptr;   ///< Shape in group-local coordinates, or null.
+  const Shape* shape = nullptr;     ///< Shape in group-local coordinates, or null.
   std::span<const Vec2> positions;  ///< Used when shape is null (local coordinates).
 };
 

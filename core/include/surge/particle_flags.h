@@ -10,8 +10,8 @@ namespace surge {
 /// Material and behaviour flags of one particle (bit set).
 enum ParticleFlag : std::uint32_t {
   kWaterParticle = 0,
-  kZombieParticle = 1u << 1,                  ///< Removed at the start of the next step.
-  kWallParticle = 1u << 2,                    ///< Never moves (zero velocity, infinite mass).
+  kZombieParticle = 1u << 1,  ///< Removed at the start of the next step.
+  kWallParticle = 1u << 2,    ///< Never moves (zero velocity, infinite mass).
   kSpringParticle = 1u << 3,
   kElasticParticle = 1u << 4,
   kViscousParticle = 1u << 5,

@@ -12,13 +12,13 @@ namespace surge {
 /// Everything a ParticleSystem is created from. Validated on creation: an invalid value is
 /// a surge::Error (kInvalidArgument) naming the field.
 struct ParticleSystemDef {
-  float radius = 1.0f;          ///< Particle radius (unit: metre); > 0 and finite.
-  float density = 1.0f;         ///< Mass per area (unit: kg/m^2); > 0.
-  Vec2 gravity{0.0f, -10.0f};   ///< World gravity (unit: m/s^2), finite.
-  float gravityScale = 1.0f;    ///< Multiplies gravity for the particles.
-  std::uint32_t maxCount = 0;   ///< Particle capacity; 0 means unlimited.
-  bool strictContactCheck = false;  ///< Body-contact option (used with the Box2D bridge).
-  bool destroyByAge = true;     ///< Particles with a lifetime are destroyed when it runs out.
+  float radius = 1.0f;                       ///< Particle radius (unit: metre); > 0 and finite.
+  float density = 1.0f;                      ///< Mass per area (unit: kg/m^2); > 0.
+  Vec2 gravity{0.0f, -10.0f};                ///< World gravity (unit: m/s^2), finite.
+  float gravityScale = 1.0f;                 ///< Multiplies gravity for the particles.
+  std::uint32_t maxCount = 0;                ///< Particle capacity; 0 means unlimited.
+  bool strictContactCheck = false;           ///< Body-contact option (used with the Box2D bridge).
+  bool destroyByAge = true;                  ///< Particles with a lifetime are destroyed when it runs out.
   float lifetimeGranularity = 1.0f / 60.0f;  ///< Lifetime resolution (unit: second); > 0.
 
   // Strengths (dimensionless unless noted); finite and >= 0.
