@@ -107,7 +107,8 @@ struct WideLanes {
   /// Native hardware gather: xsimd 8.1's batch::gather inserts lane by lane on AVX-512.
   static F gather(const float* base, I index) {
 #if defined(__AVX512F__)
-    return F(_mm512_i32gather_ps(index, base, 4));
+    // Masked form with a zero source: gcc 12's unmasked intrinsic reads an uninitialised one.
+    return F(_mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, index, base, 4));
 #elif defined(__AVX2__)
     return F(_mm256_i32gather_ps(base, index, 4));
 #else
@@ -120,7 +121,7 @@ struct WideLanes {
   }
   static I gather(const std::int32_t* base, I index) {
 #if defined(__AVX512F__)
-    return I(_mm512_i32gather_epi32(index, base, 4));
+    return I(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, index, base, 4));
 #elif defined(__AVX2__)
     return I(_mm256_i32gather_epi32(base, index, 4));
 #else
