@@ -14,6 +14,7 @@
 
 #include "cell_grid.h"
 #include "contact_buffer.h"
+#include "contacts.h"
 #include "integrate.h"
 #include "pressure.h"
 #include "surge/particle_flags.h"
@@ -210,19 +211,21 @@ void checkWallShareByHand() {
   p.linearDamping = 1.0f;
   p.quadraticDamping = 0.1f;
   {  // Pressure at rest: f = 0.1 * 0.4 * (2 + 3) = 0.2 along n = +x, all of it on particle 0.
-    const ContactBuffer c = batchedLayout({{0, 1, 0.4f, 1.0f, 0.0f}}, 0);
+    ContactBuffer c = batchedLayout({{0, 1, 0.4f, 1.0f, 0.0f}}, 0);
+    computeWallShares(c, flags.data());
     const std::vector<float> pressure{2.0f, 3.0f};
     std::vector<float> vx(2, 0.0f), vy(2, 0.0f);
-    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, flags.data());
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, true);
     EXPECT_NEAR(vx[0], -0.4f, 1e-6f);
     EXPECT_EQ(vx[1], 0.0f);
     EXPECT_EQ(vy[1], 0.0f);
   }
   {  // Damping of particle 0 running into the wall at 1 m/s: factor 0.3, v_0 = 1 - 2 * 0.3.
-    const ContactBuffer c = batchedLayout({{0, 1, 0.3f, 1.0f, 0.0f}}, 0);
+    ContactBuffer c = batchedLayout({{0, 1, 0.3f, 1.0f, 0.0f}}, 0);
+    computeWallShares(c, flags.data());
     const std::vector<float> pressure{0.0f, 0.0f};
     std::vector<float> vx{1.0f, 0.0f}, vy(2, 0.0f);
-    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, flags.data());
+    solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, true);
     EXPECT_NEAR(vx[0], 0.4f, 1e-6f);
     EXPECT_EQ(vx[1], 0.0f);
   }
@@ -349,8 +352,11 @@ TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
       const std::uint32_t* const variants[] = {nullptr, flags.data()};
       for (const std::uint32_t* wallFlags : variants) {
         std::vector<float> vxS = vx, vyS = vy, vxW = vx, vyW = vy;
-        solvePressureAndDamping<ScalarLanes>(contacts, pressure.data(), vxS.data(), vyS.data(), p, wallFlags);
-        solvePressureAndDamping<WideLanes>(contacts, pressure.data(), vxW.data(), vyW.data(), p, wallFlags);
+        ContactBuffer withShares = contacts;
+        if (wallFlags != nullptr) computeWallShares(withShares, wallFlags);
+        const bool shares = wallFlags != nullptr;
+        solvePressureAndDamping<ScalarLanes>(withShares, pressure.data(), vxS.data(), vyS.data(), p, shares);
+        solvePressureAndDamping<WideLanes>(withShares, pressure.data(), vxW.data(), vyW.data(), p, shares);
         const char* variant = wallFlags ? " (walls)" : "";
         EXPECT_TRUE(sameBits(vxS, vxW)) << count << " contacts, " << particles << " particles" << variant << ": vx at "
                                         << firstDifference(vxS, vxW);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "contacts.h"
 #include "pressure.h"
 #include "surge/simd/wide.h"
 #include "water_box.h"
@@ -25,7 +26,7 @@ detail::ContactBuffer oneContact(std::uint32_t a, std::uint32_t b, float weight)
 }
 
 TEST(WallParticles, PartnerTakesTheWholePairImpulse) {
-  const detail::ContactBuffer c = oneContact(0, 1, 0.5f);
+  detail::ContactBuffer c = oneContact(0, 1, 0.5f);
   const std::vector<float> pressure{2.0f, 2.0f, 0.0f};
   detail::ContactSolveParams params;
   params.velocityPerPressure = 0.1f;  // f = 0.1 * 0.5 * 4 = 0.2 along +x.
@@ -33,14 +34,15 @@ TEST(WallParticles, PartnerTakesTheWholePairImpulse) {
   params.quadraticDamping = 0.0f;
   std::vector<float> vx{0, 0, 0, 0}, vy{0, 0, 0, 0};
   const std::vector<std::uint32_t> waterAndWall{0, kWallParticle, 0};
-  detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params,
-                                                     waterAndWall.data());
+  detail::computeWallShares(c, waterAndWall.data());
+  detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params, true);
   EXPECT_FLOAT_EQ(vx[0], -0.4f);  // Twice the equal-mass share.
   EXPECT_FLOAT_EQ(vx[1], 0.0f);   // The wall takes nothing.
   // Two water particles: f each, equal and opposite (LiquidFun's rule).
   std::fill(vx.begin(), vx.end(), 0.0f);
   const std::vector<std::uint32_t> water{0, 0, 0};
-  detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params, water.data());
+  detail::computeWallShares(c, water.data());
+  detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params, true);
   EXPECT_FLOAT_EQ(vx[0], -0.2f);
   EXPECT_FLOAT_EQ(vx[1], 0.2f);
 }

@@ -15,10 +15,14 @@ struct ContactBuffer {
   AlignedArray<std::uint32_t> a, b;      // Particle indices, a < b.
   AlignedArray<float> weight;            // 1 - d / D.
   AlignedArray<float> normalX, normalY;  // Unit vector from a to b.
+  // Solve layout only, and only in scenes with wall particles: each side's share of the
+  // pair's exchange by inverse mass (1 and 1, 2 and 0 against a wall, 0 and 0 for two walls).
+  AlignedArray<float> shareA, shareB;
 
   std::size_t size() const { return a.size(); }
   void clear() { a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(); }
   void reserve(std::size_t n) { a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n); }
+  void reserveShares(std::size_t n) { shareA.reserve(n), shareB.reserve(n); }
   void reserveExact(std::size_t n) {
     a.reserveExact(n), b.reserveExact(n), weight.reserveExact(n), normalX.reserveExact(n), normalY.reserveExact(n);
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "surge/particle_flags.h"
 #include "surge/simd/wide.h"
 
 namespace surge::detail {
@@ -90,7 +91,8 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
 // Element-wise arithmetic, so any width gives the same bits. Coincident particles get the
 // normal +x instead of 0/0.
 template <class Lanes>
-void finishTileContacts(const ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex) {
+void finishTileContacts(const ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex,
+                        const std::uint32_t* wallFlags) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
@@ -100,6 +102,13 @@ void finishTileContacts(const ContactBuffer& c, float inverseDiameter, ContactBu
   const std::size_t slots = rows * kSolveBatch;
   out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
   out.normalX.resize(slots), out.normalY.resize(slots);
+  if (wallFlags != nullptr) {
+    out.shareA.resize(slots), out.shareB.resize(slots);
+  } else {
+    out.shareA.clear(), out.shareB.clear();
+  }
+  const auto* flags = reinterpret_cast<const std::int32_t*>(wallFlags);
+  const F two = Lanes::splat(2.0f);
   const auto* inA = reinterpret_cast<const std::int32_t*>(c.a.data());
   const auto* inB = reinterpret_cast<const std::int32_t*>(c.b.data());
   auto* outA = reinterpret_cast<std::int32_t*>(out.a.data());
@@ -126,8 +135,18 @@ void finishTileContacts(const ContactBuffer& c, float inverseDiameter, ContactBu
       Lanes::storeAligned(out.weight.data() + slot, Lanes::select(real, one - d * invD, zero));
       Lanes::storeAligned(out.normalX.data() + slot, Lanes::select(real, nx, zero));
       Lanes::storeAligned(out.normalY.data() + slot, Lanes::select(real, ny, zero));
-      Lanes::storeAligned(outA + slot, Lanes::select(real, Lanes::gather(inA, index), padding));
-      Lanes::storeAligned(outB + slot, Lanes::select(real, Lanes::gather(inB, index), padding));
+      const I a = Lanes::gather(inA, index), b = Lanes::gather(inB, index);
+      Lanes::storeAligned(outA + slot, Lanes::select(real, a, padding));
+      Lanes::storeAligned(outB + slot, Lanes::select(real, b, padding));
+      if (flags != nullptr) {
+        // Shares by inverse mass: wall particles (inverse mass 0) take none of the exchange.
+        const auto movableA = Lanes::noBitsSet(Lanes::gather(flags, a), static_cast<std::int32_t>(kWallParticle));
+        const auto movableB = Lanes::noBitsSet(Lanes::gather(flags, b), static_cast<std::int32_t>(kWallParticle));
+        const F shareA = Lanes::select(movableA, Lanes::select(movableB, one, two), zero);
+        const F shareB = Lanes::select(movableB, Lanes::select(movableA, one, two), zero);
+        Lanes::storeAligned(out.shareA.data() + slot, Lanes::select(real, shareA, zero));
+        Lanes::storeAligned(out.shareB.data() + slot, Lanes::select(real, shareB, zero));
+      }
     }
   }
 }
@@ -160,7 +179,7 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
   }
   writer.setSize(writer.count);
   if (writer.count == 0) return;
-  finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin);
+  finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin, in.wallFlags);
 }
 
 }  // namespace
@@ -181,6 +200,18 @@ void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactI
     findTileContactsTyped<Lanes>(keys.narrow.data(), grid.rowStride, in, tile, scratch, out);
   } else {
     findTileContactsTyped<Lanes>(keys.wide.data(), grid.rowStride, in, tile, scratch, out);
+  }
+}
+
+void computeWallShares(ContactBuffer& contacts, const std::uint32_t* flags) {
+  const std::size_t n = contacts.size();
+  contacts.shareA.resize(n), contacts.shareB.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::uint32_t a = contacts.a[c], b = contacts.b[c];
+    const bool movableA = !(flags[a] & kWallParticle), movableB = !(flags[b] & kWallParticle);
+    const bool padding = isPaddingContact(a, b);
+    contacts.shareA[c] = padding || !movableA ? 0.0f : (movableB ? 1.0f : 2.0f);
+    contacts.shareB[c] = padding || !movableB ? 0.0f : (movableA ? 1.0f : 2.0f);
   }
 }
 

@@ -28,6 +28,7 @@ struct ContactInputs {
   const float* x = nullptr;
   const float* y = nullptr;
   float diameter = 1.0f;
+  const std::uint32_t* wallFlags = nullptr;  // Particle flags when the scene has wall particles.
 };
 
 /// Finds the contacts of one tile: emitted into `scratch` by a, then by b; written to `out`
@@ -36,6 +37,11 @@ struct ContactInputs {
 template <class Lanes>
 void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
                       ContactBuffer& scratch, ContactBuffer& out);
+
+/// Fills contacts.shareA / shareB from the particles' wall flags (what the contact stage
+/// does wide for scenes with wall particles): a wall particle takes no share, its partner
+/// the whole exchange (2), two movable particles 1 each; padding contacts 0.
+void computeWallShares(ContactBuffer& contacts, const std::uint32_t* flags);
 
 /// Adds each contact's weight to both of its particles, in contact order. Writes the tile's
 /// particles and the next tile's first row: run even tiles in parallel, then odd ones.

@@ -47,31 +47,27 @@ inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const B
 // the scene a pair's exchange is shared by inverse mass: a wall particle (inverse mass 0)
 // takes none and its partner all of it (2f), as a particle against a static body in
 // LiquidFun's body contacts; equal masses take f each, LiquidFun's particle rule exactly.
+// (Shares are computed with the contacts, see finishTileContacts.)
 template <class Lanes, bool kWalls>
 inline void storeImpulses(typename Lanes::F impulse, typename Lanes::F normalX, typename Lanes::F normalY,
-                          typename Lanes::I a, typename Lanes::I b, const std::uint32_t* flags, BatchImpulses& out,
-                          std::size_t lane) {
+                          const ContactBuffer& contacts, std::size_t c, BatchImpulses& out, std::size_t lane) {
   using F = typename Lanes::F;
   const F fx = impulse * normalX, fy = impulse * normalY;
   if constexpr (kWalls) {
-    const auto* f = reinterpret_cast<const std::int32_t*>(flags);
-    const auto movableA = Lanes::noBitsSet(Lanes::gather(f, a), static_cast<std::int32_t>(kWallParticle));
-    const auto movableB = Lanes::noBitsSet(Lanes::gather(f, b), static_cast<std::int32_t>(kWallParticle));
-    const F zero = Lanes::splat(0.0f), one = Lanes::splat(1.0f), two = Lanes::splat(2.0f);
-    const F shareA = Lanes::select(movableA, Lanes::select(movableB, one, two), zero);
-    const F shareB = Lanes::select(movableB, Lanes::select(movableA, one, two), zero);
+    const F shareA = Lanes::loadAligned(contacts.shareA.data() + c);
+    const F shareB = Lanes::loadAligned(contacts.shareB.data() + c);
     Lanes::storeAligned(out.fxA + lane, shareA * fx), Lanes::storeAligned(out.fyA + lane, shareA * fy);
     Lanes::storeAligned(out.fxB + lane, shareB * fx), Lanes::storeAligned(out.fyB + lane, shareB * fy);
   } else {
-    (void)a, (void)b, (void)flags;
+    (void)contacts, (void)c;
     Lanes::storeAligned(out.fxA + lane, fx), Lanes::storeAligned(out.fyA + lane, fy);
     Lanes::storeAligned(out.fxB + lane, fx), Lanes::storeAligned(out.fyB + lane, fy);
   }
 }
 
 template <class Lanes, bool kWalls>
-void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy, const ContactSolveParams& p,
-                const std::uint32_t* flags) {
+void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
+                const ContactSolveParams& p) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
@@ -93,7 +89,7 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx,
       const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
       const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
       const F f = scale * Lanes::loadAligned(w + c) * (Lanes::gather(pressure, a) + Lanes::gather(pressure, b));
-      storeImpulses<Lanes, kWalls>(f, Lanes::loadAligned(nx + c), Lanes::loadAligned(ny + c), a, b, flags, impulses,
+      storeImpulses<Lanes, kWalls>(f, Lanes::loadAligned(nx + c), Lanes::loadAligned(ny + c), contacts, c, impulses,
                                    lane);
     }
     applyBatch(ia + base, ib + base, impulses, vx, vy);
@@ -113,7 +109,7 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx,
                    (Lanes::gather(vy, b) - Lanes::gather(vy, a)) * normalY;
       const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
       const F impulse = Lanes::select(vn < zero, damping * vn, zero);
-      storeImpulses<Lanes, kWalls>(impulse, normalX, normalY, a, b, flags, impulses, lane);
+      storeImpulses<Lanes, kWalls>(impulse, normalX, normalY, contacts, c, impulses, lane);
     }
     applyBatch(ia + base, ib + base, impulses, vx, vy);
   }
@@ -123,23 +119,23 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx,
 
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p, const std::uint32_t* wallFlags) {
-  if (wallFlags != nullptr) {
-    solveTyped<Lanes, true>(contacts, pressure, vx, vy, p, wallFlags);
+                             const ContactSolveParams& p, bool wallShares) {
+  if (wallShares) {
+    solveTyped<Lanes, true>(contacts, pressure, vx, vy, p);
   } else {
-    solveTyped<Lanes, false>(contacts, pressure, vx, vy, p, nullptr);
+    solveTyped<Lanes, false>(contacts, pressure, vx, vy, p);
   }
 }
 
 template void computePressureField<simd::ScalarLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,
                                                       const PressureFieldParams&);
 template void solvePressureAndDamping<simd::ScalarLanes>(const ContactBuffer&, const float*, float*, float*,
-                                                         const ContactSolveParams&, const std::uint32_t*);
+                                                         const ContactSolveParams&, bool);
 #if SURGE_SIMD
 template void computePressureField<simd::WideLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,
                                                     const PressureFieldParams&);
 template void solvePressureAndDamping<simd::WideLanes>(const ContactBuffer&, const float*, float*, float*,
-                                                       const ContactSolveParams&, const std::uint32_t*);
+                                                       const ContactSolveParams&, bool);
 #endif
 
 }  // namespace surge::detail

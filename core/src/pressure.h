@@ -33,11 +33,11 @@ struct ContactSolveParams {
   float quadraticDamping = 0.0f;     // 1 / v_c.
 };
 
-/// Pressure then damping over one tile's contacts (batched solve layout). `wallFlags` is
-/// the particle flags when the scene has wall particles (shares impulses by inverse mass),
-/// else null.
+/// Pressure then damping over one tile's contacts (batched solve layout). With
+/// `wallShares` (scenes with wall particles) each side takes its share of the exchange from
+/// contacts.shareA / shareB (set by the contact stage, or computeWallShares).
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p, const std::uint32_t* wallFlags = nullptr);
+                             const ContactSolveParams& p, bool wallShares = false);
 
 }  // namespace surge::detail

@@ -139,7 +139,8 @@ bool stageTiles(SystemState& s) {
 
 bool stageContacts(SystemState& s) {
   ParticleStore& p = s.particles;
-  const ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter};
+  const std::uint32_t* wallFlags = (s.features & kWallParticle) ? p.flags.data() : nullptr;
+  const ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter, wallFlags};
   // The search output is scratch: one buffer per worker thread is enough, and which
   // thread searches a tile does not change the tile's result.
   const auto workers = static_cast<std::size_t>(s.executor.threadCount());
@@ -159,7 +160,9 @@ bool stageContacts(SystemState& s) {
       ContactBuffer& scratch = s.threadScratch[static_cast<std::size_t>(worker)];
       // Room up front (a no-op once the buffer is that big), so buffers rarely grow
       // contact by contact as the flow changes.
-      s.tileContacts[t].reserve(kReservedContactsPerParticle * (s.tiles[t].end - s.tiles[t].begin));
+      const std::size_t room = kReservedContactsPerParticle * (s.tiles[t].end - s.tiles[t].begin);
+      s.tileContacts[t].reserve(room);
+      if (wallFlags != nullptr) s.tileContacts[t].reserveShares(room);
       findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
     });
   });
@@ -207,11 +210,11 @@ bool stagePressureDamping(SystemState& s) {
   params.velocityPerPressure = c.dt / (s.def.density * c.diameter);
   params.linearDamping = s.def.dampingStrength;
   params.quadraticDamping = 1.0f / c.criticalVelocity;
-  const std::uint32_t* wallFlags = (s.features & kWallParticle) ? p.flags.data() : nullptr;
+  const bool wallShares = (s.features & kWallParticle) != 0;  // Shares set by the contact stage.
   withLanes(s.useSimd, [&](auto lanes) {
     forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
       solvePressureAndDamping<decltype(lanes)>(s.tileContacts[t], s.pressure.data(), p.velocityX.data(),
-                                               p.velocityY.data(), params, wallFlags);
+                                               p.velocityY.data(), params, wallShares);
     });
   });
   return true;
