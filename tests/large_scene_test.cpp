@@ -21,7 +21,8 @@ TEST(LargeScene, MillionParticlesOverThreeHundredMetres) {
   std::vector<Vec2> positions;
   positions.reserve(1000000);
   for (int j = 0; j < 250; ++j)
-    for (int i = 0; i < 4000; ++i) positions.push_back({0.075f * static_cast<float>(i), 0.075f * static_cast<float>(j)});
+    for (int i = 0; i < 4000; ++i)
+      positions.push_back({0.075f * static_cast<float>(i), 0.075f * static_cast<float>(j)});
   ParticleBatchDef batch;
   batch.positions = positions;
   system.createParticles(batch);

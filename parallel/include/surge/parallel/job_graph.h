@@ -21,55 +21,55 @@ namespace surge::parallel {
 /// last add() or depend(), and then reused. Not thread-safe: one run() at a time,
 /// and no add()/depend() during a run().
 class JobGraph {
-public:
-    /// Index of a job, in the order the jobs were added (0, 1, 2, ...).
-    using JobId = std::size_t;
+ public:
+  /// Index of a job, in the order the jobs were added (0, 1, 2, ...).
+  using JobId = std::size_t;
 
-    /// Creates an empty graph.
-    JobGraph();
-    /// Destroys the jobs and the built flow graph.
-    ~JobGraph();
-    /// Moves the jobs (and the built flow graph, which stays valid).
-    JobGraph(JobGraph&&) noexcept;
-    /// Moves the jobs (and the built flow graph, which stays valid).
-    JobGraph& operator=(JobGraph&&) noexcept;
-    JobGraph(const JobGraph&) = delete;
-    JobGraph& operator=(const JobGraph&) = delete;
+  /// Creates an empty graph.
+  JobGraph();
+  /// Destroys the jobs and the built flow graph.
+  ~JobGraph();
+  /// Moves the jobs (and the built flow graph, which stays valid).
+  JobGraph(JobGraph&&) noexcept;
+  /// Moves the jobs (and the built flow graph, which stays valid).
+  JobGraph& operator=(JobGraph&&) noexcept;
+  JobGraph(const JobGraph&) = delete;
+  JobGraph& operator=(const JobGraph&) = delete;
 
-    /// Adds a job and returns its id. `name` is for diagnostics only.
-    /// @throws std::invalid_argument if body is empty.
-    JobId add(std::string name, std::function<void()> body);
+  /// Adds a job and returns its id. `name` is for diagnostics only.
+  /// @throws std::invalid_argument if body is empty.
+  JobId add(std::string name, std::function<void()> body);
 
-    /// Makes `job` wait for `prerequisite`. Repeating an existing dependency is a no-op.
-    /// @throws std::invalid_argument if either id is unknown, or the dependency would
-    ///         close a cycle (including job == prerequisite); the graph is then unchanged.
-    void depend(JobId job, JobId prerequisite);
+  /// Makes `job` wait for `prerequisite`. Repeating an existing dependency is a no-op.
+  /// @throws std::invalid_argument if either id is unknown, or the dependency would
+  ///         close a cycle (including job == prerequisite); the graph is then unchanged.
+  void depend(JobId job, JobId prerequisite);
 
-    /// Runs every job once, inside `executor`'s arena, and returns when all are done.
-    /// If job bodies throw, the jobs not yet started are skipped, the ones running
-    /// finish, and one of the exceptions is rethrown; the graph can be run again.
-    void run(Executor& executor);
+  /// Runs every job once, inside `executor`'s arena, and returns when all are done.
+  /// If job bodies throw, the jobs not yet started are skipped, the ones running
+  /// finish, and one of the exceptions is rethrown; the graph can be run again.
+  void run(Executor& executor);
 
-    /// Number of jobs.
-    std::size_t size() const;
+  /// Number of jobs.
+  std::size_t size() const;
 
-    /// The name given to `job` in add().
-    /// @throws std::invalid_argument if job is unknown.
-    const std::string& name(JobId job) const;
+  /// The name given to `job` in add().
+  /// @throws std::invalid_argument if job is unknown.
+  const std::string& name(JobId job) const;
 
-private:
-    struct Job {
-        std::string name;
-        std::function<void()> body;
-        std::vector<JobId> prerequisites;
-    };
-    struct FlowGraph;  // the built tbb::flow::graph, kept out of this header
+ private:
+  struct Job {
+    std::string name;
+    std::function<void()> body;
+    std::vector<JobId> prerequisites;
+  };
+  struct FlowGraph;  // the built tbb::flow::graph, kept out of this header
 
-    void checkId(JobId job, const char* what) const;
-    bool reaches(JobId from, JobId target) const;
+  void checkId(JobId job, const char* what) const;
+  bool reaches(JobId from, JobId target) const;
 
-    std::vector<Job> jobs_;
-    std::unique_ptr<FlowGraph> flow_;  // null when missing or stale
+  std::vector<Job> jobs_;
+  std::unique_ptr<FlowGraph> flow_;  // null when missing or stale
 };
 
 }  // namespace surge::parallel

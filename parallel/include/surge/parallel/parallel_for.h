@@ -6,17 +6,17 @@
 // results on any number of threads. Call these inside Executor::run to choose the
 // thread count; outside, they use TBB's default arena.
 
-#include <algorithm>
-#include <array>
-#include <memory>
-#include <cstddef>
-#include <stdexcept>
-#include <utility>
-#include <vector>
-
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "surge/parallel/tsan_sync.h"
 
@@ -26,8 +26,8 @@ namespace surge::parallel {
 /// may be shorter).
 /// @throws std::invalid_argument if chunkSize is 0.
 inline std::size_t chunkCount(std::size_t n, std::size_t chunkSize) {
-    if (chunkSize == 0) throw std::invalid_argument("chunkCount: chunkSize must be positive");
-    return n / chunkSize + (n % chunkSize != 0 ? 1 : 0);
+  if (chunkSize == 0) throw std::invalid_argument("chunkCount: chunkSize must be positive");
+  return n / chunkSize + (n % chunkSize != 0 ? 1 : 0);
 }
 
 /// Calls `f(begin, end, chunkIndex)` once for every chunk
@@ -37,29 +37,29 @@ inline std::size_t chunkCount(std::size_t n, std::size_t chunkSize) {
 /// @throws std::invalid_argument if chunkSize is 0.
 template <class F>
 void forEachChunk(std::size_t n, std::size_t chunkSize, F&& f) {
-    const std::size_t chunks = chunkCount(n, chunkSize);
-    if (chunks == 0) return;
-    if (chunks == 1) {
-        f(std::size_t{0}, n, std::size_t{0});
-        return;
-    }
-    // simple_partitioner with grain 1 hands out single chunks, so a chunk is the
-    // unit of both work and load balancing.
-    // Fork/join edges for ThreadSanitizer (tsan_sync.h); no code in other builds.
-    char forkToken = 0, joinToken = 0;
-    tsanRelease(&forkToken);
-    // The index form hands each task its chunk by value, so Surge's code never reads the
-    // range objects TBB passes between threads.
-    tbb::parallel_for(
-        std::size_t{0}, chunks,
-        [&](std::size_t c) {
-            tsanAcquire(&forkToken);
-            const std::size_t begin = c * chunkSize;
-            f(begin, std::min(n, begin + chunkSize), c);
-            tsanRelease(&joinToken);
-        },
-        tbb::simple_partitioner());
-    tsanAcquire(&joinToken);
+  const std::size_t chunks = chunkCount(n, chunkSize);
+  if (chunks == 0) return;
+  if (chunks == 1) {
+    f(std::size_t{0}, n, std::size_t{0});
+    return;
+  }
+  // simple_partitioner with grain 1 hands out single chunks, so a chunk is the
+  // unit of both work and load balancing.
+  // Fork/join edges for ThreadSanitizer (tsan_sync.h); no code in other builds.
+  char forkToken = 0, joinToken = 0;
+  tsanRelease(&forkToken);
+  // The index form hands each task its chunk by value, so Surge's code never reads the
+  // range objects TBB passes between threads.
+  tbb::parallel_for(
+      std::size_t{0}, chunks,
+      [&](std::size_t c) {
+        tsanAcquire(&forkToken);
+        const std::size_t begin = c * chunkSize;
+        f(begin, std::min(n, begin + chunkSize), c);
+        tsanRelease(&joinToken);
+      },
+      tbb::simple_partitioner());
+  tsanAcquire(&joinToken);
 }
 
 /// Calls `f(task)` for every task in [0, taskCount); each call is a separate TBB
@@ -67,7 +67,7 @@ void forEachChunk(std::size_t n, std::size_t chunkSize, F&& f) {
 /// runs inline. Exceptions thrown by f propagate.
 template <class F>
 void forEachTask(std::size_t taskCount, F&& f) {
-    forEachChunk(taskCount, 1, [&](std::size_t task, std::size_t, std::size_t) { f(task); });
+  forEachChunk(taskCount, 1, [&](std::size_t task, std::size_t, std::size_t) { f(task); });
 }
 
 /// Deterministic reduction over [0, n): `map(begin, end)` produces one T per chunk
@@ -78,24 +78,23 @@ void forEachTask(std::size_t taskCount, F&& f) {
 /// @throws std::invalid_argument if chunkSize is 0.
 template <class T, class Map, class Combine>
 T reduceChunks(std::size_t n, std::size_t chunkSize, T identity, Map map, Combine combine) {
-    // Up to kInlinePartials chunk results live on the stack, so a reduction inside a
-    // simulation step allocates nothing; an array of T (never std::vector<bool>, whose
-    // packed bits would make concurrent writes to neighbouring chunks a data race).
-    constexpr std::size_t kInlinePartials = 64;
-    const std::size_t chunks = chunkCount(n, chunkSize);
-    std::array<T, kInlinePartials> inlinePartials;
-    std::unique_ptr<T[]> heapPartials;
-    T* partials = inlinePartials.data();
-    if (chunks > kInlinePartials) {
-        heapPartials = std::make_unique<T[]>(chunks);
-        partials = heapPartials.get();
-    }
-    forEachChunk(n, chunkSize, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
-        partials[chunk] = map(begin, end);
-    });
-    T result = std::move(identity);
-    for (std::size_t c = 0; c < chunks; ++c) result = combine(std::move(result), std::move(partials[c]));
-    return result;
+  // Up to kInlinePartials chunk results live on the stack, so a reduction inside a
+  // simulation step allocates nothing; an array of T (never std::vector<bool>, whose
+  // packed bits would make concurrent writes to neighbouring chunks a data race).
+  constexpr std::size_t kInlinePartials = 64;
+  const std::size_t chunks = chunkCount(n, chunkSize);
+  std::array<T, kInlinePartials> inlinePartials;
+  std::unique_ptr<T[]> heapPartials;
+  T* partials = inlinePartials.data();
+  if (chunks > kInlinePartials) {
+    heapPartials = std::make_unique<T[]>(chunks);
+    partials = heapPartials.get();
+  }
+  forEachChunk(n, chunkSize,
+               [&](std::size_t begin, std::size_t end, std::size_t chunk) { partials[chunk] = map(begin, end); });
+  T result = std::move(identity);
+  for (std::size_t c = 0; c < chunks; ++c) result = combine(std::move(result), std::move(partials[c]));
+  return result;
 }
 
 }  // namespace surge::parallel

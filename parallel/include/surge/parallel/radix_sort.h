@@ -24,79 +24,79 @@ namespace surge::parallel {
 /// the arena first helps with a large sort: each gets a cache-sized buffer). One
 /// sorter must not be used by two threads at once.
 class RadixSorter {
-public:
-    /// Keys per chunk of parallel work. Fixed, so chunk boundaries (and hence the
-    /// work done) never depend on the thread count.
-    static constexpr std::size_t kChunkSize = 16384;
-    /// Inputs up to this size are insertion-sorted: the passes' fixed costs
-    /// (clearing and scanning histograms) would dominate.
-    static constexpr std::size_t kInsertionSortLimit = 64;
-    /// Widest digit of one pass; key bits are split into as few passes as this
-    /// allows, of nearly equal width. (8 measured faster than 11: a 2048-way
-    /// scatter costs more than the pass it saves.)
-    static constexpr int kMaxDigitBits = 8;
-    /// From this size on, one MSD pass splits the input into buckets that are then
-    /// finished in cache; below it, LSD passes over the whole input are cheaper
-    /// on one thread.
-    static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 19;
-    /// The same threshold when the arena has more than one thread: each LSD pass
-    /// makes every thread read what the others wrote, while a bucket stays with
-    /// one thread, so buckets win much earlier. (Either way the result is the same.)
-    static constexpr std::size_t kParallelBucketSortMinSize = std::size_t{1} << 15;
-    /// Buckets whose working set (packed pairs, a packed buffer and the final
-    /// place) exceeds this many bytes are finished by chunked passes instead.
-    static constexpr std::size_t kBucketCacheBytes = std::size_t{512} << 10;
+ public:
+  /// Keys per chunk of parallel work. Fixed, so chunk boundaries (and hence the
+  /// work done) never depend on the thread count.
+  static constexpr std::size_t kChunkSize = 16384;
+  /// Inputs up to this size are insertion-sorted: the passes' fixed costs
+  /// (clearing and scanning histograms) would dominate.
+  static constexpr std::size_t kInsertionSortLimit = 64;
+  /// Widest digit of one pass; key bits are split into as few passes as this
+  /// allows, of nearly equal width. (8 measured faster than 11: a 2048-way
+  /// scatter costs more than the pass it saves.)
+  static constexpr int kMaxDigitBits = 8;
+  /// From this size on, one MSD pass splits the input into buckets that are then
+  /// finished in cache; below it, LSD passes over the whole input are cheaper
+  /// on one thread.
+  static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 19;
+  /// The same threshold when the arena has more than one thread: each LSD pass
+  /// makes every thread read what the others wrote, while a bucket stays with
+  /// one thread, so buckets win much earlier. (Either way the result is the same.)
+  static constexpr std::size_t kParallelBucketSortMinSize = std::size_t{1} << 15;
+  /// Buckets whose working set (packed pairs, a packed buffer and the final
+  /// place) exceeds this many bytes are finished by chunked passes instead.
+  static constexpr std::size_t kBucketCacheBytes = std::size_t{512} << 10;
 
-    /// Creates a sorter with no scratch memory yet.
-    RadixSorter();
-    /// Releases the scratch memory.
-    ~RadixSorter();
-    /// Takes over the other sorter's scratch memory.
-    RadixSorter(RadixSorter&&) noexcept;
-    /// Takes over the other sorter's scratch memory.
-    RadixSorter& operator=(RadixSorter&&) noexcept;
-    RadixSorter(const RadixSorter&) = delete;
-    RadixSorter& operator=(const RadixSorter&) = delete;
+  /// Creates a sorter with no scratch memory yet.
+  RadixSorter();
+  /// Releases the scratch memory.
+  ~RadixSorter();
+  /// Takes over the other sorter's scratch memory.
+  RadixSorter(RadixSorter&&) noexcept;
+  /// Takes over the other sorter's scratch memory.
+  RadixSorter& operator=(RadixSorter&&) noexcept;
+  RadixSorter(const RadixSorter&) = delete;
+  RadixSorter& operator=(const RadixSorter&) = delete;
 
-    /// Sorts `keys` by their low `keyBits` bits, stably, applying the same
-    /// permutation to `values`; the result is left in place.
-    /// @throws std::invalid_argument if keyBits is outside [0, 32], the spans differ
-    ///         in size, or they hold more than 2^32 - 1 elements.
-    void sort(std::span<std::uint32_t> keys, std::span<std::uint32_t> values, int keyBits);
+  /// Sorts `keys` by their low `keyBits` bits, stably, applying the same
+  /// permutation to `values`; the result is left in place.
+  /// @throws std::invalid_argument if keyBits is outside [0, 32], the spans differ
+  ///         in size, or they hold more than 2^32 - 1 elements.
+  void sort(std::span<std::uint32_t> keys, std::span<std::uint32_t> values, int keyBits);
 
-    /// As above for 64-bit keys; keyBits must be in [0, 64].
-    void sort(std::span<std::uint64_t> keys, std::span<std::uint32_t> values, int keyBits);
+  /// As above for 64-bit keys; keyBits must be in [0, 64].
+  void sort(std::span<std::uint64_t> keys, std::span<std::uint32_t> values, int keyBits);
 
-private:
-    /// Grow-only block of raw memory; its contents do not survive a growth.
-    class ScratchBlock {
-    public:
-        /// Returns storage for at least `bytes` bytes, allocating only to grow.
-        void* reserve(std::size_t bytes);
+ private:
+  /// Grow-only block of raw memory; its contents do not survive a growth.
+  class ScratchBlock {
+   public:
+    /// Returns storage for at least `bytes` bytes, allocating only to grow.
+    void* reserve(std::size_t bytes);
 
-    private:
-        struct Release {
-            void operator()(void* memory) const noexcept;
-        };
-        std::unique_ptr<void, Release> memory_;
-        std::size_t capacity_ = 0;
+   private:
+    struct Release {
+      void operator()(void* memory) const noexcept;
     };
+    std::unique_ptr<void, Release> memory_;
+    std::size_t capacity_ = 0;
+  };
 
-    /// What one fixed chunk of keys looked like before sorting.
-    struct ChunkSurvey {
-        std::uint64_t orBits;   ///< OR of the chunk's masked keys.
-        std::uint64_t andBits;  ///< AND of the chunk's masked keys.
-        bool sorted;            ///< Non-decreasing, including the step from the previous chunk.
-    };
+  /// What one fixed chunk of keys looked like before sorting.
+  struct ChunkSurvey {
+    std::uint64_t orBits;   ///< OR of the chunk's masked keys.
+    std::uint64_t andBits;  ///< AND of the chunk's masked keys.
+    bool sorted;            ///< Non-decreasing, including the step from the previous chunk.
+  };
 
-    template <class Key>
-    void sortPairs(std::span<Key> keys, std::span<std::uint32_t> values, int keyBits);
+  template <class Key>
+  void sortPairs(std::span<Key> keys, std::span<std::uint32_t> values, int keyBits);
 
-    ScratchBlock pairsA_;                     // ping-pong buffers of packed (key, value)
-    ScratchBlock pairsB_;
-    std::vector<std::uint32_t> digitTable_;   // per chunk: digit counts, then write cursors
-    std::vector<ChunkSurvey> surveys_;
-    std::vector<ScratchBlock> bucketBuffers_;  // one per arena thread, for in-cache buckets
+  ScratchBlock pairsA_;  // ping-pong buffers of packed (key, value)
+  ScratchBlock pairsB_;
+  std::vector<std::uint32_t> digitTable_;  // per chunk: digit counts, then write cursors
+  std::vector<ChunkSurvey> surveys_;
+  std::vector<ScratchBlock> bucketBuffers_;  // one per arena thread, for in-cache buckets
 };
 
 /// True if `keys` is non-decreasing. Checked in parallel over fixed chunks, with
