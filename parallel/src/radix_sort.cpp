@@ -300,11 +300,12 @@ void chunkedPassesToSplit(PackedArray<Key> source, PackedArray<Key> other, const
     }
 }
 
-/// Sorts one MSD bucket by the lower digits, serially and in cache: one read gives
-/// every pass's histogram (within one serial bucket they do not depend on the
-/// order), passes whose digit is constant in the bucket are skipped, and passes
-/// alternate between the packed bucket and a thread-local buffer, the last one
-/// writing to the bucket's final place in the caller's arrays.
+/// Sorts one MSD bucket by the lower digits, serially and in cache. All passes'
+/// histograms are counted up front (for one serial range they do not depend on
+/// the order the earlier passes leave), so passes whose digit is constant in the
+/// bucket are known and skipped; the rest alternate between the packed bucket and
+/// a per-thread buffer, the last one writing to the bucket's final place in the
+/// caller's arrays.
 template <class Key>
 void sortBucketInCache(PackedArray<Key> packed, PackedArray<Key> local, const SplitArrays<Key>& destination,
                        std::size_t n, const DigitPass* passes, int passCount, Key mask) {
