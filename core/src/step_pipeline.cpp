@@ -325,7 +325,8 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     s.features = collectFeatures(s);
     runStage(s, Stage::kLifetimes, [&] { return stageLifetimes(s, timeStep); });
     runStage(s, Stage::kZombies, [&] { return stageZombies(s); });
-    s.features = collectFeatures(s);
+    // Removing zombies can drop flags from the scene; otherwise the features stand.
+    if (s.profile.runs(Stage::kZombies) > 0) s.features = collectFeatures(s);
     s.substep.dt = timeStep / static_cast<float>(iterations);
     s.substep.diameter = 2.0f * s.def.radius;
     s.substep.criticalVelocity = s.substep.diameter / s.substep.dt;
