@@ -27,3 +27,7 @@ add_executable(surge_cli
   cli/water_box_metrics.cpp)
 set_target_properties(surge_cli PROPERTIES OUTPUT_NAME surge)
 target_link_libraries(surge_cli PRIVATE surge::surge surge_scenes surge_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# A compiling hello world (the README's library example).
+add_executable(hello_world examples/hello_world.cpp)
+target_link_libraries(hello_world PRIVATE surge::surge)
