@@ -279,7 +279,7 @@ ParticleSystem goldenScene(std::int32_t threads) {
 // History: 0x68427e6a287b04f7 at 8f03d0a (contact-by-contact Gauss-Seidel damping); changed on
 // purpose by a86b1e4 (batched solve layout) and 610c222 (wall particles take no share of a
 // pair exchange; the golden scene stands on a wall floor).
-constexpr std::uint64_t kGoldenHash60Steps = 0xa44ad044c237315bull;
+constexpr std::uint64_t kGoldenHash60Steps = 0xb5a4d13fbb996794ull;
 
 TEST(Determinism, GoldenHashAfter60Steps) {
   const auto control = allowThreads(3);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "contacts.h"
 #include "pressure.h"
@@ -67,6 +68,55 @@ TEST(WallParticles, HoldEightMetresOfWater) {
   }
   EXPECT_GT(water, 4000u);
   EXPECT_EQ(escaped, 0u);
+}
+
+}  // namespace
+}  // namespace surge
+
+namespace surge {
+namespace {
+
+// Brute-force weight of each particle: sum of 1 - d/D over all others closer than D.
+std::vector<double> bruteForceWeights(const ParticleSystem& system) {
+  const auto x = system.positionX(), y = system.positionY();
+  const double diameter = 2.0 * system.def().radius;
+  std::vector<double> weights(x.size(), 0.0);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double d = std::hypot(double(x[j]) - x[i], double(y[j]) - y[i]);
+      if (j != i && d < diameter) weights[i] += 1.0 - d / diameter;
+    }
+  return weights;
+}
+
+// Walls never move, so after the first substep the search skips wall-wall pairs and their
+// weights come from the stored part: the weights must still be the full sums, and follow
+// a wall that the user moves.
+TEST(WallParticles, WallPairWeightsAreKeptWhenPairsAreSkipped) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem system(def);
+  const Shape slab = Shape::box(0.5f, 0.2f, {0.0f, 0.0f});
+  ParticleGroupDef walls;
+  walls.flags = kWallParticle;
+  walls.stride = 0.05f;
+  walls.shape = &slab;
+  system.createGroup(walls);
+  for (int step = 0; step < 3; ++step) system.step(1.0f / 60.0f, 3);
+  EXPECT_EQ(system.profile().contactCount, 0u) << "wall-wall pairs should be skipped";
+  const std::vector<double> expected = bruteForceWeights(system);
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i) {
+    ASSERT_GT(expected[i], 0.5);
+    ASSERT_NEAR(system.weights()[i], expected[i], 1e-5) << "particle " << i;
+  }
+  // Move one wall particle onto another: the stored weights must be recomputed.
+  const ParticleHandle moved = system.handleAt(0), target = system.handleAt(system.particleCount() / 2);
+  system.setPosition(moved, system.position(target));
+  system.step(1.0f / 60.0f, 3);
+  const std::vector<double> after = bruteForceWeights(system);
+  const std::uint32_t index = system.indexOf(moved);
+  EXPECT_NEAR(system.weights()[index], after[index], 1e-5);
+  EXPECT_GT(after[index], expected[0] + 0.5);  // It now overlaps its new neighbours.
 }
 
 }  // namespace

@@ -28,7 +28,11 @@ TEST(WaterBox, SettlesFiniteAndInside) {
   EXPECT_EQ(outside, 0u);
   // After 5 s the water has calmed down.
   EXPECT_LT(maxSpeed, 1.0f);
-  EXPECT_GT(system.profile().contactCount, count);
+  // Wall-wall pairs are not searched once their weights are known; the water alone has
+  // more contacts than particles (a settled lattice has ~2 per particle).
+  std::uint32_t water = 0;
+  for (std::uint32_t f : system.flags()) water += (f & kWallParticle) == 0;
+  EXPECT_GT(system.profile().contactCount, water);
 }
 
 }  // namespace

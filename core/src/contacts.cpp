@@ -53,6 +53,8 @@ struct ContactWriter {
 template <class Lanes>
 inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, const ContactInputs& in,
                       float diameterSquared, ContactWriter& out) {
+  const auto* flags = reinterpret_cast<const std::int32_t*>(in.wallFlags);
+  const bool skipWalls = in.skipWallPairs && (in.wallFlags[a] & kWallParticle) != 0;
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
@@ -75,7 +77,10 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
     const F dy = Lanes::loadUnaligned(in.y + j0) - ay;
     const F d2 = dx * dx + dy * dy;
     const I b = lane + Lanes::splatInt(static_cast<std::int32_t>(j0));
-    const auto hit = (d2 < limit) & Lanes::lessThan(b, end);
+    auto hit = (d2 < limit) & Lanes::lessThan(b, end);
+    if (skipWalls) {  // a is a wall: drop wall partners.
+      hit = hit & Lanes::noBitsSet(Lanes::loadUnaligned(flags + j0), static_cast<std::int32_t>(kWallParticle));
+    }
     Lanes::compressStore(outA + n, hit, first);
     Lanes::compressStore(outB + n, hit, b);
     Lanes::compressStore(outDx + n, hit, dx);
@@ -212,6 +217,16 @@ void computeWallShares(ContactBuffer& contacts, const std::uint32_t* flags) {
     const bool padding = isPaddingContact(a, b);
     contacts.shareA[c] = padding || !movableA ? 0.0f : (movableB ? 1.0f : 2.0f);
     contacts.shareB[c] = padding || !movableB ? 0.0f : (movableA ? 1.0f : 2.0f);
+  }
+}
+
+void accumulateWallPairWeights(const ContactBuffer& contacts, const std::uint32_t* flags, float* weight) {
+  const std::size_t n = contacts.size();
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::uint32_t a = contacts.a[c], b = contacts.b[c];
+    if (isPaddingContact(a, b) || !(flags[a] & kWallParticle) || !(flags[b] & kWallParticle)) continue;
+    weight[a] += contacts.weight[c];
+    weight[b] += contacts.weight[c];
   }
 }
 

@@ -29,6 +29,7 @@ struct ContactInputs {
   const float* y = nullptr;
   float diameter = 1.0f;
   const std::uint32_t* wallFlags = nullptr;  // Particle flags when the scene has wall particles.
+  bool skipWallPairs = false;                // Wall-wall weights are known (staticWeight).
 };
 
 /// Finds the contacts of one tile: emitted into `scratch` by a, then by b; written to `out`
@@ -42,6 +43,11 @@ void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactI
 /// does wide for scenes with wall particles): a wall particle takes no share, its partner
 /// the whole exchange (2), two movable particles 1 each; padding contacts 0.
 void computeWallShares(ContactBuffer& contacts, const std::uint32_t* flags);
+
+/// Adds the weight of each contact between two wall particles to both, in contact order
+/// (the wall-wall part of their weight, constant while walls do not change). Same parity
+/// rule as accumulateWeights.
+void accumulateWallPairWeights(const ContactBuffer& contacts, const std::uint32_t* flags, float* weight);
 
 /// Adds each contact's weight to both of its particles, in contact order. Writes the tile's
 /// particles and the next tile's first row: run even tiles in parallel, then odd ones.

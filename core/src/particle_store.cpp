@@ -33,7 +33,7 @@ void compactArray(AlignedArray<T>& array, std::span<const std::uint8_t> keep) {
 
 void ParticleStore::reserve(std::size_t n) {
   positionX.reserve(n), positionY.reserve(n), velocityX.reserve(n), velocityY.reserve(n);
-  flags.reserve(n), weight.reserve(n), slot.reserve(n), group.reserve(n), color.reserve(n);
+  flags.reserve(n), weight.reserve(n), staticWeight.reserve(n), slot.reserve(n), group.reserve(n), color.reserve(n);
   userData.reserve(n), lifetime.reserve(n);
 }
 
@@ -41,21 +41,22 @@ std::size_t ParticleStore::grow(std::size_t n) {
   const std::size_t first = size();
   const std::size_t total = first + n;
   positionX.resize(total), positionY.resize(total), velocityX.resize(total), velocityY.resize(total);
-  flags.resize(total), weight.resize(total), slot.resize(total), group.resize(total), color.resize(total);
+  flags.resize(total), weight.resize(total), staticWeight.resize(total), slot.resize(total), group.resize(total),
+      color.resize(total);
   userData.resize(total), lifetime.resize(total);
   return first;
 }
 
 void ParticleStore::truncate(std::size_t n) {
   positionX.resize(n), positionY.resize(n), velocityX.resize(n), velocityY.resize(n);
-  flags.resize(n), weight.resize(n), slot.resize(n), group.resize(n), color.resize(n);
+  flags.resize(n), weight.resize(n), staticWeight.resize(n), slot.resize(n), group.resize(n), color.resize(n);
   userData.resize(n), lifetime.resize(n);
 }
 
 std::size_t ParticleStore::compact(std::span<const std::uint8_t> keep) {
   compactArray(positionX, keep), compactArray(positionY, keep);
   compactArray(velocityX, keep), compactArray(velocityY, keep);
-  compactArray(flags, keep), compactArray(weight, keep), compactArray(slot, keep);
+  compactArray(flags, keep), compactArray(weight, keep), compactArray(staticWeight, keep), compactArray(slot, keep);
   compactArray(group, keep), compactArray(color, keep), compactArray(userData, keep);
   compactArray(lifetime, keep);
   return size();
@@ -67,6 +68,7 @@ void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::
   gatherArray(store.velocityX, spare.velocityX, order);
   gatherArray(store.velocityY, spare.velocityY, order);
   gatherArray(store.flags, spare.flags, order);
+  gatherArray(store.staticWeight, spare.staticWeight, order);
   store.weight.resize(order.size());  // Recomputed from contacts: no need to move it.
 }
 

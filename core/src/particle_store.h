@@ -20,6 +20,10 @@ struct ParticleStore {
   AlignedArray<float> velocityX, velocityY;
   AlignedArray<std::uint32_t> flags;
   AlignedArray<float> weight;  // Sum of contact weights, recomputed each substep.
+  // Wall particles: the part of their weight that comes from other wall particles. Walls
+  // never move in a step, so it is found once per change of the scene and the contact
+  // search then skips wall-wall pairs (they move nothing: both have inverse mass 0).
+  AlignedArray<float> staticWeight;
 
   // Cold: bookkeeping and API.
   AlignedArray<std::uint32_t> slot;  // Handle slot (stable identity).

@@ -33,6 +33,9 @@ void checkNotStepping(const SystemState& s) {
   if (s.stepping) fail(ErrorCode::kInvalidState, "ParticleSystem: not allowed during a step");
 }
 
+// Any change of particles, positions, flags or radius may change the wall-wall weights.
+void wallsMayHaveChanged(SystemState& s) { s.staticWeightsValid = false; }
+
 std::uint32_t findParticle(const SystemState& s, ParticleHandle h) {
   const std::uint32_t index = s.particleHandles.find(h.slot, h.generation);
   if (index == kNoIndex) fail(ErrorCode::kInvalidHandle, "invalid or stale particle handle");
@@ -108,6 +111,7 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
     groupsTouched |= p.group[i] != kNoGroup;
   }
   if (removed == 0) return 0;
+  s.staticWeightsValid = false;
   p.compact(keep);
   for (std::size_t i = 0; i < p.size(); ++i) s.particleHandles.setIndex(p.slot[i], static_cast<std::uint32_t>(i));
   if (groupsTouched) {
@@ -143,6 +147,7 @@ const ParticleSystemDef& ParticleSystem::def() const { return state_->def; }
 ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
   SystemState& s = *state_;
   checkNotStepping(s);
+  wallsMayHaveChanged(s);
   checkFlags(def.flags, "createParticle");
   if (!isFinite(def.position) || !isFinite(def.velocity))
     fail(ErrorCode::kInvalidArgument, "createParticle: position and velocity must be finite");
@@ -158,6 +163,7 @@ ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
 void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<ParticleHandle> handlesOut) {
   SystemState& s = *state_;
   checkNotStepping(s);
+  wallsMayHaveChanged(s);
   checkFlags(def.flags, "createParticles");
   checkLifetime(def.lifetime, "createParticles");
   const std::size_t n = def.positions.size();
@@ -184,6 +190,7 @@ void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<Part
 GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   SystemState& s = *state_;
   checkNotStepping(s);
+  wallsMayHaveChanged(s);
   checkFlags(def.flags, "createGroup");
   if ((def.groupFlags & ~kAllGroupFlags) != 0)
     fail(ErrorCode::kInvalidArgument, "createGroup: unknown group flag bits");
@@ -243,6 +250,7 @@ void ParticleSystem::destroyParticle(ParticleHandle handle) {
 std::uint32_t ParticleSystem::destroyParticlesInShape(const Shape& shape, const Transform& transform) {
   SystemState& s = *state_;
   checkNotStepping(s);
+  wallsMayHaveChanged(s);
   validateShape(shape);
   if (!isFinite(transform.position) || !std::isfinite(transform.angle))
     fail(ErrorCode::kInvalidArgument, "destroyParticlesInShape: transform must be finite");
@@ -258,6 +266,7 @@ std::uint32_t ParticleSystem::destroyParticlesInShape(const Shape& shape, const 
 void ParticleSystem::destroyGroup(GroupHandle group) {
   SystemState& s = *state_;
   checkNotStepping(s);
+  wallsMayHaveChanged(s);
   const std::int32_t slot = static_cast<std::int32_t>(findGroup(s, group));
   const std::size_t n = s.particles.size();
   s.keep.resize(n);
@@ -316,6 +325,7 @@ void ParticleSystem::setPosition(ParticleHandle handle, Vec2 position) {
   if (!isFinite(position)) fail(ErrorCode::kInvalidArgument, "setPosition: position must be finite");
   const std::uint32_t i = findParticle(*state_, handle);
   state_->particles.positionX[i] = position.x, state_->particles.positionY[i] = position.y;
+  wallsMayHaveChanged(*state_);
 }
 
 void ParticleSystem::setVelocity(ParticleHandle handle, Vec2 velocity) {
@@ -329,6 +339,7 @@ void ParticleSystem::setFlags(ParticleHandle handle, std::uint32_t flags) {
   checkNotStepping(*state_);
   checkFlags(flags, "setFlags");
   state_->particles.flags[findParticle(*state_, handle)] = flags;
+  wallsMayHaveChanged(*state_);
 }
 
 float ParticleSystem::lifetime(ParticleHandle handle) const {
@@ -405,6 +416,7 @@ void updateDef(SystemState& s, Change change) {
   change(def);
   validate(def);
   s.def = def;
+  wallsMayHaveChanged(s);
 }
 
 }  // namespace

@@ -140,7 +140,8 @@ bool stageTiles(SystemState& s) {
 bool stageContacts(SystemState& s) {
   ParticleStore& p = s.particles;
   const std::uint32_t* wallFlags = (s.features & kWallParticle) ? p.flags.data() : nullptr;
-  const ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter, wallFlags};
+  ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter, wallFlags};
+  inputs.skipWallPairs = wallFlags != nullptr && s.staticWeightsValid;
   // The search output is scratch: one buffer per worker thread is enough, and which
   // thread searches a tile does not change the tile's result.
   const auto workers = static_cast<std::size_t>(s.executor.threadCount());
@@ -148,11 +149,14 @@ bool stageContacts(SystemState& s) {
   // Every worker's scratch gets room for kReservedContactsPerParticle per particle of the
   // largest tile, and all keep the same capacity, so whether one grows does not depend on
   // which worker happened to search which tile.
-  std::size_t scratchCapacity = 0;
+  std::size_t largestTileRoom = 0;
   for (const Tile& tile : s.tiles)
-    scratchCapacity = std::max<std::size_t>(scratchCapacity, kReservedContactsPerParticle * (tile.end - tile.begin));
+    largestTileRoom = std::max<std::size_t>(largestTileRoom, kReservedContactsPerParticle * (tile.end - tile.begin));
+  std::size_t scratchCapacity = s.threadScratch.front().a.capacity();
   for (const ContactBuffer& scratch : s.threadScratch)
     scratchCapacity = std::max(scratchCapacity, scratch.a.capacity());
+  if (largestTileRoom > scratchCapacity)  // Grow with headroom, as AlignedArray::reserve does.
+    scratchCapacity = std::max(largestTileRoom + largestTileRoom / 4, scratchCapacity + scratchCapacity / 2);
   for (ContactBuffer& scratch : s.threadScratch) scratch.reserveExact(scratchCapacity);
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
@@ -160,9 +164,10 @@ bool stageContacts(SystemState& s) {
       ContactBuffer& scratch = s.threadScratch[static_cast<std::size_t>(worker)];
       // Room up front (a no-op once the buffer is that big), so buffers rarely grow
       // contact by contact as the flow changes.
-      const std::size_t room = kReservedContactsPerParticle * (s.tiles[t].end - s.tiles[t].begin);
-      s.tileContacts[t].reserve(room);
-      if (wallFlags != nullptr) s.tileContacts[t].reserveShares(room);
+      // Every tile gets the room of the largest (rows move between tiles as the flow
+      // changes, so sizing each by its own particles would keep reallocating).
+      s.tileContacts[t].reserve(largestTileRoom);
+      if (wallFlags != nullptr) s.tileContacts[t].reserveShares(largestTileRoom);
       findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
     });
   });
@@ -178,10 +183,23 @@ bool stageContacts(SystemState& s) {
 bool stageWeights(SystemState& s) {
   ParticleStore& p = s.particles;
   float* weight = p.weight.data();
+  const bool walls = (s.features & kWallParticle) != 0;
+  // With known wall-wall weights the search skipped those pairs: start from them.
+  const float* start = walls && s.staticWeightsValid ? p.staticWeight.data() : nullptr;
   parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t i = begin; i < end; ++i) weight[i] = 0.0f;
+    for (std::size_t i = begin; i < end; ++i) weight[i] = start != nullptr ? start[i] : 0.0f;
   });
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) { accumulateWeights(s.tileContacts[t], weight); });
+  if (walls && !s.staticWeightsValid) {
+    // This substep still found wall-wall pairs: keep their weights for the next ones.
+    float* fixed = p.staticWeight.data();
+    parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) fixed[i] = 0.0f;
+    });
+    forEachTileByParity(s.tiles.size(),
+                        [&](std::size_t t) { accumulateWallPairWeights(s.tileContacts[t], p.flags.data(), fixed); });
+    s.staticWeightsValid = true;
+  }
   return true;
 }
 

@@ -55,6 +55,8 @@ struct SystemState {
   bool keysWereSorted = false;
   AlignedArray<std::uint32_t> coldOrder, coldOrderSpare;  // Sort orders of this step, composed.
   bool coldPending = false;                               // Cold arrays lag the hot ones by coldOrder.
+  // staticWeight is up to date with the wall particles (reset by every API change).
+  bool staticWeightsValid = false;
   parallel::RadixSorter sorter;
   std::vector<Tile> tiles;
   std::vector<ContactBuffer> tileContacts;   // One per tile, batched solve layout; grows only.
