@@ -4,8 +4,9 @@
 // Particle a (in cell k) is tested against two contiguous index ranges of the sorted arrays:
 // the rest of its own cell plus the cell to its right (keys k .. k+1, indices after a), and
 // the three cells of the next row (keys k+rowStride-1 .. k+rowStride+1). Every pair closer
-// than a diameter is found exactly once, with a < b. Within a tile the range ends only
-// move forward, so finding them is a linear walk, not a search per particle.
+// than a diameter is found exactly once, with a < b (wall-wall pairs are left out once
+// their weights are stored, see ContactInputs::skipWallPairs). Within a tile the range ends
+// only move forward, so finding them is a linear walk, not a search per particle.
 
 #include <cstdint>
 #include <span>

@@ -112,7 +112,8 @@ class ParticleSystem {
   std::vector<ParticleHandle> groupParticles(GroupHandle group) const;
 
   /// Particle-particle contacts of the last substep, joined in tile order (indices into the
-  /// buffers as they are now). Copies; for inspection and tests, not for the hot path.
+  /// buffers as they are now). Pairs of two wall particles are left out once their weights
+  /// are stored (they exchange nothing). Copies; for inspection and tests, not the hot path.
   struct ContactList {
     std::vector<std::uint32_t> a, b;
     std::vector<float> weight, normalX, normalY;

@@ -37,7 +37,7 @@ struct StepProfile {
   std::array<std::uint32_t, kStageCount> stageRuns{};   ///< Runs per stage in the step.
   double totalMilliseconds = 0.0;                       ///< Whole step (ms).
   std::uint32_t substeps = 0;
-  std::uint64_t contactCount = 0;  ///< Contacts in the last substep.
+  std::uint64_t contactCount = 0;  ///< Contacts in the last substep (see ParticleSystem::contacts).
   std::uint32_t tileCount = 0;     ///< Tiles in the last substep.
   std::uint32_t particleCount = 0;
 
