@@ -22,9 +22,10 @@ find_package(xsimd 8.1 REQUIRED)
 add_library(surge_options INTERFACE)
 target_compile_options(surge_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-math-errno)
 # gcc 12 false positives: -Wmaybe-uninitialized inside its own avx512fintrin.h when xsimd
-# inlines _mm512_undefined_*, and -Wrestrict in std::string concatenation (GCC PR 105329).
+# inlines _mm512_undefined_*, -Wrestrict in std::string concatenation (GCC PR 105329), and
+# -Wfree-nonheap-object on an inlined std::vector destructor (seen in tests/kernels_test.cpp).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(surge_options INTERFACE -Wno-maybe-uninitialized -Wno-restrict)
+  target_compile_options(surge_options INTERFACE -Wno-maybe-uninitialized -Wno-restrict -Wno-free-nonheap-object)
 endif()
 if(SURGE_MARCH)
   target_compile_options(surge_options INTERFACE -march=${SURGE_MARCH})

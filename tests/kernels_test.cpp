@@ -41,7 +41,7 @@ std::size_t firstDifference(const std::vector<T>& a, const std::vector<T>& b) {
 
 std::uint32_t bits(float f) { return std::bit_cast<std::uint32_t>(f); }
 
-std::vector<float> randomFloats(std::mt19937& rng, std::size_t n, float lo, float hi) {
+[[maybe_unused]] std::vector<float> randomFloats(std::mt19937& rng, std::size_t n, float lo, float hi) {
   std::uniform_real_distribution<float> d(lo, hi);
   std::vector<float> v(n);
   for (float& f : v) f = d(rng);
@@ -70,7 +70,7 @@ ContactBuffer batchedLayout(const std::vector<RawContact>& list, std::uint32_t p
   return c;
 }
 
-ContactBuffer randomContacts(std::mt19937& rng, std::size_t count, std::uint32_t particles) {
+[[maybe_unused]] ContactBuffer randomContacts(std::mt19937& rng, std::size_t count, std::uint32_t particles) {
   std::vector<RawContact> list;
   std::uniform_int_distribution<std::uint32_t> index(0, particles - 2);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f), angle(0.0f, 6.2831853f);

@@ -31,12 +31,6 @@ void compactArray(AlignedArray<T>& array, std::span<const std::uint8_t> keep) {
 
 }  // namespace
 
-void ParticleStore::reserve(std::size_t n) {
-  positionX.reserve(n), positionY.reserve(n), velocityX.reserve(n), velocityY.reserve(n);
-  flags.reserve(n), weight.reserve(n), staticWeight.reserve(n), slot.reserve(n), group.reserve(n), color.reserve(n);
-  userData.reserve(n), lifetime.reserve(n);
-}
-
 std::size_t ParticleStore::grow(std::size_t n) {
   const std::size_t first = size();
   const std::size_t total = first + n;
@@ -45,12 +39,6 @@ std::size_t ParticleStore::grow(std::size_t n) {
       color.resize(total);
   userData.resize(total), lifetime.resize(total);
   return first;
-}
-
-void ParticleStore::truncate(std::size_t n) {
-  positionX.resize(n), positionY.resize(n), velocityX.resize(n), velocityY.resize(n);
-  flags.resize(n), weight.resize(n), staticWeight.resize(n), slot.resize(n), group.resize(n), color.resize(n);
-  userData.resize(n), lifetime.resize(n);
 }
 
 std::size_t ParticleStore::compact(std::span<const std::uint8_t> keep) {

@@ -33,11 +33,8 @@ struct ParticleStore {
   AlignedArray<float> lifetime;  // Seconds left; +inf for forever.
 
   std::size_t size() const { return positionX.size(); }
-  void reserve(std::size_t n);
   /// Grows every array by n (contents of the new tail unspecified); returns the first new index.
   std::size_t grow(std::size_t n);
-  /// Shrinks every array to n (drops the tail).
-  void truncate(std::size_t n);
   /// Stable compaction: keeps the particles whose keep[i] is non-zero, in order.
   /// Returns the new count.
   std::size_t compact(std::span<const std::uint8_t> keep);

@@ -284,7 +284,6 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(solve, field);
   g.depend(wall, solve);
   g.depend(integrate, wall);
-  s.graphBuilt = true;
 }
 
 // Per-step: OR of all flags, plus pseudo-flags.
@@ -338,7 +337,7 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
   const auto start = std::chrono::steady_clock::now();
   s.profile = StepProfile{};
   s.profile.substeps = static_cast<std::uint32_t>(iterations);
-  if (!s.graphBuilt) buildSubstepGraph(s);
+  if (s.substepGraph.size() == 0) buildSubstepGraph(s);
   s.executor.run([&] {
     s.features = collectFeatures(s);
     runStage(s, Stage::kLifetimes, [&] { return stageLifetimes(s, timeStep); });

@@ -66,7 +66,6 @@ struct SystemState {
 
   parallel::Executor executor;
   parallel::JobGraph substepGraph;
-  bool graphBuilt = false;
   bool useSimd = simd::kSimdEnabled;  // Runtime switch to the scalar instantiation (tests).
   SubstepConstants substep;
   std::uint32_t features = 0;  // OR of particle flags + pseudo-flags, once per step.

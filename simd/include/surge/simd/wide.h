@@ -66,7 +66,6 @@ struct ScalarLanes {
   static M noBitsSet(I v, std::int32_t bits) { return (v & bits) == 0; }
   /// Bit k set when lane k is true.
   static std::uint32_t bits(M m) { return m ? 1u : 0u; }
-  static bool any(M m) { return m; }
   /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. May
   /// write up to `width` elements (callers keep that much slack).
   static std::size_t compressStore(float* dst, M m, F v) {
@@ -77,8 +76,6 @@ struct ScalarLanes {
     *dst = v;
     return m ? 1 : 0;
   }
-  static F reduceMin(F v) { return v; }
-  static F reduceMax(F v) { return v; }
 };
 
 #if SURGE_SIMD
@@ -152,7 +149,6 @@ struct WideLanes {
     return result;
 #endif
   }
-  static bool any(M m) { return xsimd::any(m); }
   /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. Writes a
   /// full `width` elements (callers keep that much slack): compressing in a register and
   /// storing whole is far faster than a masked compress to memory on AVX-512 (Zen 4).
@@ -182,20 +178,6 @@ struct WideLanes {
     for (std::uint32_t bitsLeft = bits(m); bitsLeft != 0; bitsLeft &= bitsLeft - 1)
       dst[n++] = lanes[__builtin_ctz(bitsLeft)];
     return n;
-  }
-  static float reduceMin(F v) {
-    alignas(kAlignment) float lanes[width];
-    v.store_aligned(lanes);
-    float r = lanes[0];
-    for (std::size_t k = 1; k < width; ++k) r = lanes[k] < r ? lanes[k] : r;
-    return r;
-  }
-  static float reduceMax(F v) {
-    alignas(kAlignment) float lanes[width];
-    v.store_aligned(lanes);
-    float r = lanes[0];
-    for (std::size_t k = 1; k < width; ++k) r = lanes[k] > r ? lanes[k] : r;
-    return r;
   }
 };
 using DefaultLanes = WideLanes;
