@@ -18,11 +18,13 @@ struct ContactBuffer {
   // Solve layout only, and only in scenes with wall particles: each side's share of the
   // pair's exchange by inverse mass (1 and 1, 2 and 0 against a wall, 0 and 0 for two walls).
   AlignedArray<float> shareA, shareB;
+  std::size_t realCount = 0;  // Solve layout: contacts other than padding.
 
   std::size_t size() const { return a.size(); }
-  void clear() { a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(); }
+  void clear() { a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(), realCount = 0; }
   void reserve(std::size_t n) { a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n); }
   void reserveShares(std::size_t n) { shareA.reserve(n), shareB.reserve(n); }
+  void reserveSharesExact(std::size_t n) { shareA.reserveExact(n), shareB.reserveExact(n); }
   void reserveExact(std::size_t n) {
     a.reserveExact(n), b.reserveExact(n), weight.reserveExact(n), normalX.reserveExact(n), normalY.reserveExact(n);
   }

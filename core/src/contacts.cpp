@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "surge/particle_flags.h"
+#include "surge/simd/interleave.h"
+#include "surge/simd/sorted_search.h"
 #include "surge/simd/wide.h"
 
 namespace surge::detail {
@@ -90,69 +92,119 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
   out.count = n;
 }
 
-// Turns the search output (d^2 and offset per contact, in search order) into the batched
-// solve layout with weight w = 1 - d/D and unit normal, in one pass: slot i * 16 + s takes
-// contact s * rows + i (gathered), and slots past the last contact become padding.
-// Element-wise arithmetic, so any width gives the same bits. Coincident particles get the
-// normal +x instead of 0/0.
+// The common case of emitRange for a whole cell: when a cell's two candidate ranges fit in
+// one vector together, they are loaded once, joined lane by lane ([cellBegin, sameEnd)
+// first, then [lowerFrom, lowerTo)), and each particle of the cell takes one pass over
+// them, keeping only partners after itself. Emits the same contacts in the same order as
+// the two emitRange calls per particle.
 template <class Lanes>
-void finishTileContacts(const ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex,
-                        const std::uint32_t* wallFlags) {
+inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32_t sameEnd, std::uint32_t lowerFrom,
+                     std::uint32_t lowerTo, const ContactInputs& in, float diameterSquared, ContactWriter& out) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
-  static_assert(kSolveBatch % W == 0, "a solve batch must hold whole vectors");
+  const auto sameCount = static_cast<std::int32_t>(sameEnd - cellBegin);
+  const auto candidateCount = sameCount + static_cast<std::int32_t>(lowerTo - lowerFrom);
+  out.ensure((cellEnd - cellBegin) * W + W);
+  const I lane = Lanes::laneIndex();
+  const auto fromSame = Lanes::lessThan(lane, Lanes::splatInt(sameCount));
+  const auto isCandidate = Lanes::lessThan(lane, Lanes::splatInt(candidateCount));
+  const I partner = Lanes::select(fromSame, lane + Lanes::splatInt(static_cast<std::int32_t>(cellBegin)),
+                                  lane + Lanes::splatInt(static_cast<std::int32_t>(lowerFrom) - sameCount));
+  const I pick = Lanes::select(fromSame, lane, lane + Lanes::splatInt(static_cast<std::int32_t>(W) - sameCount));
+  const F bx = Lanes::permuteTwo(Lanes::loadUnaligned(in.x + cellBegin), Lanes::loadUnaligned(in.x + lowerFrom), pick);
+  const F by = Lanes::permuteTwo(Lanes::loadUnaligned(in.y + cellBegin), Lanes::loadUnaligned(in.y + lowerFrom), pick);
+  auto movablePartner = isCandidate;
+  if (in.skipWallPairs) {
+    const auto* flags = reinterpret_cast<const std::int32_t*>(in.wallFlags);
+    const I partnerFlags =
+        Lanes::permuteTwo(Lanes::loadUnaligned(flags + cellBegin), Lanes::loadUnaligned(flags + lowerFrom), pick);
+    movablePartner = isCandidate & Lanes::noBitsSet(partnerFlags, static_cast<std::int32_t>(kWallParticle));
+  }
+  auto* outA = reinterpret_cast<std::int32_t*>(out.buffer.a.data());
+  auto* outB = reinterpret_cast<std::int32_t*>(out.buffer.b.data());
+  float* outD2 = out.buffer.weight.data();
+  float* outDx = out.buffer.normalX.data();
+  float* outDy = out.buffer.normalY.data();
+  std::size_t n = out.count;
+  const F limit = Lanes::splat(diameterSquared);
+  for (std::uint32_t a = cellBegin; a < cellEnd; ++a) {
+    const F dx = bx - Lanes::splat(in.x[a]);
+    const F dy = by - Lanes::splat(in.y[a]);
+    const F d2 = dx * dx + dy * dy;
+    const I first = Lanes::splatInt(static_cast<std::int32_t>(a));
+    const bool aIsWall = in.skipWallPairs && (in.wallFlags[a] & kWallParticle) != 0;
+    const auto hit = (d2 < limit) & Lanes::lessThan(first, partner) & (aIsWall ? movablePartner : isCandidate);
+    Lanes::storeUnaligned(outA + n, first);  // Every emitted lane has a.
+    Lanes::compressStore(outB + n, hit, partner);
+    Lanes::compressStore(outDx + n, hit, dx);
+    Lanes::compressStore(outDy + n, hit, dy);
+    n += Lanes::compressStore(outD2 + n, hit, d2);
+  }
+  out.count = n;
+}
+
+// Turns the search output (d^2 and offset per contact, in search order) into weight
+// w = 1 - d/D and unit normal in place (a dense wide pass: the sparse search does no square
+// root or division), pads it to whole rows of kSolveBatch with padding contacts, then
+// interleaves its kSolveBatch segments into the batched solve layout: slot i * 16 + s takes
+// contact s * rows + i. Element-wise arithmetic and pure data moves, so any width gives the
+// same bits. Coincident particles get the normal +x instead of 0/0.
+template <class Lanes>
+void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex,
+                        const std::uint32_t* wallFlags) {
+  using F = typename Lanes::F;
+  constexpr std::size_t W = Lanes::width;
+  static_assert(kSolveBatch == simd::kInterleaveSegments, "the solve layout is a 16-segment interleave");
   const std::size_t n = c.size();
   const std::size_t rows = (n + kSolveBatch - 1) / kSolveBatch;
   const std::size_t slots = rows * kSolveBatch;
-  out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
-  out.normalX.resize(slots), out.normalY.resize(slots);
-  if (wallFlags != nullptr) {
-    out.shareA.resize(slots), out.shareB.resize(slots);
-  } else {
-    out.shareA.clear(), out.shareB.clear();
-  }
+  const bool walls = wallFlags != nullptr;
+  if (walls) c.shareA.resize(slots), c.shareB.resize(slots);
+  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), two = Lanes::splat(2.0f);
+  const F invD = Lanes::splat(inverseDiameter);
   const auto* flags = reinterpret_cast<const std::int32_t*>(wallFlags);
-  const F two = Lanes::splat(2.0f);
   const auto* inA = reinterpret_cast<const std::int32_t*>(c.a.data());
   const auto* inB = reinterpret_cast<const std::int32_t*>(c.b.data());
-  auto* outA = reinterpret_cast<std::int32_t*>(out.a.data());
-  auto* outB = reinterpret_cast<std::int32_t*>(out.b.data());
-  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), invD = Lanes::splat(inverseDiameter);
-  const I padding = Lanes::splatInt(static_cast<std::int32_t>(paddingIndex));
-  const I count = Lanes::splatInt(static_cast<std::int32_t>(n));
-  const I zeroIndex = Lanes::splatInt(0);
-  const I rowStride = Lanes::splatInt(static_cast<std::int32_t>(rows));
-  for (std::size_t lane0 = 0; lane0 < kSolveBatch; lane0 += W) {
-    // Source index of lane k in row i: (lane0 + k) * rows + i.
-    const I segmentStart = (Lanes::laneIndex() + Lanes::splatInt(static_cast<std::int32_t>(lane0))) * rowStride;
-    for (std::size_t i = 0; i < rows; ++i) {
-      const I source = segmentStart + Lanes::splatInt(static_cast<std::int32_t>(i));
-      const auto real = Lanes::lessThan(source, count);
-      const I index = Lanes::select(real, source, zeroIndex);  // Padding lanes read contact 0.
-      const F d2 = Lanes::gather(c.weight.data(), index);
-      const F d = Lanes::sqrt(d2);
-      const auto separated = d2 > zero;
-      const F inverse = one / Lanes::select(separated, d, one);
-      const F nx = Lanes::select(separated, Lanes::gather(c.normalX.data(), index) * inverse, one);
-      const F ny = Lanes::select(separated, Lanes::gather(c.normalY.data(), index) * inverse, zero);
-      const std::size_t slot = i * kSolveBatch + lane0;
-      Lanes::storeAligned(out.weight.data() + slot, Lanes::select(real, one - d * invD, zero));
-      Lanes::storeAligned(out.normalX.data() + slot, Lanes::select(real, nx, zero));
-      Lanes::storeAligned(out.normalY.data() + slot, Lanes::select(real, ny, zero));
-      const I a = Lanes::gather(inA, index), b = Lanes::gather(inB, index);
-      Lanes::storeAligned(outA + slot, Lanes::select(real, a, padding));
-      Lanes::storeAligned(outB + slot, Lanes::select(real, b, padding));
-      if (flags != nullptr) {
-        // Shares by inverse mass: wall particles (inverse mass 0) take none of the exchange.
-        const auto movableA = Lanes::noBitsSet(Lanes::gather(flags, a), static_cast<std::int32_t>(kWallParticle));
-        const auto movableB = Lanes::noBitsSet(Lanes::gather(flags, b), static_cast<std::int32_t>(kWallParticle));
-        const F shareA = Lanes::select(movableA, Lanes::select(movableB, one, two), zero);
-        const F shareB = Lanes::select(movableB, Lanes::select(movableA, one, two), zero);
-        Lanes::storeAligned(out.shareA.data() + slot, Lanes::select(real, shareA, zero));
-        Lanes::storeAligned(out.shareB.data() + slot, Lanes::select(real, shareB, zero));
-      }
+  // Whole vectors: lanes past n compute garbage that the padding below overwrites.
+  for (std::size_t k = 0; k < n; k += W) {
+    const F d2 = Lanes::loadAligned(c.weight.data() + k);
+    const F d = Lanes::sqrt(d2);
+    const auto separated = d2 > zero;
+    const F inverse = one / Lanes::select(separated, d, one);
+    Lanes::storeAligned(c.weight.data() + k, one - d * invD);
+    Lanes::storeAligned(c.normalX.data() + k,
+                        Lanes::select(separated, Lanes::loadAligned(c.normalX.data() + k) * inverse, one));
+    Lanes::storeAligned(c.normalY.data() + k,
+                        Lanes::select(separated, Lanes::loadAligned(c.normalY.data() + k) * inverse, zero));
+    if (walls) {
+      // Shares by inverse mass: wall particles (inverse mass 0) take none of the exchange.
+      const auto a = Lanes::loadAligned(inA + k), b = Lanes::loadAligned(inB + k);
+      const auto movableA = Lanes::noBitsSet(Lanes::gather(flags, a), static_cast<std::int32_t>(kWallParticle));
+      const auto movableB = Lanes::noBitsSet(Lanes::gather(flags, b), static_cast<std::int32_t>(kWallParticle));
+      Lanes::storeAligned(c.shareA.data() + k, Lanes::select(movableA, Lanes::select(movableB, one, two), zero));
+      Lanes::storeAligned(c.shareB.data() + k, Lanes::select(movableB, Lanes::select(movableA, one, two), zero));
     }
+  }
+  c.a.resize(slots), c.b.resize(slots), c.weight.resize(slots), c.normalX.resize(slots), c.normalY.resize(slots);
+  for (std::size_t k = n; k < slots; ++k) {
+    c.a[k] = c.b[k] = paddingIndex;
+    c.weight[k] = c.normalX[k] = c.normalY[k] = 0.0f;
+    if (walls) c.shareA[k] = c.shareB[k] = 0.0f;
+  }
+  out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
+  out.normalX.resize(slots), out.normalY.resize(slots);
+  simd::interleaveSegments(c.a.data(), rows, out.a.data());
+  simd::interleaveSegments(c.b.data(), rows, out.b.data());
+  simd::interleaveSegments(c.weight.data(), rows, out.weight.data());
+  simd::interleaveSegments(c.normalX.data(), rows, out.normalX.data());
+  simd::interleaveSegments(c.normalY.data(), rows, out.normalY.data());
+  if (walls) {
+    out.shareA.resize(slots), out.shareB.resize(slots);
+    simd::interleaveSegments(c.shareA.data(), rows, out.shareA.data());
+    simd::interleaveSegments(c.shareB.data(), rows, out.shareB.data());
+  } else {
+    out.shareA.clear(), out.shareB.clear();
   }
 }
 
@@ -168,23 +220,26 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
   // ends only move forward within a tile; all particles of a cell share them.
   std::uint32_t sameEnd = tile.begin, lowerFrom = tile.begin, lowerTo = tile.begin;
   for (std::uint32_t cellBegin = tile.begin; cellBegin < tile.end;) {
-    const std::uint64_t key = keys[cellBegin];
-    std::uint32_t cellEnd = cellBegin + 1;
-    while (keys[cellEnd] == key) ++cellEnd;
-    if (sameEnd < cellEnd) sameEnd = cellEnd;
-    while (keys[sameEnd] <= key + 1) ++sameEnd;
-    while (keys[lowerFrom] < key + rowStride - 1) ++lowerFrom;
-    if (lowerTo < lowerFrom) lowerTo = lowerFrom;
-    while (keys[lowerTo] <= key + rowStride + 1) ++lowerTo;
-    for (std::uint32_t a = cellBegin; a < cellEnd; ++a) {
-      emitRange<Lanes>(a, a + 1, sameEnd, in, diameterSquared, writer);
-      emitRange<Lanes>(a, lowerFrom, lowerTo, in, diameterSquared, writer);
+    const Key key = keys[cellBegin];
+    const auto stride = static_cast<Key>(rowStride);
+    const auto cellEnd = static_cast<std::uint32_t>(simd::firstGreater(keys, cellBegin + 1, key));
+    sameEnd = static_cast<std::uint32_t>(simd::firstGreater(keys, std::max(sameEnd, cellEnd), key + 1));
+    lowerFrom = static_cast<std::uint32_t>(simd::firstGreater(keys, lowerFrom, key + stride - 2));
+    lowerTo = static_cast<std::uint32_t>(simd::firstGreater(keys, std::max(lowerTo, lowerFrom), key + stride + 1));
+    if (sameEnd - cellBegin + (lowerTo - lowerFrom) <= Lanes::width) {
+      emitCell<Lanes>(cellBegin, cellEnd, sameEnd, lowerFrom, lowerTo, in, diameterSquared, writer);
+    } else {
+      for (std::uint32_t a = cellBegin; a < cellEnd; ++a) {
+        emitRange<Lanes>(a, a + 1, sameEnd, in, diameterSquared, writer);
+        emitRange<Lanes>(a, lowerFrom, lowerTo, in, diameterSquared, writer);
+      }
     }
     cellBegin = cellEnd;
   }
   writer.setSize(writer.count);
   if (writer.count == 0) return;
   finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin, in.wallFlags);
+  solveOut.realCount = writer.count;
 }
 
 }  // namespace

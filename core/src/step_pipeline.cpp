@@ -157,7 +157,10 @@ bool stageContacts(SystemState& s) {
     scratchCapacity = std::max(scratchCapacity, scratch.a.capacity());
   if (largestTileRoom > scratchCapacity)  // Grow with headroom, as AlignedArray::reserve does.
     scratchCapacity = std::max(largestTileRoom + largestTileRoom / 4, scratchCapacity + scratchCapacity / 2);
-  for (ContactBuffer& scratch : s.threadScratch) scratch.reserveExact(scratchCapacity);
+  for (ContactBuffer& scratch : s.threadScratch) {
+    scratch.reserveExact(scratchCapacity);
+    if (wallFlags != nullptr) scratch.reserveSharesExact(scratchCapacity);  // The finish pass writes shares there.
+  }
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
       const int worker = tbb::this_task_arena::current_thread_index();
@@ -172,10 +175,7 @@ bool stageContacts(SystemState& s) {
     });
   });
   std::uint64_t total = 0;
-  for (std::size_t t = 0; t < s.tiles.size(); ++t) {
-    for (std::size_t k = 0; k < s.tileContacts[t].size(); ++k)
-      total += !isPaddingContact(s.tileContacts[t].a[k], s.tileContacts[t].b[k]);
-  }
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileContacts[t].realCount;
   s.profile.contactCount = total;
   return true;
 }

@@ -47,6 +47,7 @@ struct ScalarLanes {
   static void storeAligned(float* p, F v) { *p = v; }
   static void storeUnaligned(float* p, F v) { *p = v; }
   static void storeAligned(std::int32_t* p, I v) { *p = v; }
+  static void storeUnaligned(std::int32_t* p, I v) { *p = v; }
   static F splat(float v) { return v; }
   static I splatInt(std::int32_t v) { return v; }
   /// Lane indices 0..width-1 (here: 0).
@@ -76,6 +77,9 @@ struct ScalarLanes {
     *dst = v;
     return m ? 1 : 0;
   }
+  /// Lane k takes lane perm[k] of lo when perm[k] < width, else lane perm[k] - width of hi.
+  static F permuteTwo(F lo, F hi, I perm) { return perm == 0 ? lo : hi; }
+  static I permuteTwo(I lo, I hi, I perm) { return perm == 0 ? lo : hi; }
 };
 
 #if SURGE_SIMD
@@ -94,6 +98,7 @@ struct WideLanes {
   static void storeAligned(float* p, F v) { v.store_aligned(p); }
   static void storeUnaligned(float* p, F v) { v.store_unaligned(p); }
   static void storeAligned(std::int32_t* p, I v) { v.store_aligned(p); }
+  static void storeUnaligned(std::int32_t* p, I v) { v.store_unaligned(p); }
   static F splat(float v) { return F(v); }
   static I splatInt(std::int32_t v) { return I(v); }
   static I laneIndex() {
@@ -169,6 +174,30 @@ struct WideLanes {
 #else
     return compressStoreGeneric(dst, m, v);
 #endif
+  }
+  /// Lane k takes lane perm[k] of lo when perm[k] < width, else lane perm[k] - width of hi.
+  static F permuteTwo(F lo, F hi, I perm) {
+#if defined(__AVX512F__)
+    return F(_mm512_permutex2var_ps(lo, perm, hi));
+#else
+    return permuteTwoGeneric<float>(lo, hi, perm);
+#endif
+  }
+  static I permuteTwo(I lo, I hi, I perm) {
+#if defined(__AVX512F__)
+    return I(_mm512_permutex2var_epi32(lo, perm, hi));
+#else
+    return permuteTwoGeneric<std::int32_t>(lo, hi, perm);
+#endif
+  }
+  template <class T, class V>
+  static V permuteTwoGeneric(V lo, V hi, I perm) {
+    alignas(kAlignment) T both[2 * width];
+    alignas(kAlignment) std::int32_t index[width];
+    alignas(kAlignment) T out[width];
+    lo.store_aligned(both), hi.store_aligned(both + width), perm.store_aligned(index);
+    for (std::size_t k = 0; k < width; ++k) out[k] = both[index[k]];
+    return V::load_aligned(out);
   }
   template <class T, class V>
   static std::size_t compressStoreGeneric(T* dst, M m, V v) {
