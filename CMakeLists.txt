@@ -16,6 +16,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(TBB 2021 REQUIRED)
 find_package(xsimd 8.1 REQUIRED)
+find_package(box2d REQUIRED)
 
 # Common flags for every Surge target: warnings, fixed floating-point semantics
 # (no FMA contraction, so SIMD and scalar kernels give the same bits), the SIMD arch.
@@ -46,10 +47,11 @@ endif()
 add_subdirectory(simd)
 add_subdirectory(parallel)
 add_subdirectory(core)
+add_subdirectory(box2d_bridge)
 
 # The composed library users link against.
 add_library(surge INTERFACE)
-target_link_libraries(surge INTERFACE surge_core surge_parallel surge_simd)
+target_link_libraries(surge INTERFACE surge_core surge_parallel surge_simd surge_box2d_bridge)
 add_library(surge::surge ALIAS surge)
 
 if(PROJECT_IS_TOP_LEVEL)
