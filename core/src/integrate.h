@@ -11,6 +11,14 @@ template <class Lanes>
 void limitVelocityAndMove(std::size_t begin, std::size_t end, float* x, float* y, float* vx, float* vy, float dt,
                           float maxSpeed);
 
+/// |v| <= maxSpeed only (when something runs between the limit and the move).
+template <class Lanes>
+void limitVelocity(std::size_t begin, std::size_t end, float* vx, float* vy, float maxSpeed);
+
+/// p += dt v only.
+template <class Lanes>
+void move(std::size_t begin, std::size_t end, float* x, float* y, const float* vx, const float* vy, float dt);
+
 /// v = 0 for particles with the wall flag.
 void stopWallParticles(std::size_t begin, std::size_t end, const std::uint32_t* flags, float* vx, float* vy);
 

@@ -397,6 +397,14 @@ void ParticleSystem::step(float timeStep, std::int32_t particleIterations) {
 
 const StepProfile& ParticleSystem::profile() const { return state_->profile; }
 
+void ParticleSystem::setBodyCoupling(BodyCoupling* coupling) {
+  checkNotStepping(*state_);
+  state_->coupling = coupling;
+  state_->bodyContacts.clear();
+}
+
+BodyCoupling* ParticleSystem::bodyCoupling() const { return state_->coupling; }
+
 void ParticleSystem::setThreadCount(std::int32_t threads) {
   checkNotStepping(*state_);
   if (threads < 1 || threads > 256) fail(ErrorCode::kInvalidArgument, "setThreadCount: must be in [1, 256]");

@@ -14,6 +14,8 @@ namespace surge::detail {
 
 /// Pseudo-flag: some particle has a finite lifetime (and destroyByAge is on).
 inline constexpr std::uint32_t kFeatureLifetime = 1u << 31;
+/// Pseudo-flag: a BodyCoupling is attached (ParticleSystem::setBodyCoupling).
+inline constexpr std::uint32_t kFeatureBodies = 1u << 30;
 
 struct StageRequirement {
   Stage stage;
@@ -29,10 +31,14 @@ inline constexpr std::array<StageRequirement, kStageCount> kStageTable = {{
     {Stage::kReorderCold, 0},
     {Stage::kTiles, 0},
     {Stage::kContacts, 0},
+    {Stage::kBodyContacts, kFeatureBodies},
     {Stage::kWeights, 0},
     {Stage::kPressureField, 0},
+    {Stage::kBodyPressure, kFeatureBodies},
     {Stage::kPressureDamping, 0},
+    {Stage::kBodyDamping, kFeatureBodies},
     {Stage::kWall, kWallParticle},
+    {Stage::kBodyCollision, kFeatureBodies},
     {Stage::kIntegrate, 0},
 }};
 

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "body_solve.h"
 #include "contacts.h"
 #include "integrate.h"
 #include "pressure.h"
@@ -180,6 +181,70 @@ bool stageContacts(SystemState& s) {
   return true;
 }
 
+// The view of the particles a BodyCoupling gets in this substep.
+SubstepParticles substepParticles(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::size_t n = p.size();
+  SubstepParticles view(s);
+  view.positionX = std::span<const float>(p.positionX.data(), n);
+  view.positionY = std::span<const float>(p.positionY.data(), n);
+  view.velocityX = std::span<float>(p.velocityX.data(), n);
+  view.velocityY = std::span<float>(p.velocityY.data(), n);
+  view.flags = std::span<const std::uint32_t>(p.flags.data(), n);
+  view.dt = s.substep.dt;
+  view.diameter = s.substep.diameter;
+  view.particleMass = s.substep.particleMass;
+  view.substep = s.substepIndex;
+  return view;
+}
+
+// Runs beside the particle contact search: both only read the sorted positions.
+bool stageBodyContacts(SystemState& s) {
+  s.coupling->findContacts(substepParticles(s), s.bodies, s.bodyContacts);
+  s.profile.bodyContactCount = s.bodyContacts.size();
+  return true;
+}
+
+BodySolveParams bodySolveParams(const SystemState& s) {
+  const SubstepConstants& c = s.substep;
+  BodySolveParams params;
+  params.velocityPerPressure = c.dt / (s.def.density * c.diameter);
+  params.pressurePerWeight = s.def.pressureStrength * c.criticalPressure;
+  params.linearDamping = s.def.dampingStrength;
+  params.quadraticDamping = 1.0f / c.criticalVelocity;
+  params.particleInverseMass = 1.0f / c.particleMass;
+  return params;
+}
+
+ParticleArrays particleArrays(SystemState& s) {
+  ParticleStore& p = s.particles;
+  return {p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), p.flags.data()};
+}
+
+bool stageBodyPressure(SystemState& s) {
+  solveBodyPressure(s.bodyContacts, s.pressure.data(), particleArrays(s), s.bodies, bodySolveParams(s));
+  return true;
+}
+
+bool stageBodyDamping(SystemState& s) {
+  solveBodyDamping(s.bodyContacts, particleArrays(s), s.bodies, bodySolveParams(s));
+  return true;
+}
+
+// LiquidFun's order: velocity limit, then the continuous check (motion is then at most D
+// per substep, which is what bounds the coupling's search boxes).
+bool stageBodyCollision(SystemState& s) {
+  ParticleStore& p = s.particles;
+  withLanes(s.useSimd, [&](auto lanes) {
+    parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      limitVelocity<decltype(lanes)>(begin, end, p.velocityX.data(), p.velocityY.data(), s.substep.criticalVelocity);
+    });
+  });
+  SubstepParticles view = substepParticles(s);
+  s.coupling->collide(view, s.bodies);
+  return true;
+}
+
 bool stageWeights(SystemState& s) {
   ParticleStore& p = s.particles;
   float* weight = p.weight.data();
@@ -190,6 +255,7 @@ bool stageWeights(SystemState& s) {
     for (std::size_t i = begin; i < end; ++i) weight[i] = start != nullptr ? start[i] : 0.0f;
   });
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) { accumulateWeights(s.tileContacts[t], weight); });
+  if (s.features & kFeatureBodies) addBodyContactWeights(s.bodyContacts, weight);
   if (walls && !s.staticWeightsValid) {
     // This substep still found wall-wall pairs: keep their weights for the next ones.
     float* fixed = p.staticWeight.data();
@@ -249,10 +315,16 @@ bool stageWall(SystemState& s) {
 bool stageIntegrate(SystemState& s) {
   ParticleStore& p = s.particles;
   const SubstepConstants& c = s.substep;
+  const bool limited = (s.features & kFeatureBodies) != 0;  // By the body collision stage.
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-      limitVelocityAndMove<decltype(lanes)>(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
-                                            p.velocityY.data(), c.dt, c.criticalVelocity);
+      if (limited) {
+        move<decltype(lanes)>(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
+                              p.velocityY.data(), c.dt);
+      } else {
+        limitVelocityAndMove<decltype(lanes)>(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
+                                              p.velocityY.data(), c.dt, c.criticalVelocity);
+      }
     });
   });
   return true;
@@ -269,21 +341,30 @@ void buildSubstepGraph(SystemState& s) {
   const auto reorderCold = job("composeColdOrder", Stage::kReorderCold, stageComposeColdOrder);
   const auto tiles = job("tiles", Stage::kTiles, stageTiles);
   const auto contacts = job("contacts", Stage::kContacts, stageContacts);
+  const auto bodyContacts = job("bodyContacts", Stage::kBodyContacts, stageBodyContacts);
   const auto weights = job("weights", Stage::kWeights, stageWeights);
   const auto field = job("pressureField", Stage::kPressureField, stagePressureField);
+  const auto bodyPressure = job("bodyPressure", Stage::kBodyPressure, stageBodyPressure);
   const auto solve = job("pressureDamping", Stage::kPressureDamping, stagePressureDamping);
+  const auto bodyDamping = job("bodyDamping", Stage::kBodyDamping, stageBodyDamping);
   const auto wall = job("wall", Stage::kWall, stageWall);
+  const auto bodyCollision = job("bodyCollision", Stage::kBodyCollision, stageBodyCollision);
   const auto integrate = job("integrate", Stage::kIntegrate, stageIntegrate);
   g.depend(sort, keys);
   g.depend(reorderHot, sort);
   g.depend(reorderCold, sort);
   g.depend(tiles, reorderHot);
   g.depend(contacts, tiles);
+  g.depend(bodyContacts, reorderHot);
   g.depend(weights, contacts);
+  g.depend(weights, bodyContacts);
   g.depend(field, weights);
-  g.depend(solve, field);
-  g.depend(wall, solve);
-  g.depend(integrate, wall);
+  g.depend(bodyPressure, field);
+  g.depend(solve, bodyPressure);
+  g.depend(bodyDamping, solve);
+  g.depend(wall, bodyDamping);
+  g.depend(bodyCollision, wall);
+  g.depend(integrate, bodyCollision);
 }
 
 // Per-step: OR of all flags, plus pseudo-flags.
@@ -298,6 +379,7 @@ std::uint32_t collectFeatures(SystemState& s) {
       },
       [](std::uint32_t a, std::uint32_t b) { return a | b; });
   if (s.finiteLifetimeCount > 0 && s.def.destroyByAge) features |= kFeatureLifetime;
+  if (s.coupling != nullptr) features |= kFeatureBodies;
   return features;
 }
 
@@ -339,6 +421,8 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
   s.profile.substeps = static_cast<std::uint32_t>(iterations);
   if (s.substepGraph.size() == 0) buildSubstepGraph(s);
   s.executor.run([&] {
+    // First, so a coupling that refuses its bodies (it throws) leaves the particles as they were.
+    if (s.coupling != nullptr) s.coupling->beginStep(timeStep, s.bodies);
     s.features = collectFeatures(s);
     runStage(s, Stage::kLifetimes, [&] { return stageLifetimes(s, timeStep); });
     runStage(s, Stage::kZombies, [&] { return stageZombies(s); });
@@ -348,7 +432,13 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     s.substep.diameter = 2.0f * s.def.radius;
     s.substep.criticalVelocity = s.substep.diameter / s.substep.dt;
     s.substep.criticalPressure = s.def.density * s.substep.criticalVelocity * s.substep.criticalVelocity;
-    for (std::int32_t k = 0; k < iterations; ++k) s.substepGraph.run(s.executor);
+    const float stride = 0.75f * s.substep.diameter;  // LiquidFun's particle stride.
+    s.substep.particleMass = s.def.density * stride * stride;
+    for (std::int32_t k = 0; k < iterations; ++k) {
+      s.substepIndex = static_cast<std::uint32_t>(k);
+      s.substepGraph.run(s.executor);
+    }
+    if (s.coupling != nullptr) s.coupling->endStep(s.bodies);
     runStage(s, Stage::kReorderCold, [&] { return stageReorderCold(s); });
   });
   s.time += timeStep;

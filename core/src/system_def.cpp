@@ -70,14 +70,22 @@ std::string_view stageName(Stage stage) {
       return "tiles";
     case Stage::kContacts:
       return "contacts";
+    case Stage::kBodyContacts:
+      return "bodyContacts";
     case Stage::kWeights:
       return "weights";
     case Stage::kPressureField:
       return "pressureField";
+    case Stage::kBodyPressure:
+      return "bodyPressure";
     case Stage::kPressureDamping:
       return "pressureDamping";
+    case Stage::kBodyDamping:
+      return "bodyDamping";
     case Stage::kWall:
       return "wall";
+    case Stage::kBodyCollision:
+      return "bodyCollision";
     case Stage::kIntegrate:
       return "integrate";
     case Stage::kCount:

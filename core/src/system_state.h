@@ -11,6 +11,7 @@
 #include "contact_buffer.h"
 #include "handle_table.h"
 #include "particle_store.h"
+#include "surge/body_coupling.h"
 #include "surge/parallel/executor.h"
 #include "surge/parallel/job_graph.h"
 #include "surge/parallel/radix_sort.h"
@@ -35,6 +36,7 @@ struct SubstepConstants {
   float diameter = 0.0f;
   float criticalVelocity = 0.0f;  // D / dt.
   float criticalPressure = 0.0f;  // density * v_c^2.
+  float particleMass = 0.0f;      // density * (0.75 D)^2.
 };
 
 struct SystemState {
@@ -69,6 +71,12 @@ struct SystemState {
   bool useSimd = simd::kSimdEnabled;  // Runtime switch to the scalar instantiation (tests).
   SubstepConstants substep;
   std::uint32_t features = 0;  // OR of particle flags + pseudo-flags, once per step.
+  std::uint32_t substepIndex = 0;  // Of the substep running now, 0 first.
+
+  // Rigid-body coupling (not owned); its bodies and this substep's contacts with them.
+  BodyCoupling* coupling = nullptr;
+  CoupledBodies bodies;
+  BodyContacts bodyContacts;
 
   StepProfile profile;
   double time = 0.0;

@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "surge/body_coupling.h"
 #include "surge/error.h"
 #include "surge/handles.h"
 #include "surge/math.h"
@@ -141,6 +142,10 @@ class ParticleSystem {
   /// and testing. Ignored (always scalar) in a build with SURGE_SIMD off.
   void setSimdEnabled(bool enabled);
   bool simdEnabled() const;
+  /// Joins a rigid-body engine to the step (see body_coupling.h), or detaches it with
+  /// nullptr. Not owned: it must outlive its use. Takes effect from the next step.
+  void setBodyCoupling(BodyCoupling* coupling);
+  BodyCoupling* bodyCoupling() const;
   /// Total simulated time (unit: second).
   double time() const;
 

@@ -18,10 +18,14 @@ enum class Stage : std::uint8_t {
   kReorderCold,
   kTiles,
   kContacts,
+  kBodyContacts,  ///< Particle-body contacts (with a BodyCoupling only).
   kWeights,
   kPressureField,
+  kBodyPressure,  ///< Pressure against bodies.
   kPressureDamping,
+  kBodyDamping,  ///< Damping against bodies.
   kWall,
+  kBodyCollision,  ///< Velocity limit and continuous collision with bodies.
   kIntegrate,
   kCount
 };
@@ -38,6 +42,7 @@ struct StepProfile {
   double totalMilliseconds = 0.0;                       ///< Whole step (ms).
   std::uint32_t substeps = 0;
   std::uint64_t contactCount = 0;  ///< Contacts in the last substep (see ParticleSystem::contacts).
+  std::uint64_t bodyContactCount = 0;  ///< Particle-body contacts in the last substep.
   std::uint32_t tileCount = 0;     ///< Tiles in the last substep.
   std::uint32_t particleCount = 0;
 

@@ -1,0 +1,137 @@
+#include "body_solve.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "surge/particle_flags.h"
+#include "system_state.h"
+
+namespace surge {
+
+void CoupledBodies::resize(std::size_t n) {
+  for (auto* v : {&centerX, &centerY, &velocityX, &velocityY, &angularVelocity, &inverseMass, &inverseInertia})
+    v->resize(n);
+}
+
+Vec2 CoupledBodies::pointVelocity(std::uint32_t body, Vec2 p) const {
+  const float w = angularVelocity[body];
+  return {velocityX[body] - w * (p.y - centerY[body]), velocityY[body] + w * (p.x - centerX[body])};
+}
+
+void CoupledBodies::applyImpulse(std::uint32_t body, Vec2 impulse, Vec2 p) {
+  const float invM = inverseMass[body];
+  if (invM == 0.0f && inverseInertia[body] == 0.0f) return;
+  velocityX[body] += invM * impulse.x;
+  velocityY[body] += invM * impulse.y;
+  angularVelocity[body] += inverseInertia[body] * cross({p.x - centerX[body], p.y - centerY[body]}, impulse);
+}
+
+void BodyContacts::clear() {
+  particle.clear(), body.clear(), weight.clear(), normalX.clear(), normalY.clear(), mass.clear();
+}
+
+void BodyContacts::push(std::uint32_t particleIndex, std::uint32_t bodyIndex, float w, Vec2 normal,
+                        float effectiveMass) {
+  particle.push_back(particleIndex), body.push_back(bodyIndex), weight.push_back(w);
+  normalX.push_back(normal.x), normalY.push_back(normal.y), mass.push_back(effectiveMass);
+}
+
+void BodyContacts::append(const BodyContacts& other) {
+  particle.insert(particle.end(), other.particle.begin(), other.particle.end());
+  body.insert(body.end(), other.body.begin(), other.body.end());
+  weight.insert(weight.end(), other.weight.begin(), other.weight.end());
+  normalX.insert(normalX.end(), other.normalX.begin(), other.normalX.end());
+  normalY.insert(normalY.end(), other.normalY.begin(), other.normalY.end());
+  mass.insert(mass.end(), other.mass.begin(), other.mass.end());
+}
+
+namespace {
+
+template <class Key>
+void appendRowRanges(const Key* keys, std::size_t count, const detail::CellGrid& grid, std::int64_t rowLo,
+                     std::int64_t rowHi, std::int64_t columnLo, std::int64_t columnHi, std::vector<IndexRange>& out) {
+  for (std::int64_t row = rowLo; row <= rowHi; ++row) {
+    const auto base = static_cast<std::uint64_t>(row - grid.minRow) * grid.rowStride;
+    const auto first = static_cast<Key>(base + static_cast<std::uint64_t>(columnLo - grid.minColumn + 1));
+    const auto last = static_cast<Key>(base + static_cast<std::uint64_t>(columnHi - grid.minColumn + 1));
+    const Key* begin = std::lower_bound(keys, keys + count, first);
+    const Key* end = std::upper_bound(begin, keys + count, last);
+    if (begin != end)
+      out.push_back({static_cast<std::uint32_t>(begin - keys), static_cast<std::uint32_t>(end - keys)});
+  }
+}
+
+}  // namespace
+
+void SubstepParticles::rangesInBox(Vec2 lo, Vec2 hi, std::vector<IndexRange>& out) const {
+  const detail::SystemState& s = *state_;
+  const std::size_t count = s.particles.size();
+  if (count == 0 || !(lo.x <= hi.x) || !(lo.y <= hi.y)) return;  // Also refuses NaN boxes.
+  const detail::CellGrid& g = s.grid;
+  const auto cell = [&](float v) {
+    return static_cast<std::int64_t>(
+        std::clamp(std::floor(v * g.inverseCellSize), -detail::kMaxCellCoordinate, detail::kMaxCellCoordinate));
+  };
+  const std::int64_t maxRow = g.minRow + static_cast<std::int64_t>(g.maxKey / g.rowStride);
+  const std::int64_t maxColumn = g.minColumn + static_cast<std::int64_t>(g.rowStride) - 3;
+  const std::int64_t rowLo = std::max<std::int64_t>(cell(lo.y), g.minRow);
+  const std::int64_t rowHi = std::min<std::int64_t>(cell(hi.y), maxRow);
+  const std::int64_t columnLo = std::max<std::int64_t>(cell(lo.x), g.minColumn);
+  const std::int64_t columnHi = std::min<std::int64_t>(cell(hi.x), maxColumn);
+  if (rowLo > rowHi || columnLo > columnHi) return;
+  if (g.narrowKeys) {
+    appendRowRanges(s.keys.narrow.data(), count, g, rowLo, rowHi, columnLo, columnHi, out);
+  } else {
+    appendRowRanges(s.keys.wide.data(), count, g, rowLo, rowHi, columnLo, columnHi, out);
+  }
+}
+
+namespace detail {
+
+void addBodyContactWeights(const BodyContacts& contacts, float* weight) {
+  for (std::size_t k = 0; k < contacts.size(); ++k) weight[contacts.particle[k]] += contacts.weight[k];
+}
+
+namespace {
+float inverseMassOf(std::uint32_t flags, const BodySolveParams& p) {
+  return (flags & kWallParticle) ? 0.0f : p.particleInverseMass;
+}
+}  // namespace
+
+void solveBodyPressure(const BodyContacts& contacts, const float* pressure, const ParticleArrays& particles,
+                       CoupledBodies& bodies, const BodySolveParams& p) {
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const std::uint32_t a = contacts.particle[k];
+    const float w = contacts.weight[k], m = contacts.mass[k];
+    const float h = pressure[a] + p.pressurePerWeight * w;
+    const float magnitude = p.velocityPerPressure * w * m * h;
+    const Vec2 f = {magnitude * contacts.normalX[k], magnitude * contacts.normalY[k]};
+    const float invM = inverseMassOf(particles.flags[a], p);
+    particles.vx[a] -= invM * f.x;
+    particles.vy[a] -= invM * f.y;
+    bodies.applyImpulse(contacts.body[k], f, {particles.x[a], particles.y[a]});
+  }
+}
+
+void solveBodyDamping(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+                      const BodySolveParams& p) {
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const std::uint32_t a = contacts.particle[k];
+    const Vec2 position = {particles.x[a], particles.y[a]};
+    const Vec2 n = {contacts.normalX[k], contacts.normalY[k]};
+    const Vec2 bodyVelocity = bodies.pointVelocity(contacts.body[k], position);
+    const float vn = dot({bodyVelocity.x - particles.vx[a], bodyVelocity.y - particles.vy[a]}, n);
+    if (!(vn < 0.0f)) continue;
+    const float w = contacts.weight[k];
+    const float damping = std::max(p.linearDamping * w, std::min(-p.quadraticDamping * vn, 0.5f));
+    const float magnitude = damping * contacts.mass[k] * vn;
+    const Vec2 f = {magnitude * n.x, magnitude * n.y};
+    const float invM = inverseMassOf(particles.flags[a], p);
+    particles.vx[a] += invM * f.x;
+    particles.vy[a] += invM * f.y;
+    bodies.applyImpulse(contacts.body[k], {-f.x, -f.y}, position);
+  }
+}
+
+}  // namespace detail
+}  // namespace surge
