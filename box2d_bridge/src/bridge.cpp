@@ -82,6 +82,18 @@ bool sameTransform(const b2Transform& a, const b2Transform& b) {
 
 Vec2 toSurge(b2Vec2 v) { return {v.x, v.y}; }
 
+// Box2D 2.4 ray casts chains one-sided; contacts measure every edge two-sided, so the
+// continuous check must too, or a chain wound the other way would not stop particles.
+bool rayCastChild(const b2Fixture& fixture, const b2Transform& xf, int32 child, const b2RayCastInput& input,
+                  b2RayCastOutput& output) {
+  const b2Shape& shape = *fixture.GetShape();
+  if (shape.GetType() != b2Shape::e_chain) return shape.RayCast(&output, input, xf, child);
+  b2EdgeShape edge;
+  static_cast<const b2ChainShape&>(shape).GetChildEdge(&edge, child);
+  edge.m_oneSided = false;
+  return edge.RayCast(&output, input, xf, 0);
+}
+
 }  // namespace
 
 Bridge::Bridge(ParticleSystem& particles, b2World& world, BridgeOptions options)
@@ -209,7 +221,8 @@ void Bridge::findContacts(const SubstepParticles& particles, const CoupledBodies
         const float invMassParticle = (particles.flags[i] & kWallParticle) ? 0.0f : particleInverseMass;
         const float rn = b2Cross(p - center, n);
         const float inverse = invMassParticle + invMassBody + invInertiaBody * rn * rn;
-        found.push(i, child.body, 1.0f - sd.distance * inverseDiameter, toSurge(n), inverse > 0.0f ? 1.0f / inverse : 0.0f);
+        found.push(i, child.body, 1.0f - sd.distance * inverseDiameter, toSurge(n),
+                   inverse > 0.0f ? 1.0f / inverse : 0.0f);
       }
     }
   });
@@ -235,7 +248,7 @@ void Bridge::collide(SubstepParticles& particles, CoupledBodies& bodies) {
     const b2RayCastInput input = rayOf(child, i);
     if (input.p1.x == input.p2.x && input.p1.y == input.p2.y) return false;
     b2RayCastOutput output;
-    if (!child.fixture->RayCast(&output, input, child.index)) return false;
+    if (!rayCastChild(*child.fixture, current_[child.body], child.index, input, output)) return false;
     hit.particle = i;
     hit.point = (1.0f - output.fraction) * input.p1 + output.fraction * input.p2 + b2_linearSlop * output.normal;
     return true;

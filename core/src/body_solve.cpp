@@ -56,8 +56,7 @@ void appendRowRanges(const Key* keys, std::size_t count, const detail::CellGrid&
     const auto last = static_cast<Key>(base + static_cast<std::uint64_t>(columnHi - grid.minColumn + 1));
     const Key* begin = std::lower_bound(keys, keys + count, first);
     const Key* end = std::upper_bound(begin, keys + count, last);
-    if (begin != end)
-      out.push_back({static_cast<std::uint32_t>(begin - keys), static_cast<std::uint32_t>(end - keys)});
+    if (begin != end) out.push_back({static_cast<std::uint32_t>(begin - keys), static_cast<std::uint32_t>(end - keys)});
   }
 }
 

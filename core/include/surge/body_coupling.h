@@ -47,11 +47,11 @@ struct CoupledBodies {
 /// Particle-body contacts of one substep (SoA), in the order the coupling emits them (that
 /// order is the order the solver applies them in).
 struct BodyContacts {
-  std::vector<std::uint32_t> particle;     ///< Particle index in this substep's sorted order.
-  std::vector<std::uint32_t> body;         ///< Index into CoupledBodies.
-  std::vector<float> weight;               ///< 1 - d / D (above 1 when the centre is inside).
-  std::vector<float> normalX, normalY;     ///< Unit normal from the particle into the body.
-  std::vector<float> mass;                 ///< Effective mass 1 / (invM_p + invM_b + invI_b (r x n)^2), or 0.
+  std::vector<std::uint32_t> particle;  ///< Particle index in this substep's sorted order.
+  std::vector<std::uint32_t> body;      ///< Index into CoupledBodies.
+  std::vector<float> weight;            ///< 1 - d / D (above 1 when the centre is inside).
+  std::vector<float> normalX, normalY;  ///< Unit normal from the particle into the body.
+  std::vector<float> mass;              ///< Effective mass 1 / (invM_p + invM_b + invI_b (r x n)^2), or 0.
 
   std::size_t size() const { return particle.size(); }
   void clear();

@@ -76,8 +76,8 @@ class Bridge final : public BodyCoupling {
     const b2Fixture* fixture = nullptr;
     std::int32_t index = 0;
     std::uint32_t body = 0;
-    b2AABB box;          // At the current transform.
-    b2AABB sweptBox;     // Covering the previous transform too.
+    b2AABB box;       // At the current transform.
+    b2AABB sweptBox;  // Covering the previous transform too.
   };
   // Where a particle's motion meets a fixture.
   struct Hit {
