@@ -39,16 +39,22 @@ ShapeDistance segmentDistanceLocal(b2Vec2 v1, b2Vec2 v2, b2Vec2 local) {
   if (!(lengthSquared > 0.0f)) {  // Degenerate edge: a point.
     return {fromV1.Length(), unitOr(fromV1, b2Vec2(1.0f, 0.0f))};
   }
-  const b2Vec2 leftNormal = unitOr(b2Vec2(-along.y, along.x), b2Vec2(1.0f, 0.0f));
+  const auto leftNormal = [&] { return unitOr(b2Vec2(-along.y, along.x), b2Vec2(1.0f, 0.0f)); };
   const float t = b2Dot(fromV1, along) / lengthSquared;
-  if (t <= 0.0f) return {fromV1.Length(), unitOr(fromV1, leftNormal)};
+  // The left normal is only the fallback direction at the ends (computed when needed).
+  const auto towards = [&](b2Vec2 offset) {
+    const b2Vec2 unit = unitOr(offset, b2Vec2(0.0f, 0.0f));  // (0, 0) only as the fallback.
+    return unit.x == 0.0f && unit.y == 0.0f ? leftNormal() : unit;
+  };
+  if (t <= 0.0f) return {fromV1.Length(), towards(fromV1)};
   if (t >= 1.0f) {
     const b2Vec2 fromV2 = local - v2;
-    return {fromV2.Length(), unitOr(fromV2, leftNormal)};
+    return {fromV2.Length(), towards(fromV2)};
   }
   // Interior region: the exact perpendicular, not a difference of nearly equal points.
-  const float side = b2Dot(fromV1, leftNormal);
-  return {std::abs(side), side < 0.0f ? -leftNormal : leftNormal};
+  const b2Vec2 normal = leftNormal();
+  const float side = b2Dot(fromV1, normal);
+  return {std::abs(side), side < 0.0f ? -normal : normal};
 }
 
 ShapeDistance edgeDistance(const b2EdgeShape& edge, const b2Transform& xf, b2Vec2 p) {
@@ -79,15 +85,25 @@ ShapeDistance polygonDistance(const b2PolygonShape& polygon, const b2Transform& 
     return {maxSeparation - polygon.m_radius, b2Mul(xf.q, polygon.m_normals[bestFace])};
   }
 
-  // Outside: the closest boundary point may lie on any face or vertex of the convex polygon.
-  ShapeDistance closest = {b2_maxFloat, polygon.m_normals[bestFace]};
+  // Outside: the closest boundary point lies on a face the point is in front of (a face with
+  // positive separation, usually one or two): compare squared distances to those faces and
+  // take one square root for the winner. Faces wholly behind the point cannot be closer.
+  float bestSquared = b2_maxFloat;
+  b2Vec2 bestOffset(0.0f, 0.0f);
+  int32 closestFace = bestFace;
   for (int32 i = 0; i < count; ++i) {
+    if (!(b2Dot(polygon.m_normals[i], local - polygon.m_vertices[i]) > 0.0f)) continue;
     const b2Vec2 v1 = polygon.m_vertices[i];
-    const b2Vec2 v2 = polygon.m_vertices[i + 1 < count ? i + 1 : 0];
-    const ShapeDistance toFace = segmentDistanceLocal(v1, v2, local);
-    if (toFace.distance < closest.distance) closest = toFace;
+    const b2Vec2 along = polygon.m_vertices[i + 1 < count ? i + 1 : 0] - v1;
+    const b2Vec2 fromV1 = local - v1;
+    const float lengthSquared = b2Dot(along, along);
+    const float t = lengthSquared > 0.0f ? std::clamp(b2Dot(fromV1, along) / lengthSquared, 0.0f, 1.0f) : 0.0f;
+    const b2Vec2 offset = fromV1 - t * along;
+    const float squared = b2Dot(offset, offset);
+    if (squared < bestSquared) bestSquared = squared, bestOffset = offset, closestFace = i;
   }
-  return {closest.distance - polygon.m_radius, b2Mul(xf.q, closest.normal)};
+  const b2Vec2 normal = unitOr(bestOffset, polygon.m_normals[closestFace]);
+  return {std::sqrt(bestSquared) - polygon.m_radius, b2Mul(xf.q, normal)};
 }
 
 // The Debian libbox2d keeps its asserts, so a bad index would abort inside GetChildEdge: check here.
