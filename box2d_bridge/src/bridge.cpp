@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
+#include <tuple>
 
 #include "surge/box2d/shape_distance.h"
 #include "surge/error.h"
@@ -109,6 +111,7 @@ void Bridge::step(float timeStep, std::int32_t velocityIterations, std::int32_t 
                   std::int32_t particleIterations) {
   if (world_.IsLocked()) fail("step: the world is locked (called from a Box2D callback?)");
   if (velocityIterations < 1 || positionIterations < 1) fail("step: Box2D iterations must be >= 1");
+  listening_ = options_.onBeginContact || options_.onEndContact;
   particles_.step(timeStep, particleIterations);  // Validates the step; calls the BodyCoupling hooks.
   std::vector<Motion> motion;
   recordTransforms(motion);
@@ -119,6 +122,42 @@ void Bridge::step(float timeStep, std::int32_t velocityIterations, std::int32_t 
   for (std::size_t k = 0; k < motion.size() && k < after.size(); ++k) motion[k].after = after[k].before;
   std::sort(motion.begin(), motion.end(), [](const Motion& a, const Motion& b) { return a.body < b.body; });
   lastMotion_ = std::move(motion);
+  if (listening_) deliverContactEvents();
+}
+
+void Bridge::deliverContactEvents() {
+  // The last substep's sorted order is the buffers' order after the step.
+  std::vector<Touch> now;
+  now.reserve(latestTouches_.size());
+  for (const auto& [index, c] : latestTouches_) {
+    const ParticleHandle handle = particles_.handleAt(index);
+    const Child& child = children_[c];
+    now.push_back({handle.slot, handle.generation, child.body, c, child.fixture, child.index});
+  }
+  const auto key = [](const Touch& t) { return std::tie(t.slot, t.generation, t.fixture, t.childIndex); };
+  const auto byKey = [&](const Touch& a, const Touch& b) { return key(a) < key(b); };
+  std::sort(now.begin(), now.end(), byKey);
+  now.erase(std::unique(now.begin(), now.end(), [&](const Touch& a, const Touch& b) { return key(a) == key(b); }),
+            now.end());
+  std::vector<Touch> began, ended;
+  std::set_difference(now.begin(), now.end(), touching_.begin(), touching_.end(), std::back_inserter(began), byKey);
+  std::set_difference(touching_.begin(), touching_.end(), now.begin(), now.end(), std::back_inserter(ended), byKey);
+  touching_ = std::move(now);
+  // Delivery order: particle slot, then body and child in this step's numbering.
+  const auto deliveryOrder = [](const Touch& a, const Touch& b) {
+    return std::tie(a.slot, a.body, a.child) < std::tie(b.slot, b.body, b.child);
+  };
+  std::sort(began.begin(), began.end(), deliveryOrder);
+  std::sort(ended.begin(), ended.end(), deliveryOrder);
+  auto fixtureStillExists = [&](const Touch& t) {
+    return std::any_of(children_.begin(), children_.end(), [&](const Child& c) { return c.fixture == t.fixture; });
+  };
+  if (options_.onBeginContact)
+    for (const Touch& t : began) options_.onBeginContact({{t.slot, t.generation}, t.fixture, t.childIndex});
+  if (options_.onEndContact) {
+    for (const Touch& t : ended)
+      if (fixtureStillExists(t)) options_.onEndContact({{t.slot, t.generation}, t.fixture, t.childIndex});
+  }
 }
 
 void Bridge::recordTransforms(std::vector<Motion>& into) const {
@@ -228,6 +267,14 @@ void Bridge::findContacts(const SubstepParticles& particles, const CoupledBodies
   });
   out.clear();
   for (std::size_t c = 0; c < children_.size(); ++c) out.append(childContacts_[c]);
+  if (listening_) {
+    latestTouches_.clear();
+    for (std::size_t c = 0; c < children_.size(); ++c) {
+      for (std::uint32_t i : childContacts_[c].particle)
+        if (particles.flags[i] & kFixtureContactListenerParticle)
+          latestTouches_.emplace_back(i, static_cast<std::uint32_t>(c));
+    }
+  }
 }
 
 void Bridge::collide(SubstepParticles& particles, CoupledBodies& bodies) {

@@ -34,6 +34,14 @@
 
 namespace surge::box2d {
 
+/// A particle (with kFixtureContactListenerParticle) starting or ending a contact with one
+/// child of a fixture: see BridgeOptions::onBeginContact.
+struct FixtureContactEvent {
+  ParticleHandle particle;  ///< Stale in an end event if the particle was destroyed.
+  const b2Fixture* fixture = nullptr;
+  std::int32_t childIndex = 0;
+};
+
 struct BridgeOptions {
   /// Category, mask and group of every particle against fixtures' b2Filter.
   b2Filter particleFilter;
@@ -41,6 +49,13 @@ struct BridgeOptions {
   /// false to ignore the fixture for that particle (contacts and collision). Called from
   /// the particle system's worker threads, possibly at once: it must be thread-safe.
   std::function<bool(const b2Fixture& fixture, std::uint32_t particleIndex)> shouldCollide;
+  /// Contact events for particles with kFixtureContactListenerParticle: a pair "touches"
+  /// when the particle is closer than D to the fixture child in the last substep of a step.
+  /// Collected during Bridge::step and delivered after it (after b2World::Step), begins then
+  /// ends, each in (particle slot, body, fixture, child) order. Pairs whose fixture left the
+  /// world get no end event.
+  std::function<void(const FixtureContactEvent&)> onBeginContact;
+  std::function<void(const FixtureContactEvent&)> onEndContact;
 };
 
 class Bridge final : public BodyCoupling {
@@ -90,7 +105,17 @@ class Bridge final : public BodyCoupling {
     b2Transform before, after;
   };
 
+  // A listener particle touching a fixture child, identified across steps.
+  struct Touch {
+    std::uint32_t slot = 0, generation = 0;
+    std::uint32_t body = 0;  // This step's numbering, for the delivery order.
+    std::uint32_t child = 0;
+    const b2Fixture* fixture = nullptr;
+    std::int32_t childIndex = 0;
+  };
+
   bool collides(const Child& child, const SubstepParticles& particles, std::uint32_t index) const;
+  void deliverContactEvents();
   void recordTransforms(std::vector<Motion>& into) const;
 
   ParticleSystem& particles_;
@@ -111,6 +136,12 @@ class Bridge final : public BodyCoupling {
   std::vector<std::vector<Hit>> childHits_;
   std::vector<std::uint8_t> stopped_;  // Particles stopped in this substep (all 0 between substeps).
   std::vector<std::uint32_t> stoppedList_;
+
+  // Contact events: listener particles' contacts of the latest substep (particle index,
+  // child), and the touching pairs of the last step.
+  bool listening_ = false;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> latestTouches_;
+  std::vector<Touch> touching_;
 };
 
 }  // namespace surge::box2d
