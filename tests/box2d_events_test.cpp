@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <vector>
 
 #include "surge/box2d/bridge.h"
@@ -162,6 +163,53 @@ TEST(Box2DEvents, DestroyedFixtureGetsNoEndEvent) {
   drop.world.DestroyBody(drop.ground);
   bridge.step(1.0f / 60.0f, 8, 3, 3);
   EXPECT_EQ(ends, endsBefore);
+}
+
+}  // namespace
+}  // namespace surge
+
+namespace surge {
+namespace {
+
+// One particle at the hub of a fan of six thin static boxes: six fixtures touch it.
+struct Fan {
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  ParticleSystem particles{[] {
+    ParticleSystemDef def;
+    def.radius = kRadius;
+    def.gravity = {0.0f, 0.0f};
+    return def;
+  }()};
+  Fan() {
+    b2BodyDef groundDef;
+    b2Body* ground = world.CreateBody(&groundDef);
+    for (int k = 0; k < 6; ++k) {
+      const float angle = 6.2831853f * static_cast<float>(k) / 6.0f;
+      const b2Vec2 direction(std::cos(angle), std::sin(angle));
+      b2PolygonShape spoke;  // Starts 0.06 m from the hub: within D = 0.1 of the particle.
+      spoke.SetAsBox(0.2f, 0.01f, (0.06f + 0.2f) * direction, angle);
+      ground->CreateFixture(&spoke, 0.0f);
+    }
+    ParticleDef p;
+    p.position = {0.0f, 0.0f};
+    p.flags = kFixtureContactListenerParticle;
+    particles.createParticle(p);
+  }
+  // Fixtures the particle touched in the first step, by begin events.
+  int touched(bool strict) {
+    int begins = 0;
+    box2d::BridgeOptions options;
+    options.strictContactCheck = strict;
+    options.onBeginContact = [&](const box2d::FixtureContactEvent&) { ++begins; };
+    box2d::Bridge bridge(particles, world, options);
+    bridge.step(1.0f / 60.0f, 8, 3, 1);
+    return begins;
+  }
+};
+
+TEST(Box2DStrictContactCheck, KeepsTheFourNearestContactsOfAParticle) {
+  EXPECT_EQ(Fan().touched(false), 6);
+  EXPECT_EQ(Fan().touched(true), 4);
 }
 
 }  // namespace

@@ -266,15 +266,61 @@ void Bridge::findContacts(const SubstepParticles& particles, const CoupledBodies
     }
   });
   out.clear();
-  for (std::size_t c = 0; c < children_.size(); ++c) out.append(childContacts_[c]);
+  contactChild_.clear();
+  for (std::size_t c = 0; c < children_.size(); ++c) {
+    out.append(childContacts_[c]);
+    contactChild_.insert(contactChild_.end(), childContacts_[c].size(), static_cast<std::uint32_t>(c));
+  }
+  if (options_.strictContactCheck) removeSpuriousContacts(particles, out);
   if (listening_) {
     latestTouches_.clear();
-    for (std::size_t c = 0; c < children_.size(); ++c) {
-      for (std::uint32_t i : childContacts_[c].particle)
-        if (particles.flags[i] & kFixtureContactListenerParticle)
-          latestTouches_.emplace_back(i, static_cast<std::uint32_t>(c));
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const std::uint32_t i = out.particle[k];
+      if (particles.flags[i] & kFixtureContactListenerParticle) latestTouches_.emplace_back(i, contactChild_[k]);
     }
   }
+}
+
+void Bridge::removeSpuriousContacts(const SubstepParticles& particles, BodyContacts& contacts) {
+  constexpr std::size_t kMaxContactsPerParticle = 4;  // LiquidFun keeps its 3 + 1 nearest.
+  const std::size_t n = contacts.size();
+  contactOrder_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) contactOrder_[k] = static_cast<std::uint32_t>(k);
+  // By particle, nearest (highest weight) first; ties in list order, so the result is fixed.
+  std::sort(contactOrder_.begin(), contactOrder_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (contacts.particle[a] != contacts.particle[b]) return contacts.particle[a] < contacts.particle[b];
+    if (contacts.weight[a] != contacts.weight[b]) return contacts.weight[a] > contacts.weight[b];
+    return a < b;
+  });
+  keepContact_.assign(n, 0);
+  std::size_t rank = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t c = contactOrder_[k];
+    rank = (k > 0 && contacts.particle[contactOrder_[k - 1]] == contacts.particle[c]) ? rank + 1 : 0;
+    if (rank >= kMaxContactsPerParticle) continue;
+    const std::uint32_t i = contacts.particle[c];
+    const float distance = particles.diameter * (1.0f - contacts.weight[c]);
+    const b2Vec2 surface(particles.positionX[i] + distance * contacts.normalX[c],
+                         particles.positionY[i] + distance * contacts.normalY[c]);
+    const Child& child = children_[contactChild_[c]];
+    const b2Shape& shape = *child.fixture->GetShape();
+    for (int32 j = 0; j < shape.GetChildCount(); ++j) {
+      if (distanceToShape(shape, current_[child.body], j, surface).distance < b2_linearSlop) {
+        keepContact_[c] = 1;
+        break;
+      }
+    }
+  }
+  strictScratch_.clear();
+  std::size_t kept = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!keepContact_[c]) continue;
+    contactChild_[kept++] = contactChild_[c];
+    strictScratch_.push(contacts.particle[c], contacts.body[c], contacts.weight[c],
+                        {contacts.normalX[c], contacts.normalY[c]}, contacts.mass[c]);
+  }
+  contactChild_.resize(kept);
+  std::swap(contacts, strictScratch_);
 }
 
 void Bridge::collide(SubstepParticles& particles, CoupledBodies& bodies) {

@@ -49,6 +49,12 @@ struct BridgeOptions {
   /// false to ignore the fixture for that particle (contacts and collision). Called from
   /// the particle system's worker threads, possibly at once: it must be thread-safe.
   std::function<bool(const b2Fixture& fixture, std::uint32_t particleIndex)> shouldCollide;
+  /// LiquidFun's strictContactCheck: per particle, keep only its 4 nearest body contacts,
+  /// and of those only the ones whose surface point (the particle moved d along the contact
+  /// normal) lies on the fixture within b2_linearSlop. Drops the extra pushes a particle gets
+  /// where several fixtures meet (a ground of many polygons). Surge's distances are exact,
+  /// so the surface test rarely drops anything; the cap is what acts.
+  bool strictContactCheck = false;
   /// Contact events for particles with kFixtureContactListenerParticle: a pair "touches"
   /// when the particle is closer than D to the fixture child in the last substep of a step.
   /// Collected during Bridge::step and delivered after it (after b2World::Step), begins then
@@ -115,6 +121,7 @@ class Bridge final : public BodyCoupling {
   };
 
   bool collides(const Child& child, const SubstepParticles& particles, std::uint32_t index) const;
+  void removeSpuriousContacts(const SubstepParticles& particles, BodyContacts& contacts);
   void deliverContactEvents();
   void recordTransforms(std::vector<Motion>& into) const;
 
@@ -142,6 +149,10 @@ class Bridge final : public BodyCoupling {
   bool listening_ = false;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> latestTouches_;
   std::vector<Touch> touching_;
+  std::vector<std::uint32_t> contactOrder_;  // strictContactCheck scratch.
+  std::vector<std::uint8_t> keepContact_;
+  std::vector<std::uint32_t> contactChild_;  // Child of each contact of the joined list.
+  BodyContacts strictScratch_;
 };
 
 }  // namespace surge::box2d
