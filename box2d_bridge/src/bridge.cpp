@@ -271,7 +271,8 @@ void Bridge::findContacts(const SubstepParticles& particles, const CoupledBodies
     out.append(childContacts_[c]);
     contactChild_.insert(contactChild_.end(), childContacts_[c].size(), static_cast<std::uint32_t>(c));
   }
-  if (options_.strictContactCheck) removeSpuriousContacts(particles, out);
+  // The particle system's def carries LiquidFun's flag; the bridge option turns it on too.
+  if (options_.strictContactCheck || particles_.def().strictContactCheck) removeSpuriousContacts(particles, out);
   if (listening_) {
     latestTouches_.clear();
     for (std::size_t k = 0; k < out.size(); ++k) {
