@@ -20,6 +20,7 @@
 
 #include "surge/particle_system.h"
 #include "system_state.h"
+#include "state_hash.h"
 #include "water_box.h"
 
 namespace surge {
@@ -77,31 +78,9 @@ std::string compareStates(const ParticleSystem& a, const ParticleSystem& b) {
   return out.str();
 }
 
-// FNV-1a over (slot, generation, x, y, vx, vy) bits, visiting particles in handle-slot order,
-// so the hash does not depend on the internal (sorted) order of the arrays.
-std::uint64_t stateHash(const ParticleSystem& system) {
-  const std::uint32_t n = system.particleCount();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> bySlot(n);  // (slot, index)
-  for (std::uint32_t i = 0; i < n; ++i) bySlot[i] = {system.handleAt(i).slot, i};
-  std::sort(bySlot.begin(), bySlot.end());
-  std::uint64_t h = 14695981039346656037ull;
-  auto mix = [&h](std::uint32_t word) {
-    for (int byte = 0; byte < 4; ++byte) {
-      h ^= (word >> (8 * byte)) & 0xFFu;
-      h *= 1099511628211ull;
-    }
-  };
-  mix(n);
-  for (const auto& [slot, i] : bySlot) {
-    mix(slot);
-    mix(system.handleAt(i).generation);
-    mix(std::bit_cast<std::uint32_t>(system.positionX()[i]));
-    mix(std::bit_cast<std::uint32_t>(system.positionY()[i]));
-    mix(std::bit_cast<std::uint32_t>(system.velocityX()[i]));
-    mix(std::bit_cast<std::uint32_t>(system.velocityY()[i]));
-  }
-  return h;
-}
+// The state hash is tools/scenes/state_hash.h's (slot order, so independent of the
+// internal sorted order of the arrays).
+std::uint64_t stateHash(const ParticleSystem& system) { return scenes::particleStateHash(system); }
 
 ParticleSystem waterBox(std::int32_t threads, std::uint32_t water = 1000) {
   scenes::WaterBoxOptions options = scenes::waterBoxForCount(water);
