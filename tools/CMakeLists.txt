@@ -3,6 +3,12 @@ add_library(surge_scenes STATIC scenes/water_box.cpp scenes/bodies_scene.cpp sce
 target_include_directories(surge_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 target_link_libraries(surge_scenes PUBLIC surge::surge)
 
+# Comparison of benchmark result files (`surge bench --compare`), shared with the tests.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(surge_bench_compare STATIC bench_compare/bench_compare.cpp)
+target_include_directories(surge_bench_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bench_compare)
+target_link_libraries(surge_bench_compare PUBLIC nlohmann_json::nlohmann_json surge_options)
+
 # Pictures of particle systems (PNG via libpng), shared by the tools and tests.
 find_package(PNG REQUIRED)
 add_library(surge_render STATIC
