@@ -14,43 +14,13 @@
 #include <vector>
 
 #include "particle_picture.h"
+#include "png_read.h"
 
 namespace surge {
 namespace {
 
-/// An RGBA image read back from a PNG file.
-struct PngPixels {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba;
-
-  render::Rgba at(int x, int y) const {
-    const std::size_t i =
-        (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
-    return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
-  }
-};
-
-PngPixels readPng(const std::string& path) {
-  png_image png;
-  std::memset(&png, 0, sizeof png);
-  png.version = PNG_IMAGE_VERSION;
-  PngPixels out;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
-    ADD_FAILURE() << "cannot read " << path << ": " << png.message;
-    return out;
-  }
-  png.format = PNG_FORMAT_RGBA;
-  out.width = static_cast<int>(png.width);
-  out.height = static_cast<int>(png.height);
-  out.rgba.resize(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, out.rgba.data(), 0, nullptr)) {
-    ADD_FAILURE() << "cannot decode " << path << ": " << png.message;
-    png_image_free(&png);
-    return {};
-  }
-  return out;
-}
+using test_support::PngPixels;
+using test_support::readPng;
 
 std::string tempPngPath(const std::string& name) {
   return (std::filesystem::path(::testing::TempDir()) / ("surge_picture_test_" + name + ".png")).string();

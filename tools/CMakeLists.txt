@@ -3,6 +3,16 @@ add_library(surge_scenes STATIC scenes/water_box.cpp scenes/bodies_scene.cpp sce
 target_include_directories(surge_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 target_link_libraries(surge_scenes PUBLIC surge::surge)
 
+# JSON scene files ("surge-scene-1", docs/scene-format.md): parse, check and build a scene.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(muparser REQUIRED)
+add_library(surge_scene_file STATIC
+  scene_file/expressions.cpp
+  scene_file/scene_file.cpp
+  scene_file/shapes.cpp)
+target_include_directories(surge_scene_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene_file)
+target_link_libraries(surge_scene_file PUBLIC surge::surge PRIVATE nlohmann_json::nlohmann_json muparser::muparser)
+
 # Comparison of benchmark result files (`surge bench --compare`), shared with the tests.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(surge_bench_compare STATIC bench_compare/bench_compare.cpp)
@@ -25,14 +35,23 @@ target_link_libraries(surge_render PUBLIC surge::surge PNG::PNG)
 # library's interface target; the executable is still called surge.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(surge_cli
-  cli/main.cpp
+# The commands as a library, so the tests can run them; the executable is main.cpp.
+add_library(surge_cli_commands STATIC
+  cli/bench_command.cpp
   cli/demo_command.cpp
   cli/progress.cpp
+  cli/run_command.cpp
+  cli/scene_metrics.cpp
   cli/step_stats.cpp
   cli/water_box_metrics.cpp)
+target_include_directories(surge_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(surge_cli_commands PUBLIC surge::surge surge_scenes surge_scene_file surge_render
+                      surge_bench_compare CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Where `surge bench` finds the bundled scenes by name.
+target_compile_definitions(surge_cli_commands PRIVATE SURGE_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+add_executable(surge_cli cli/main.cpp)
 set_target_properties(surge_cli PROPERTIES OUTPUT_NAME surge)
-target_link_libraries(surge_cli PRIVATE surge::surge surge_scenes surge_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(surge_cli PRIVATE surge_cli_commands)
 
 # A compiling hello world (the README's library example).
 add_executable(hello_world examples/hello_world.cpp)

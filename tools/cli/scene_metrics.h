@@ -1,0 +1,30 @@
+#pragma once
+/// @file scene_metrics.h
+/// Figures of a running scene for `surge run`: health (non-finite, escaped, speed) and the
+/// observables a scene file asks for.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "scene_file.h"
+
+namespace surge::cli {
+
+struct SceneHealth {
+  std::uint32_t nanCount = 0;  ///< Particles with a non-finite position or velocity.
+  std::uint32_t escaped = 0;   ///< Particles outside the scene's bounds (0 without bounds).
+  double maxSpeed = 0.0;       ///< Largest finite particle speed (m/s).
+  double kineticEnergy = 0.0;  ///< Particles, sum of m v^2 / 2 (J).
+};
+
+SceneHealth measureHealth(const scenes::LoadedScene& scene);
+
+/// Value of one observable now (names as in docs/scene-format.md). `initialSurface` is the
+/// surface height at the start (for "compression"). Throws std::invalid_argument for an
+/// unknown name.
+nlohmann::ordered_json observe(const scenes::LoadedScene& scene, const std::string& name, double initialSurface);
+
+/// 99th percentile of particle heights (m): the water surface.
+double surfaceHeight(const ParticleSystem& particles);
+
+}  // namespace surge::cli

@@ -1,0 +1,389 @@
+// The "surge-scene-1" loader: JSON (nlohmann, in file order) -> a runnable LoadedScene.
+// The format is documented field by field in docs/scene-format.md.
+#include "scene_file.h"
+
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "scene_reader.h"
+#include "surge/error.h"
+
+namespace surge::scenes {
+namespace {
+
+using detail::Context;
+using detail::element;
+using detail::emptyObject;
+using detail::Json;
+using detail::member;
+using detail::ObjectReader;
+using detail::Sign;
+
+constexpr std::string_view kFormat = "surge-scene-1";
+constexpr std::int64_t kInt32Max = std::numeric_limits<std::int32_t>::max();
+
+const std::vector<std::string_view>& observableNames() {
+  static const std::vector<std::string_view> names = {
+      "front",    "surfaceHeight",   "compression",  "meanContactWeight", "kineticEnergy",
+      "momentum", "angularMomentum", "centerOfMass", "bodyPositions",     "submergedFraction"};
+  return names;
+}
+
+// Follows the parse to name the path of each value: refuses duplicate keys (nlohmann would
+// silently keep one of them) and tells where a number overflowed.
+class PathTracker {
+ public:
+  explicit PathTracker(const Context* ctx) : ctx_(ctx), frames_(std::make_shared<std::vector<Frame>>()) {}
+
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    std::vector<Frame>& frames = *frames_;
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        frames.push_back({event == Json::parse_event_t::array_start, 0, "", {}, currentPath()});
+        break;
+      case Json::parse_event_t::key: {
+        Frame& frame = frames.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second) ctx_->fail(member(frame.path, frame.key), "duplicate field");
+        break;
+      }
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        frames.pop_back();
+        finishedValue();
+        break;
+      case Json::parse_event_t::value:
+        finishedValue();
+        break;
+    }
+    return true;
+  }
+
+  /// Path of the value being read now ("" at the top level). Shared by the copies of the
+  /// tracker (the parser keeps its own copy).
+  std::string currentPath() const {
+    if (frames_->empty()) return "";
+    const Frame& f = frames_->back();
+    return f.array ? element(f.path, f.index) : member(f.path, f.key);
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;  // Elements of an array read so far.
+    std::string key;        // Latest key of an object.
+    std::set<std::string> keys;
+    std::string path;
+  };
+  void finishedValue() {
+    if (!frames_->empty() && frames_->back().array) ++frames_->back().index;
+  }
+
+  const Context* ctx_;
+  std::shared_ptr<std::vector<Frame>> frames_;
+};
+
+Json parseJson(const Context& ctx, std::string_view text) {
+  const PathTracker tracker(&ctx);
+  try {
+    return Json::parse(text.begin(), text.end(), tracker, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const Json::parse_error& e) {
+    // "[json.exception.parse_error.101] parse error at line 3, column 7: syntax error ..."
+    const std::string message = e.what();
+    const std::string marker = "parse error at ";
+    const auto at = message.find(marker);
+    const auto colon = at == std::string::npos ? std::string::npos : message.find(": ", at);
+    if (colon == std::string::npos) ctx.fail("", "invalid JSON: " + message);
+    ctx.fail(message.substr(at + marker.size(), colon - at - marker.size()),
+             "invalid JSON: " + message.substr(colon + 2));
+  } catch (const Json::exception& e) {
+    // E.g. "[json.exception.out_of_range.406] number overflow parsing '1e400'" (no position).
+    std::string message = e.what();
+    const auto bracket = message.find("] ");
+    if (message.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) message.erase(0, bracket + 2);
+    const std::string path = tracker.currentPath();
+    ctx.fail(path.empty() ? "(top level)" : path, "invalid JSON: " + message);
+  }
+}
+
+void readParameters(Context& ctx, const ObjectReader& top, const std::map<std::string, double>& overrides) {
+  std::set<std::string> declared;
+  if (const Json* parameters = top.find("parameters")) {
+    if (!parameters->is_object()) ctx.fail("parameters", "must be an object, not " + detail::typeName(*parameters));
+    for (const auto& item : parameters->items()) {
+      const std::string path = member("parameters", item.key());
+      const std::string problem = ctx.expressions.nameProblem(item.key());
+      if (!problem.empty()) ctx.fail(path, problem);
+      if (!item.value().is_number())
+        ctx.fail(path, "must be a number (expressions go in \"derived\"), not " + detail::typeName(item.value()));
+      ctx.expressions.define(item.key(), detail::readNumber(ctx, item.value(), path));
+      declared.insert(item.key());
+    }
+  }
+  for (const auto& [name, value] : overrides) {
+    if (declared.count(name) == 0) {
+      std::string names;
+      for (const std::string& d : declared) names += (names.empty() ? "" : ", ") + d;
+      ctx.fail("parameters", "override of undeclared parameter \"" + name +
+                                 "\" (declared: " + (names.empty() ? "none" : names) + ")");
+    }
+    if (!std::isfinite(value)) ctx.fail("parameters", "override of \"" + name + "\" is not finite");
+    ctx.expressions.define(name, value);
+  }
+  if (const Json* derived = top.find("derived")) {
+    if (!derived->is_object()) ctx.fail("derived", "must be an object, not " + detail::typeName(*derived));
+    for (const auto& item : derived->items()) {
+      const std::string path = member("derived", item.key());
+      const std::string problem = ctx.expressions.nameProblem(item.key());
+      if (!problem.empty()) ctx.fail(path, problem);
+      ctx.expressions.define(item.key(), detail::readNumber(ctx, item.value(), path));
+    }
+  }
+}
+
+const Json& section(const ObjectReader& top, std::string_view key) {
+  const Json* json = top.find(key);
+  return json == nullptr ? emptyObject() : *json;
+}
+
+ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& top) {
+  const ObjectReader ps(ctx, section(top, "particleSystem"), "particleSystem",
+                        {"radius",
+                         "density",
+                         "gravityScale",
+                         "maxCount",
+                         "strictContactCheck",
+                         "destroyByAge",
+                         "lifetimeGranularity",
+                         "pressureStrength",
+                         "dampingStrength",
+                         "elasticStrength",
+                         "springStrength",
+                         "viscousStrength",
+                         "surfaceTensionPressureStrength",
+                         "surfaceTensionNormalStrength",
+                         "repulsiveStrength",
+                         "powderStrength",
+                         "ejectionStrength",
+                         "staticPressureStrength",
+                         "staticPressureRelaxation",
+                         "staticPressureIterations",
+                         "colorMixingStrength"});
+  ParticleSystemDef def;
+  def.radius = ps.getFloat("radius", def.radius);
+  def.density = ps.getFloat("density", def.density);
+  def.gravityScale = ps.getFloat("gravityScale", def.gravityScale);
+  def.maxCount =
+      static_cast<std::uint32_t>(ps.getInteger("maxCount", def.maxCount, 0, std::numeric_limits<std::uint32_t>::max()));
+  def.strictContactCheck = ps.getBool("strictContactCheck", def.strictContactCheck);
+  def.destroyByAge = ps.getBool("destroyByAge", def.destroyByAge);
+  def.lifetimeGranularity = ps.getFloat("lifetimeGranularity", def.lifetimeGranularity);
+  def.pressureStrength = ps.getFloat("pressureStrength", def.pressureStrength);
+  def.dampingStrength = ps.getFloat("dampingStrength", def.dampingStrength);
+  def.elasticStrength = ps.getFloat("elasticStrength", def.elasticStrength);
+  def.springStrength = ps.getFloat("springStrength", def.springStrength);
+  def.viscousStrength = ps.getFloat("viscousStrength", def.viscousStrength);
+  def.surfaceTensionPressureStrength =
+      ps.getFloat("surfaceTensionPressureStrength", def.surfaceTensionPressureStrength);
+  def.surfaceTensionNormalStrength = ps.getFloat("surfaceTensionNormalStrength", def.surfaceTensionNormalStrength);
+  def.repulsiveStrength = ps.getFloat("repulsiveStrength", def.repulsiveStrength);
+  def.powderStrength = ps.getFloat("powderStrength", def.powderStrength);
+  def.ejectionStrength = ps.getFloat("ejectionStrength", def.ejectionStrength);
+  def.staticPressureStrength = ps.getFloat("staticPressureStrength", def.staticPressureStrength);
+  def.staticPressureRelaxation = ps.getFloat("staticPressureRelaxation", def.staticPressureRelaxation);
+  def.staticPressureIterations =
+      static_cast<std::int32_t>(ps.getInteger("staticPressureIterations", def.staticPressureIterations, 0, kInt32Max));
+  def.colorMixingStrength = ps.getFloat("colorMixingStrength", def.colorMixingStrength);
+  return def;
+}
+
+// The engine validates the def: its "ParticleSystemDef.FIELD: rule" becomes a message at
+// the field's place in the file.
+std::unique_ptr<ParticleSystem> createParticleSystem(const Context& ctx, const ParticleSystemDef& def,
+                                                     bool threadsOverridden) {
+  try {
+    return std::make_unique<ParticleSystem>(def);
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    const std::string prefix = "ParticleSystemDef.";
+    const auto colon = message.find(": ");
+    if (message.rfind(prefix, 0) != 0 || colon == std::string::npos) ctx.fail("particleSystem", message);
+    const std::string field = message.substr(prefix.size(), colon - prefix.size());
+    const std::string rule = message.substr(colon + 2);
+    if (field == "gravity") ctx.fail("world.gravity", rule);
+    if (field == "threadCount") ctx.fail(threadsOverridden ? "threads override" : "world.threads", rule);
+    ctx.fail(member("particleSystem", field), rule);
+  }
+}
+
+void createGroups(const Context& ctx, const ObjectReader& top, ParticleSystem& particles) {
+  const Json* groups = top.find("groups");
+  if (groups == nullptr) return;
+  detail::requireArray(ctx, *groups, "groups");
+  for (std::size_t i = 0; i < groups->size(); ++i) {
+    const std::string path = element("groups", i);
+    const ObjectReader g(ctx, (*groups)[i], path,
+                         {"shape", "position", "angle", "linearVelocity", "angularVelocity", "flags", "groupFlags",
+                          "color", "stride", "strength", "lifetime"});
+    const detail::ShapeSpec spec = detail::readShape(ctx, g.require("shape"), g.path("shape"));
+    const Shape shape = detail::toParticleShape(ctx, spec);
+    ParticleGroupDef def;
+    def.shape = &shape;
+    def.position = g.getVec2("position", {});
+    def.angle = g.getFloat("angle", 0.0f);
+    def.linearVelocity = g.getVec2("linearVelocity", {});
+    def.angularVelocity = g.getFloat("angularVelocity", 0.0f);
+    def.flags = g.getFlags("flags", detail::particleFlagTable(), "particle flag");
+    def.groupFlags = g.getFlags("groupFlags", detail::groupFlagTable(), "group flag");
+    def.color = g.getColor("color", {});
+    def.stride = g.getFloat("stride", 0.0f, Sign::kNonNegative);
+    def.strength = g.getFloat("strength", 1.0f, Sign::kNonNegative);
+    def.lifetime = g.getFloat("lifetime", 0.0f, Sign::kNonNegative);
+    try {
+      particles.createGroup(def);
+    } catch (const Error& e) {
+      ctx.fail(path, e.what());
+    }
+  }
+}
+
+void createParticles(const Context& ctx, const ObjectReader& top, ParticleSystem& particles) {
+  const Json* list = top.find("particles");
+  if (list == nullptr) return;
+  detail::requireArray(ctx, *list, "particles");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = element("particles", i);
+    const ObjectReader p(ctx, (*list)[i], path, {"position", "velocity", "flags", "color", "lifetime"});
+    ParticleDef def;
+    def.position = detail::readVec2(ctx, p.require("position"), p.path("position"));
+    def.velocity = p.getVec2("velocity", {});
+    def.flags = p.getFlags("flags", detail::particleFlagTable(), "particle flag");
+    def.color = p.getColor("color", {});
+    def.lifetime = p.getFloat("lifetime", 0.0f, Sign::kNonNegative);
+    try {
+      particles.createParticle(def);
+    } catch (const Error& e) {
+      ctx.fail(path, e.what());
+    }
+  }
+}
+
+void readObservables(const Context& ctx, const ObjectReader& top, LoadedScene& scene) {
+  const Json* list = top.find("observables");
+  if (list == nullptr) return;
+  detail::requireArray(ctx, *list, "observables");
+  std::string valid;
+  for (std::string_view name : observableNames()) valid += (valid.empty() ? "" : ", ") + std::string(name);
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = element("observables", i);
+    const std::string name = detail::readString(ctx, (*list)[i], path);
+    bool known = false;
+    for (std::string_view n : observableNames()) known = known || n == name;
+    if (!known) ctx.fail(path, "unknown observable \"" + name + "\" (valid: " + valid + ")");
+    for (const std::string& earlier : scene.observables)
+      if (earlier == name) ctx.fail(path, "\"" + name + "\" is listed twice");
+    scene.observables.push_back(name);
+  }
+}
+
+}  // namespace
+
+LoadedScene& LoadedScene::operator=(LoadedScene&& other) noexcept {
+  if (this == &other) return *this;
+  bridge.reset();
+  name = std::move(other.name);
+  description = std::move(other.description);
+  world = std::move(other.world);
+  particles = std::move(other.particles);
+  bridge = std::move(other.bridge);
+  dt = other.dt;
+  velocityIterations = other.velocityIterations;
+  positionIterations = other.positionIterations;
+  particleIterations = other.particleIterations;
+  duration = other.duration;
+  hasBounds = other.hasBounds;
+  boundsLower = other.boundsLower;
+  boundsUpper = other.boundsUpper;
+  observables = std::move(other.observables);
+  parameters = std::move(other.parameters);
+  return *this;
+}
+
+LoadedScene parseScene(std::string_view json, std::string_view sourceName,
+                       const std::map<std::string, double>& overrides, int threads) {
+  Context ctx{std::string(sourceName)};
+  const Json doc = parseJson(ctx, json);
+  if (!doc.is_object()) ctx.fail("(top level)", "must be an object, not " + detail::typeName(doc));
+
+  // The format first: a file of another version gets that message, not "unknown field".
+  const auto format = doc.find("format");
+  if (format == doc.end()) ctx.fail("format", "missing required field");
+  const std::string formatName = detail::readString(ctx, *format, "format");
+  if (formatName != kFormat)
+    ctx.fail("format",
+             "unsupported format \"" + formatName + "\" (this loader reads \"" + std::string(kFormat) + "\")");
+
+  const ObjectReader top(ctx, doc, "",
+                         {"format", "name", "description", "parameters", "derived", "world", "particleSystem", "groups",
+                          "particles", "bodies", "duration", "bounds", "observables"});
+  LoadedScene scene;
+  scene.name = detail::readString(ctx, top.require("name"), "name");
+  if (scene.name.empty()) ctx.fail("name", "must not be empty");
+  if (const Json* description = top.find("description"))
+    scene.description = detail::readString(ctx, *description, "description");
+
+  readParameters(ctx, top, overrides);
+
+  const ObjectReader world(
+      ctx, section(top, "world"), "world",
+      {"gravity", "dt", "velocityIterations", "positionIterations", "particleIterations", "threads"});
+  const Vec2 gravity = world.getVec2("gravity", {0.0f, -10.0f});
+  scene.dt = world.getFloat("dt", 1.0f / 60.0f, Sign::kPositive);
+  scene.velocityIterations = static_cast<int>(world.getInteger("velocityIterations", 8, 1, kInt32Max));
+  scene.positionIterations = static_cast<int>(world.getInteger("positionIterations", 3, 0, kInt32Max));
+  scene.particleIterations = static_cast<int>(world.getInteger("particleIterations", 0, 0, 1024));
+  int threadCount = static_cast<int>(world.getInteger("threads", 1, 1, 256));
+  if (threads > 0) threadCount = threads;
+
+  ParticleSystemDef def = readParticleSystemDef(ctx, top);
+  def.gravity = gravity;
+  def.threadCount = threadCount;
+
+  scene.world = std::make_unique<b2World>(b2Vec2(gravity.x, gravity.y));
+  detail::createBodies(ctx, top, *scene.world);
+  scene.particles = createParticleSystem(ctx, def, threads > 0);
+  createGroups(ctx, top, *scene.particles);
+  createParticles(ctx, top, *scene.particles);
+
+  scene.duration = top.getDouble("duration", 10.0, Sign::kPositive);
+  if (const Json* bounds = top.find("bounds")) {
+    const ObjectReader b(ctx, *bounds, "bounds", {"lower", "upper"});
+    scene.boundsLower = detail::readVec2(ctx, b.require("lower"), b.path("lower"));
+    scene.boundsUpper = detail::readVec2(ctx, b.require("upper"), b.path("upper"));
+    if (!(scene.boundsLower.x < scene.boundsUpper.x && scene.boundsLower.y < scene.boundsUpper.y))
+      ctx.fail("bounds", "lower must be below upper in x and in y");
+    scene.hasBounds = true;
+  }
+  readObservables(ctx, top, scene);
+
+  scene.parameters = ctx.expressions.values();
+  scene.bridge = std::make_unique<box2d::Bridge>(*scene.particles, *scene.world);
+  return scene;
+}
+
+LoadedScene loadScene(const std::filesystem::path& file, const std::map<std::string, double>& overrides, int threads) {
+  const std::string name = file.filename().string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(name + ": cannot open " + file.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(name + ": cannot read " + file.string());
+  return parseScene(text.str(), name, overrides, threads);
+}
+
+}  // namespace surge::scenes

@@ -1,0 +1,71 @@
+#pragma once
+/// @file scene_file.h
+/// Scene files: JSON descriptions ("surge-scene-1", see docs/scene-format.md) of a particle
+/// system, its particle groups and particles, and the Box2D bodies it is coupled to.
+/// parseScene / loadScene check the whole file (unknown fields, types, ranges, shapes Box2D
+/// would assert on) and build a runnable scene, or throw a SceneError naming the file, the
+/// JSON path of the bad value and the problem.
+
+#include <box2d/b2_world.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "surge/box2d/bridge.h"
+#include "surge/math.h"
+#include "surge/particle_system.h"
+
+namespace surge::scenes {
+
+/// A refused scene file: what() is one line "FILE: JSON.PATH: problem", e.g.
+/// "dam_break.json: groups[1].shape.radius: must be > 0". Invalid JSON is reported as
+/// "FILE: line L, column C: invalid JSON: problem".
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A loaded, runnable scene: owns the world, the particle system and the bridge.
+struct LoadedScene {
+  std::string name;
+  std::string description;         ///< "description" of the file, or empty.
+  std::unique_ptr<b2World> world;  ///< Always present (may have no bodies).
+  std::unique_ptr<ParticleSystem> particles;
+  std::unique_ptr<box2d::Bridge> bridge;  ///< Joins them (declared last: destroyed first).
+  float dt = 1.0f / 60.0f;                ///< Step (unit: second).
+  int velocityIterations = 8, positionIterations = 3, particleIterations = 0;  ///< 0: recommended.
+  double duration = 10.0;                                                      ///< Default run length (unit: second).
+  bool hasBounds = false;                                                      ///< For counting escaped particles.
+  Vec2 boundsLower, boundsUpper;             ///< unit: metre; only meaningful with hasBounds.
+  std::vector<std::string> observables;      ///< Validated names, in file order.
+  std::map<std::string, double> parameters;  ///< Final values (after overrides), incl. derived.
+
+  LoadedScene() = default;
+  LoadedScene(LoadedScene&&) noexcept = default;
+  /// Drops this scene's bridge first (it refers to this scene's particles and world), then
+  /// moves member by member. (The default would destroy the old world and particles while
+  /// the old bridge still refers to them.)
+  LoadedScene& operator=(LoadedScene&& other) noexcept;
+  ~LoadedScene() = default;  // Members in reverse order: the bridge first.
+
+  void step() { bridge->step(dt, velocityIterations, positionIterations, particleIterations); }
+};
+
+/// Parses and builds. `sourceName` is used in messages (the file name). `overrides` replace
+/// values of declared "parameters" (an override of an undeclared name is a SceneError).
+/// `threads` (if > 0) replaces world.threads.
+/// @throws SceneError for any invalid input (nothing is left half-built).
+LoadedScene parseScene(std::string_view json, std::string_view sourceName,
+                       const std::map<std::string, double>& overrides = {}, int threads = 0);
+
+/// Reads the file and calls parseScene with its file name (not the full path) as sourceName.
+/// @throws SceneError also when the file cannot be read.
+LoadedScene loadScene(const std::filesystem::path& file, const std::map<std::string, double>& overrides = {},
+                      int threads = 0);
+
+}  // namespace surge::scenes
