@@ -49,6 +49,19 @@ struct ContactWriter {
   }
 };
 
+// Appends the lanes of `hit` as contacts (a, b, d^2, offset). a is the same in every lane, so
+// it is stored whole rather than compressed.
+template <class Lanes, class M>
+inline void appendHits(ContactWriter& out, M hit, typename Lanes::I a, typename Lanes::I b, typename Lanes::F dx,
+                       typename Lanes::F dy, typename Lanes::F d2) {
+  const std::size_t n = out.count;
+  Lanes::storeUnaligned(reinterpret_cast<std::int32_t*>(out.buffer.a.data()) + n, a);
+  Lanes::compressStore(reinterpret_cast<std::int32_t*>(out.buffer.b.data()) + n, hit, b);
+  Lanes::compressStore(out.buffer.normalX.data() + n, hit, dx);
+  Lanes::compressStore(out.buffer.normalY.data() + n, hit, dy);
+  out.count = n + Lanes::compressStore(out.buffer.weight.data() + n, hit, d2);
+}
+
 // Emits a's contacts among candidates [from, to): b, and for now d^2 in `weight` and the
 // offset (dx, dy) in `normal`; finishTileContacts turns those into weight and unit normal
 // in a dense pass, so the sparse pass does no square root or division.
@@ -62,12 +75,6 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
   constexpr std::size_t W = Lanes::width;
   if (from >= to) return;
   out.ensure(to - from + W);
-  auto* outA = reinterpret_cast<std::int32_t*>(out.buffer.a.data());
-  auto* outB = reinterpret_cast<std::int32_t*>(out.buffer.b.data());
-  float* outD2 = out.buffer.weight.data();
-  float* outDx = out.buffer.normalX.data();
-  float* outDy = out.buffer.normalY.data();
-  std::size_t n = out.count;
   const F ax = Lanes::splat(in.x[a]);
   const F ay = Lanes::splat(in.y[a]);
   const F limit = Lanes::splat(diameterSquared);
@@ -83,13 +90,8 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
     if (skipWalls) {  // a is a wall: drop wall partners.
       hit = hit & Lanes::noBitsSet(Lanes::loadUnaligned(flags + j0), static_cast<std::int32_t>(kWallParticle));
     }
-    Lanes::compressStore(outA + n, hit, first);
-    Lanes::compressStore(outB + n, hit, b);
-    Lanes::compressStore(outDx + n, hit, dx);
-    Lanes::compressStore(outDy + n, hit, dy);
-    n += Lanes::compressStore(outD2 + n, hit, d2);
+    appendHits<Lanes>(out, hit, first, b, dx, dy, d2);
   }
-  out.count = n;
 }
 
 // The common case of emitRange for a whole cell: when a cell's two candidate ranges fit in
@@ -121,12 +123,6 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
         Lanes::permuteTwo(Lanes::loadUnaligned(flags + cellBegin), Lanes::loadUnaligned(flags + lowerFrom), pick);
     movablePartner = isCandidate & Lanes::noBitsSet(partnerFlags, static_cast<std::int32_t>(kWallParticle));
   }
-  auto* outA = reinterpret_cast<std::int32_t*>(out.buffer.a.data());
-  auto* outB = reinterpret_cast<std::int32_t*>(out.buffer.b.data());
-  float* outD2 = out.buffer.weight.data();
-  float* outDx = out.buffer.normalX.data();
-  float* outDy = out.buffer.normalY.data();
-  std::size_t n = out.count;
   const F limit = Lanes::splat(diameterSquared);
   for (std::uint32_t a = cellBegin; a < cellEnd; ++a) {
     const F dx = bx - Lanes::splat(in.x[a]);
@@ -135,13 +131,8 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
     const I first = Lanes::splatInt(static_cast<std::int32_t>(a));
     const bool aIsWall = in.skipWallPairs && (in.wallFlags[a] & kWallParticle) != 0;
     const auto hit = (d2 < limit) & Lanes::lessThan(first, partner) & (aIsWall ? movablePartner : isCandidate);
-    Lanes::storeUnaligned(outA + n, first);  // Every emitted lane has a.
-    Lanes::compressStore(outB + n, hit, partner);
-    Lanes::compressStore(outDx + n, hit, dx);
-    Lanes::compressStore(outDy + n, hit, dy);
-    n += Lanes::compressStore(outD2 + n, hit, d2);
+    appendHits<Lanes>(out, hit, first, partner, dx, dy, d2);
   }
-  out.count = n;
 }
 
 // Turns the search output (d^2 and offset per contact, in search order) into weight
