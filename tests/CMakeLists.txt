@@ -6,7 +6,7 @@ include(GoogleTest)
 file(GLOB SURGE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(surge_tests ${SURGE_TEST_SOURCES})
 target_link_libraries(surge_tests PRIVATE surge::surge surge_scenes surge_scene_file surge_render surge_bench_compare
-                                          surge_cli_commands
+                                          surge_cli_commands surge_validation
                                           GTest::gtest GTest::gtest_main)
 target_include_directories(surge_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/parallel/src)
 target_compile_definitions(surge_tests PRIVATE SURGE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -12,29 +12,17 @@
 #include <string>
 #include <vector>
 
+#include "surge_front.h"
 #include "water_box.h"
 
 namespace surge {
 namespace {
 
-struct FrontSample {
-  float T = 0.0f;  // t sqrt(2 g / w)
-  float Z = 0.0f;  // front / w
-};
+using validation::FrontSample;
+using validation::interpolate;
 
 std::vector<FrontSample> readMartinMoyce() {
-  std::ifstream file(std::string(SURGE_TEST_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
-  std::vector<FrontSample> samples;
-  std::string line;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
-    std::istringstream row(line);
-    FrontSample s;
-    char comma = 0;
-    row >> s.T >> comma >> s.Z;
-    samples.push_back(s);
-  }
-  return samples;
+  return validation::readMartinMoyce(std::string(SURGE_TEST_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
 }
 
 float waterFront(const ParticleSystem& system) {
@@ -42,17 +30,6 @@ float waterFront(const ParticleSystem& system) {
   for (std::uint32_t i = 0; i < system.particleCount(); ++i)
     if (!(system.flags()[i] & kWallParticle)) front = std::max(front, system.positionX()[i]);
   return front;
-}
-
-// Z at time T by linear interpolation of a sampled curve.
-float interpolate(const std::vector<FrontSample>& curve, float T) {
-  for (std::size_t k = 1; k < curve.size(); ++k) {
-    if (curve[k].T >= T) {
-      const float f = (T - curve[k - 1].T) / (curve[k].T - curve[k - 1].T);
-      return curve[k - 1].Z + f * (curve[k].Z - curve[k - 1].Z);
-    }
-  }
-  return curve.back().Z;
 }
 
 // LiquidFun's dam_break at 10k (71 x 142 particles, r = 0.05, dt 1/60, 3 iterations), with
@@ -76,15 +53,7 @@ TEST(Validation, DamBreakFrontFollowsLiquidFunAndExperiment) {
     EXPECT_NEAR(z, reference.Z, 0.08f * reference.Z) << "T = " << reference.T;
   }
   // RMS relative error against Martin & Moyce before the front reaches the far wall.
-  double sum = 0.0;
-  int samples = 0;
-  for (const FrontSample& e : experiment) {
-    const float z = interpolate(curve, e.T);
-    if (z >= 3.9f) continue;
-    sum += std::pow((z - e.Z) / e.Z, 2.0);
-    ++samples;
-  }
-  const double rms = std::sqrt(sum / samples);
+  const double rms = validation::frontRmsError(curve, experiment, 3.9, 0.0, 1e9);
   RecordProperty("front_rms_error", std::to_string(rms));
   EXPECT_LT(rms, 0.25) << "LiquidFun's own error here is 0.165";
   EXPECT_GT(rms, 0.05) << "suspiciously exact: is the front measured?";

@@ -13,6 +13,12 @@ add_library(surge_scene_file STATIC
 target_include_directories(surge_scene_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene_file)
 target_link_libraries(surge_scene_file PUBLIC surge::surge PRIVATE nlohmann_json::nlohmann_json muparser::muparser)
 
+# The dam-break front against Martin & Moyce (tools/data), shared by `surge sweep` and the tests.
+add_library(surge_validation STATIC validation/surge_front.cpp)
+target_include_directories(surge_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+target_link_libraries(surge_validation PUBLIC surge_options)
+target_compile_definitions(surge_validation PUBLIC SURGE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
 # Comparison of benchmark result files (`surge bench --compare`), shared with the tests.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(surge_bench_compare STATIC bench_compare/bench_compare.cpp)
@@ -42,11 +48,12 @@ add_library(surge_cli_commands STATIC
   cli/progress.cpp
   cli/run_command.cpp
   cli/scene_metrics.cpp
+  cli/sweep_command.cpp
   cli/step_stats.cpp
   cli/water_box_metrics.cpp)
 target_include_directories(surge_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(surge_cli_commands PUBLIC surge::surge surge_scenes surge_scene_file surge_render
-                      surge_bench_compare CLI11::CLI11 nlohmann_json::nlohmann_json)
+                      surge_bench_compare surge_validation CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where `surge bench` finds the bundled scenes by name.
 target_compile_definitions(surge_cli_commands PRIVATE SURGE_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 add_executable(surge_cli cli/main.cpp)

@@ -2,6 +2,7 @@
 //   demo    water-box run with a JSON report and a picture
 //   run     a scene file (docs/scene-format.md): run it, print a JSON summary
 //   bench   time the bundled scenes (Google-Benchmark-style JSON), or compare two results
+//   sweep   run time against error on the dam break (CSV)
 // Exit code 3: `bench --compare` found a benchmark slower than its threshold.
 // Exit codes: 0 success, 2 bad arguments, 1 an error while running (message on stderr).
 
@@ -15,12 +16,14 @@
 #include "demo_command.h"
 #include "run_command.h"
 #include "surge/error.h"
+#include "sweep_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Surge: 2D particle engine"};
   app.require_subcommand(1);
   const std::vector<surge::cli::Command> commands = {surge::cli::addDemoCommand(app), surge::cli::addRunCommand(app),
-                                                     surge::cli::addBenchCommand(app)};
+                                                     surge::cli::addBenchCommand(app),
+                                                     surge::cli::addSweepCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
