@@ -8,7 +8,11 @@
 namespace surge::cli {
 
 Progress::Progress(std::string label, long total)
-    : label_(std::move(label)), total_(total), terminal_(isatty(STDERR_FILENO) == 1), last_(Clock::now()) {}
+    : label_(std::move(label)),
+      total_(total),
+      terminal_(isatty(STDERR_FILENO) == 1),
+      start_(Clock::now()),
+      last_(start_) {}
 
 void Progress::update(long done, const std::string& detail) {
   const auto now = Clock::now();
@@ -19,10 +23,17 @@ void Progress::update(long done, const std::string& detail) {
   last_ = now;
   shown_ = true;
   const int percent = total_ > 0 ? static_cast<int>(100 * done / total_) : 100;
+  // Rate and time left from the whole run so far.
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
+  const double left = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
+  char speed[64];
+  std::snprintf(speed, sizeof speed, "%.1f/s, ETA %.0f s", rate, left);
   if (terminal_) {
-    std::fprintf(stderr, "\r\033[K%s: %ld/%ld (%d%%) %s", label_.c_str(), done, total_, percent, detail.c_str());
+    std::fprintf(stderr, "\r\033[K%s: %ld/%ld (%d%%) %s, %s", label_.c_str(), done, total_, percent, speed,
+                 detail.c_str());
   } else {
-    std::fprintf(stderr, "%s: %ld/%ld (%d%%) %s\n", label_.c_str(), done, total_, percent, detail.c_str());
+    std::fprintf(stderr, "%s: %ld/%ld (%d%%) %s, %s\n", label_.c_str(), done, total_, percent, speed, detail.c_str());
   }
   std::fflush(stderr);
 }

@@ -23,6 +23,7 @@ class Progress {
   long total_;
   bool terminal_;
   bool shown_ = false;
+  Clock::time_point start_;
   Clock::time_point last_;
 };
 

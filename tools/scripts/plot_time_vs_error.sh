@@ -2,11 +2,12 @@
 # Plots `surge sweep` results: ms per simulated second against the front's error against
 # Martin & Moyce, Surge's runs beside LiquidFun's measured ones (tools/data), with each
 # one's Pareto front (no other run of it is both faster and more accurate).
-#   tools/scripts/plot_time_vs_error.sh SWEEP.csv PARTICLES OUT.png
-# PARTICLES selects LiquidFun's rows (10082 or 100352). Needs gnuplot (Debian: gnuplot-nox).
+#   tools/scripts/plot_time_vs_error.sh SWEEP.csv PARTICLES OUT.png [LABEL]
+# PARTICLES selects LiquidFun's rows (10082 or 100352); LABEL names Surge's runs in the key.
+# Needs gnuplot (Debian: gnuplot-nox).
 set -euo pipefail
-if [ $# -ne 3 ]; then echo "usage: $0 SWEEP.csv PARTICLES OUT.png" >&2; exit 2; fi
-sweep=$1 particles=$2 out=$3
+if [ $# -lt 3 ] || [ $# -gt 4 ]; then echo "usage: $0 SWEEP.csv PARTICLES OUT.png [LABEL]" >&2; exit 2; fi
+sweep=$1 particles=$2 out=$3 label=${4:-"Surge (every run of the sweep)"}
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 command -v gnuplot >/dev/null || { echo "$0: gnuplot is missing (apt-get install gnuplot-nox)" >&2; exit 1; }
 work=$(mktemp -d)
@@ -27,7 +28,7 @@ set ylabel "ms per simulated second"
 set logscale y
 set grid
 set key top right
-plot "$work/surge.dat" using 1:2 with points pt 7 ps 1 lc rgb "#3070d0" title "Surge (all dt, iterations, threads, kernels)", \
+plot "$work/surge.dat" using 1:2 with points pt 7 ps 1 lc rgb "#3070d0" title "$label", \
      "$work/surge_front.dat" using 1:2 with linespoints lw 2 pt 7 lc rgb "#1040a0" title "Surge Pareto front", \
      "$work/liquidfun.dat" using 1:2 with points pt 5 ps 1 lc rgb "#d06030" title "LiquidFun 1.1 (one thread, measured)", \
      "$work/liquidfun_front.dat" using 1:2 with linespoints lw 2 pt 5 lc rgb "#a03010" title "LiquidFun Pareto front"
