@@ -104,3 +104,34 @@ TEST(ParticlePicture, UnwritablePathThrows) {
 
 }  // namespace
 }  // namespace surge
+
+namespace surge {
+namespace {
+
+TEST(ParticlePicture, OutlinesAreDrawnAndFitTheView) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem system(def);
+  ParticleDef p;
+  p.position = {0.0f, 0.0f};
+  system.createParticle(p);
+  render::PictureOptions options;
+  options.annotate = false;
+  // A square 2 m to the right of the only particle: the view must grow to hold it.
+  options.outlines.push_back({{{2.0f, -0.5f}, {3.0f, -0.5f}, {3.0f, 0.5f}, {2.0f, 0.5f}}, true});
+  const render::Picture picture = render::drawParticlePicture(system, options);
+  const render::PictureFrame& f = picture.frame;
+  ASSERT_LT(f.toImageX(3.0), picture.image.width());
+  auto inkAt = [&](double x, double y) {
+    return picture.image.at(static_cast<int>(std::floor(f.toImageX(x))), static_cast<int>(std::floor(f.toImageY(y)))) ==
+           options.outlineInk;
+  };
+  EXPECT_TRUE(inkAt(2.5, 0.5));   // Top side.
+  EXPECT_TRUE(inkAt(2.0, 0.0));   // Left side.
+  EXPECT_TRUE(inkAt(2.5, -0.5));  // Bottom side, the closing segment included.
+  EXPECT_FALSE(inkAt(2.5, 0.0));  // Inside: not filled.
+  EXPECT_FALSE(inkAt(1.0, 0.0));  // Between the particle and the square.
+}
+
+}  // namespace
+}  // namespace surge

@@ -44,6 +44,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # The commands as a library, so the tests can run them; the executable is main.cpp.
 add_library(surge_cli_commands STATIC
   cli/bench_command.cpp
+  cli/body_outlines.cpp
   cli/demo_command.cpp
   cli/progress.cpp
   cli/run_command.cpp

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "body_outlines.h"
 #include "particle_picture.h"
 #include "progress.h"
 #include "scene_file.h"
@@ -88,7 +89,9 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
     if (!o.frames.empty() && (k + 1) % std::max(1L, o.every) == 0) {
       char file[32];
       std::snprintf(file, sizeof file, "frame_%06ld.png", k + 1);
-      render::writeParticlePicture((std::filesystem::path(o.frames) / file).string(), *scene.particles);
+      render::PictureOptions picture;
+      picture.outlines = bodyOutlines(*scene.world);
+      render::writeParticlePicture((std::filesystem::path(o.frames) / file).string(), *scene.particles, picture);
     }
     char detail[64];
     std::snprintf(detail, sizeof detail, "%.2f ms/step", ms);

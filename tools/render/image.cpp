@@ -60,4 +60,20 @@ void Image::fillDisc(double cx, double cy, double radius, Rgba c) {
   set(static_cast<int>(std::floor(cx)), static_cast<int>(std::floor(cy)), c);
 }
 
+void Image::drawLine(double x0, double y0, double x1, double y1, double thickness, Rgba c) {
+  if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return;
+  // Clip to a box around the image first, so a segment far outside costs nothing.
+  const double pad = thickness + 1.0;
+  if (std::max(x0, x1) < -pad || std::max(y0, y1) < -pad || std::min(x0, x1) > width_ + pad ||
+      std::min(y0, y1) > height_ + pad)
+    return;
+  // Discs every half pixel along the segment: simple and gap-free at any slope.
+  const double length = std::hypot(x1 - x0, y1 - y0);
+  const int steps = std::min(1 << 20, static_cast<int>(std::ceil(2.0 * length)) + 1);
+  for (int k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    fillDisc(x0 + t * (x1 - x0), y0 + t * (y1 - y0), 0.5 * thickness, c);
+  }
+}
+
 }  // namespace surge::render

@@ -35,6 +35,9 @@ class Image {
   /// where pixel (x, y) has its centre at (x + 0.5, y + 0.5)). The pixel holding the centre
   /// is always set, so a disc smaller than a pixel stays visible.
   void fillDisc(double cx, double cy, double radius, Rgba c);
+  /// Draws a line `thickness` pixels wide from (x0, y0) to (x1, y1) (pixel units as above),
+  /// clipped to the image; non-finite ends draw nothing.
+  void drawLine(double x0, double y0, double x1, double y1, double thickness, Rgba c);
 
  private:
   int width_;

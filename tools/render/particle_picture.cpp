@@ -34,12 +34,25 @@ void validateOptions(const PictureOptions& o) {
   if (o.maxHeight < 2 * o.marginPixels + 1) throw std::invalid_argument("picture maxHeight too small for the margin");
 }
 
+// Grows `box` to hold the finite outline points.
+void includeOutlines(Aabb& box, const std::vector<Outline>& outlines) {
+  for (const Outline& outline : outlines)
+    for (const Vec2 p : outline.points) {
+      if (!isFinite(p)) continue;
+      box.lower = {std::min(box.lower.x, p.x), std::min(box.lower.y, p.y)};
+      box.upper = {std::max(box.upper.x, p.x), std::max(box.upper.y, p.y)};
+    }
+}
+
 }  // namespace
 
 Picture drawParticlePicture(const ParticleSystem& system, const PictureOptions& options) {
   validateOptions(options);
   const double radius = system.def().radius;
-  const Aabb box = particleBounds(system);
+  Aabb box = particleBounds(system);
+  if (system.particleCount() == 0 && !options.outlines.empty()) box = {{1e30f, 1e30f}, {-1e30f, -1e30f}};
+  includeOutlines(box, options.outlines);
+  if (box.lower.x > box.upper.x) box = {{-0.5f, -0.5f}, {0.5f, 0.5f}};
   const double worldWidth = double(box.upper.x) - box.lower.x + 2.0 * radius;
   const double worldHeight = double(box.upper.y) - box.lower.y + 2.0 * radius;
   const int margin = options.marginPixels;
@@ -65,6 +78,15 @@ Picture drawParticlePicture(const ParticleSystem& system, const PictureOptions& 
   for (std::size_t i = 0; i < xs.size(); ++i) {
     const Color c = colors[i];
     picture.image.fillDisc(frame.toImageX(xs[i]), frame.toImageY(ys[i]), pixelRadius, {c.r, c.g, c.b, 255});
+  }
+  const double lineWidth = std::max(1.5, 0.25 * pixelRadius);
+  for (const Outline& outline : options.outlines) {
+    const std::size_t n = outline.points.size();
+    for (std::size_t k = 0; k + 1 < n + (outline.closed ? 1 : 0); ++k) {
+      const Vec2 a = outline.points[k], b = outline.points[(k + 1) % n];
+      picture.image.drawLine(frame.toImageX(a.x), frame.toImageY(a.y), frame.toImageX(b.x), frame.toImageY(b.y),
+                             lineWidth, options.outlineInk);
+    }
   }
   if (options.annotate) {
     const int top = plotHeight + 2 * margin;

@@ -6,11 +6,18 @@
 /// simulated time underneath.
 
 #include <string>
+#include <vector>
 
 #include "image.h"
 #include "surge/particle_system.h"
 
 namespace surge::render {
+
+/// A polyline in world coordinates (metre), e.g. a body's fixture: drawn over the particles.
+struct Outline {
+  std::vector<Vec2> points;
+  bool closed = false;  ///< Join the last point to the first.
+};
 
 /// How to draw a picture.
 struct PictureOptions {
@@ -18,8 +25,10 @@ struct PictureOptions {
   int maxHeight = 4800;   ///< Cap on the image height (pixel); tall scenes shrink.
   int marginPixels = 24;  ///< Empty border around the particles (pixel), >= 0.
   Rgba background{255, 255, 255, 255};
-  Rgba ink{40, 40, 40, 255};  ///< Scale bar and text.
-  bool annotate = true;       ///< Draw the scale bar and time strip at the bottom.
+  Rgba ink{40, 40, 40, 255};      ///< Scale bar and text.
+  bool annotate = true;           ///< Draw the scale bar and time strip at the bottom.
+  std::vector<Outline> outlines;  ///< Drawn in `outlineInk`; the view also fits them.
+  Rgba outlineInk{200, 60, 40, 255};
 };
 
 /// The world-to-image mapping of a picture: world (x, y) in metres to image coordinates in
