@@ -172,15 +172,18 @@ namespace surge {
 namespace {
 
 // One particle at the hub of a fan of six thin static boxes: six fixtures touch it.
+// `strict` is ParticleSystemDef::strictContactCheck.
 struct Fan {
   b2World world{b2Vec2(0.0f, 0.0f)};
-  ParticleSystem particles{[] {
-    ParticleSystemDef def;
-    def.radius = kRadius;
-    def.gravity = {0.0f, 0.0f};
-    return def;
-  }()};
-  Fan() {
+  ParticleSystem particles;
+  explicit Fan(bool strict)
+      : particles([strict] {
+          ParticleSystemDef def;
+          def.radius = kRadius;
+          def.gravity = {0.0f, 0.0f};
+          def.strictContactCheck = strict;
+          return def;
+        }()) {
     b2BodyDef groundDef;
     b2Body* ground = world.CreateBody(&groundDef);
     for (int k = 0; k < 6; ++k) {
@@ -196,10 +199,9 @@ struct Fan {
     particles.createParticle(p);
   }
   // Fixtures the particle touched in the first step, by begin events.
-  int touched(bool strict) {
+  int touched() {
     int begins = 0;
     box2d::BridgeOptions options;
-    options.strictContactCheck = strict;
     options.onBeginContact = [&](const box2d::FixtureContactEvent&) { ++begins; };
     box2d::Bridge bridge(particles, world, options);
     bridge.step(1.0f / 60.0f, 8, 3, 1);
@@ -208,8 +210,8 @@ struct Fan {
 };
 
 TEST(Box2DStrictContactCheck, KeepsTheFourNearestContactsOfAParticle) {
-  EXPECT_EQ(Fan().touched(false), 6);
-  EXPECT_EQ(Fan().touched(true), 4);
+  EXPECT_EQ(Fan(false).touched(), 6);
+  EXPECT_EQ(Fan(true).touched(), 4);
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # The commands as a library, so the tests can run them; the executable is main.cpp.
 add_library(surge_cli_commands STATIC
+  cli/assignments.cpp
   cli/bench_command.cpp
   cli/body_outlines.cpp
   cli/demo_command.cpp

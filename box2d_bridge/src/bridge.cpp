@@ -113,15 +113,13 @@ void Bridge::step(float timeStep, std::int32_t velocityIterations, std::int32_t 
   if (velocityIterations < 1 || positionIterations < 1) fail("step: Box2D iterations must be >= 1");
   listening_ = options_.onBeginContact || options_.onEndContact;
   particles_.step(timeStep, particleIterations);  // Validates the step; calls the BodyCoupling hooks.
-  std::vector<Motion> motion;
-  recordTransforms(motion);
+  // Transforms before and after the world step; the body list is the same for both.
+  recordTransforms(lastMotion_);
   world_.Step(timeStep, velocityIterations, positionIterations);
-  std::vector<Motion> after;
-  recordTransforms(after);
-  // Both lists come from the same body list, in the same order.
-  for (std::size_t k = 0; k < motion.size() && k < after.size(); ++k) motion[k].after = after[k].before;
-  std::sort(motion.begin(), motion.end(), [](const Motion& a, const Motion& b) { return a.body < b.body; });
-  lastMotion_ = std::move(motion);
+  std::size_t k = 0;
+  for (const b2Body* body = world_.GetBodyList(); body != nullptr && k < lastMotion_.size(); body = body->GetNext())
+    lastMotion_[k++].after = body->GetTransform();
+  std::sort(lastMotion_.begin(), lastMotion_.end(), [](const Motion& a, const Motion& b) { return a.body < b.body; });
   if (listening_) deliverContactEvents();
 }
 
@@ -271,8 +269,11 @@ void Bridge::findContacts(const SubstepParticles& particles, const CoupledBodies
     out.append(childContacts_[c]);
     contactChild_.insert(contactChild_.end(), childContacts_[c].size(), static_cast<std::uint32_t>(c));
   }
-  // The particle system's def carries LiquidFun's flag; the bridge option turns it on too.
-  if (options_.strictContactCheck || particles_.def().strictContactCheck) removeSpuriousContacts(particles, out);
+  // LiquidFun's strictContactCheck (ParticleSystemDef): a particle keeps only its 4 nearest
+  // body contacts whose surface point lies on the fixture, which drops the extra pushes where
+  // several fixtures meet. Surge's distances are exact, so the surface test rarely drops
+  // anything; the cap is what acts.
+  if (particles_.def().strictContactCheck) removeSpuriousContacts(particles, out);
   if (listening_) {
     latestTouches_.clear();
     for (std::size_t k = 0; k < out.size(); ++k) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "assignments.h"
 #include "body_outlines.h"
 #include "particle_picture.h"
 #include "progress.h"
@@ -27,24 +28,6 @@ std::string hex(std::uint64_t value) {
   char text[19];
   std::snprintf(text, sizeof text, "0x%016llx", static_cast<unsigned long long>(value));
   return text;
-}
-
-// "N=100000" -> ("N", 100000).
-std::pair<std::string, double> parseAssignment(const std::string& text) {
-  const auto equals = text.find('=');
-  if (equals == std::string::npos || equals == 0)
-    throw std::invalid_argument("--set " + text + ": expected NAME=VALUE");
-  std::size_t used = 0;
-  const std::string value = text.substr(equals + 1);
-  double number = 0.0;
-  try {
-    number = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || !std::isfinite(number))
-    throw std::invalid_argument("--set " + text + ": the value must be a finite number");
-  return {text.substr(0, equals), number};
 }
 
 }  // namespace
@@ -139,16 +122,7 @@ Command addRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run a scene file; print a JSON summary on stdout");
   run->add_option("scene", options->scene, "Scene file (JSON, docs/scene-format.md)")->required();
   run->add_option("--set", *assignments, "Set a scene parameter, NAME=VALUE (repeatable)")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            try {
-              parseAssignment(text);
-            } catch (const std::invalid_argument& e) {
-              return e.what();
-            }
-            return {};
-          },
-          "NAME=VALUE"));
+      ->check(assignmentValidator());
   auto* steps = run->add_option("--steps", options->steps, "Steps to run")->check(CLI::Range(1L, 1000000000L));
   run->add_option("--seconds", options->seconds, "Simulated seconds to run (default: the scene's duration)")
       ->check(CLI::PositiveNumber)
@@ -162,10 +136,7 @@ Command addRunCommand(CLI::App& app) {
       ->needs(frames)
       ->capture_default_str();
   return {run, [options, assignments] {
-            for (const std::string& text : *assignments) {  // A later --set of a name wins.
-              const auto [name, value] = parseAssignment(text);
-              options->set[name] = value;
-            }
+            options->set = parseAssignments(*assignments);
             std::cout << runScene(*options).dump(2) << '\n';
             return 0;
           }};

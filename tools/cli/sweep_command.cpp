@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "assignments.h"
 #include "scene_file.h"
 #include "scene_metrics.h"
 #include "step_stats.h"
@@ -96,12 +97,7 @@ double pathRms(const Trace& a, const Trace& b) {
 }
 
 int runSweep(const SweepOptions& o) {
-  std::map<std::string, double> overrides;
-  for (const std::string& text : o.set) {
-    const auto equals = text.find('=');
-    if (equals == std::string::npos) throw std::invalid_argument("--set " + text + ": expected NAME=VALUE");
-    overrides[text.substr(0, equals)] = std::stod(text.substr(equals + 1));
-  }
+  const std::map<std::string, double> overrides = parseAssignments(o.set);
   const auto experiment =
       validation::readMartinMoyce(std::string(SURGE_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
   const double endT = 3.33;
@@ -143,7 +139,8 @@ Command addSweepCommand(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   CLI::App* sweep = app.add_subcommand("sweep", "Run time against error on the dam break; write a CSV");
   sweep->add_option("--scene", o->scene, "Scene file (a dam break with parameter w)")->capture_default_str();
-  sweep->add_option("--set", o->set, "Scene parameter NAME=VALUE (repeatable), e.g. N=100000");
+  sweep->add_option("--set", o->set, "Scene parameter NAME=VALUE (repeatable), e.g. N=100000")
+      ->check(assignmentValidator());
   sweep->add_option("--dt", o->dts, "Steps (s), e.g. 1/60")->delimiter(',')->capture_default_str();
   sweep->add_option("--iterations", o->iterations, "Particle iterations")
       ->delimiter(',')

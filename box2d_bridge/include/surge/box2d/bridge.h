@@ -49,13 +49,6 @@ struct BridgeOptions {
   /// false to ignore the fixture for that particle (contacts and collision). Called from
   /// the particle system's worker threads, possibly at once: it must be thread-safe.
   std::function<bool(const b2Fixture& fixture, std::uint32_t particleIndex)> shouldCollide;
-  /// LiquidFun's strictContactCheck: per particle, keep only its 4 nearest body contacts,
-  /// and of those only the ones whose surface point (the particle moved d along the contact
-  /// normal) lies on the fixture within b2_linearSlop. Drops the extra pushes a particle gets
-  /// where several fixtures meet (a ground of many polygons). Surge's distances are exact,
-  /// so the surface test rarely drops anything; the cap is what acts. On when this or the
-  /// particle system's ParticleSystemDef::strictContactCheck is set.
-  bool strictContactCheck = false;
   /// Contact events for particles with kFixtureContactListenerParticle: a pair "touches"
   /// when the particle is closer than D to the fixture child in the last substep of a step.
   /// Collected during Bridge::step and delivered after it (after b2World::Step), begins then
