@@ -38,6 +38,8 @@ class HandleTable {
     return index_[slot];
   }
   std::uint32_t generation(std::uint32_t slot) const { return generation_[slot]; }
+  /// Current index of a slot known to be live.
+  std::uint32_t indexOf(std::uint32_t slot) const { return index_[slot]; }
   void setIndex(std::uint32_t slot, std::uint32_t index) { index_[slot] = index; }
   std::uint32_t* indexData() { return index_.data(); }
   std::size_t slotCount() const { return index_.size(); }

@@ -25,9 +25,13 @@ struct ParticleStore {
   // search then skips wall-wall pairs (they move nothing: both have inverse mass 0).
   AlignedArray<float> staticWeight;
 
+  // Group data: cold, unless the scene has stages that read it in a substep (solid or
+  // rigid groups, repulsive particles); then it moves with the hot arrays.
+  AlignedArray<std::int32_t> group;  // Group slot or kNoGroup.
+  AlignedArray<float> depth;         // Distance from the surface of its solid group (metre), else 0.
+
   // Cold: bookkeeping and API.
   AlignedArray<std::uint32_t> slot;  // Handle slot (stable identity).
-  AlignedArray<std::int32_t> group;  // Group slot or kNoGroup.
   AlignedArray<Color> color;
   AlignedArray<std::uintptr_t> userData;
   AlignedArray<float> lifetime;  // Seconds left; +inf for forever.
@@ -40,9 +44,10 @@ struct ParticleStore {
   std::size_t compact(std::span<const std::uint8_t> keep);
 };
 
-/// newArray[i] = array[order[i]] for the hot arrays (positions, velocities, flags).
-void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order);
-/// Same for the cold arrays (slot, group, colour, user data, lifetime).
-void gatherCold(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order);
+/// newArray[i] = array[order[i]] for the hot arrays (positions, velocities, flags), and the
+/// group data if `withGroups`.
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups);
+/// Same for the cold arrays (slot, colour, user data, lifetime), and the group data if `withGroups`.
+void gatherCold(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups);
 
 }  // namespace surge::detail

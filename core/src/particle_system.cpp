@@ -15,6 +15,9 @@ using detail::kNoGroup;
 using detail::kNoIndex;
 using detail::SystemState;
 
+// Longest side of an elastic triad, in diameters (LiquidFun's).
+constexpr float kMaxTriadDistance = 2.0f;
+
 namespace {
 
 [[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
@@ -76,12 +79,14 @@ std::size_t appendParticles(SystemState& s, std::size_t n, std::uint32_t flags, 
     p.userData[i] = userData;
     p.lifetime[i] = life;
     p.group[i] = group;
+    p.depth[i] = 0.0f;
     p.slot[i] = s.particleHandles.acquire(static_cast<std::uint32_t>(i));
   }
   if (std::isfinite(life)) s.finiteLifetimeCount += static_cast<std::uint32_t>(n);
   if (group != kNoGroup) {
-    auto& members = s.groups[static_cast<std::size_t>(group)].memberSlots;
-    for (std::size_t k = 0; k < n; ++k) members.push_back(p.slot[first + k]);
+    detail::GroupRecord& record = s.groups[static_cast<std::size_t>(group)];
+    for (std::size_t k = 0; k < n; ++k) record.memberSlots.push_back(p.slot[first + k]);
+    record.depthStale = true;
   }
   return first;
 }
@@ -112,6 +117,14 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
   }
   if (removed == 0) return 0;
   s.staticWeightsValid = false;
+  if (s.pairs.size() != 0 || s.triads.size() != 0) {
+    // Pairs and triads follow the survivors and lose the removed.
+    s.newIndexOfOld.resize(keep.size());
+    std::uint32_t next = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i) s.newIndexOfOld[i] = keep[i] ? next++ : kRemovedIndex;
+    remapPairs(s.pairs, s.newIndexOfOld.span());
+    remapTriads(s.triads, s.newIndexOfOld.span());
+  }
   p.compact(keep);
   for (std::size_t i = 0; i < p.size(); ++i) s.particleHandles.setIndex(p.slot[i], static_cast<std::uint32_t>(i));
   if (groupsTouched) {
@@ -121,6 +134,7 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
       std::erase_if(group.memberSlots, [&](std::uint32_t slot) {
         return s.particleHandles.find(slot, s.particleHandles.generation(slot)) == kNoIndex;
       });
+      group.depthStale = true;  // Its surface may have changed.
       if (group.memberSlots.empty() && !(group.groupFlags & kParticleGroupCanBeEmpty)) {
         group.alive = false;
         s.groupHandles.release(static_cast<std::uint32_t>(g));
@@ -238,6 +252,16 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
     s.particles.positionX[i] = points[k].x, s.particles.positionY[i] = points[k].y;
     s.particles.velocityX[i] = velocities[k].x, s.particles.velocityY[i] = velocities[k].y;
   }
+  // Springs and elastic triads join the new particles as they were created.
+  const detail::GroupRange range{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(points.size()),
+                                 def.strength};
+  const float diameter = 2.0f * s.def.radius;
+  if (def.flags & kSpringParticle)
+    detail::appendSpringPairs(s.particles.positionX.data(), s.particles.positionY.data(), s.particles.flags.data(),
+                              range, diameter, s.pairs);
+  if (def.flags & kElasticParticle)
+    detail::appendElasticTriads(s.particles.positionX.data(), s.particles.positionY.data(),
+                                s.particles.flags.data(), range, kMaxTriadDistance * diameter, s.triads);
   return {slot, s.groupHandles.generation(slot)};
 }
 
@@ -348,8 +372,31 @@ float ParticleSystem::lifetime(ParticleHandle handle) const {
 }
 
 ParticleGroupInfo ParticleSystem::groupInfo(GroupHandle group) const {
-  const detail::GroupRecord& g = state_->groups[findGroup(*state_, group)];
-  return {g.flags, g.groupFlags, static_cast<std::uint32_t>(g.memberSlots.size()), g.strength, g.userData};
+  const SystemState& s = *state_;
+  const detail::GroupRecord& g = s.groups[findGroup(s, group)];
+  ParticleGroupInfo info;
+  info.flags = g.flags, info.groupFlags = g.groupFlags, info.strength = g.strength, info.userData = g.userData;
+  info.count = static_cast<std::uint32_t>(g.memberSlots.size());
+  // LiquidFun's group statistics, in double over the members.
+  double n = 0, x = 0, y = 0, vx = 0, vy = 0, cross = 0, squares = 0;
+  for (std::uint32_t slot : g.memberSlots) {
+    const std::uint32_t i = s.particleHandles.indexOf(slot);
+    const double px = s.particles.positionX[i], py = s.particles.positionY[i];
+    const double qx = s.particles.velocityX[i], qy = s.particles.velocityY[i];
+    n += 1, x += px, y += py, vx += qx, vy += qy, cross += px * qy - py * qx, squares += px * px + py * py;
+  }
+  if (n == 0) return info;
+  const double stride = 0.75 * 2.0 * s.def.radius;
+  const double m = s.def.density * stride * stride;
+  const double cx = x / n, cy = y / n, cvx = vx / n, cvy = vy / n;
+  const double unitInertia = squares - n * (cx * cx + cy * cy);
+  const double unitMomentum = cross - n * (cx * cvy - cy * cvx);
+  info.mass = static_cast<float>(m * n);
+  info.inertia = static_cast<float>(m * unitInertia);
+  info.center = {static_cast<float>(cx), static_cast<float>(cy)};
+  info.linearVelocity = {static_cast<float>(cvx), static_cast<float>(cvy)};
+  info.angularVelocity = unitInertia > 0 ? static_cast<float>(unitMomentum / unitInertia) : 0.0f;
+  return info;
 }
 
 std::vector<ParticleHandle> ParticleSystem::groupParticles(GroupHandle group) const {
@@ -372,6 +419,16 @@ ParticleSystem::ContactList ParticleSystem::contacts() const {
     }
   }
   return list;
+}
+
+ParticleSystem::PairView ParticleSystem::pairs() const {
+  const detail::ParticlePairs& p = state_->pairs;
+  return {p.a.span(), p.b.span(), p.restLength.span(), p.strength.span()};
+}
+
+ParticleSystem::TriadView ParticleSystem::triads() const {
+  const detail::ParticleTriads& t = state_->triads;
+  return {t.a.span(), t.b.span(), t.c.span(), t.strength.span()};
 }
 
 void ParticleSystem::step(float timeStep, std::int32_t particleIterations) {

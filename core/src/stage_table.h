@@ -16,6 +16,15 @@ namespace surge::detail {
 inline constexpr std::uint32_t kFeatureLifetime = 1u << 31;
 /// Pseudo-flag: a BodyCoupling is attached (ParticleSystem::setBodyCoupling).
 inline constexpr std::uint32_t kFeatureBodies = 1u << 30;
+/// Pseudo-flag: some group is solid (depth, ejection).
+inline constexpr std::uint32_t kFeatureSolidGroups = 1u << 29;
+/// Pseudo-flag: some group is rigid.
+inline constexpr std::uint32_t kFeatureRigidGroups = 1u << 28;
+/// Stages that read particles' group ids in a substep: with any of these the group ids
+/// (and depths) are reordered with the hot arrays every substep.
+inline constexpr std::uint32_t kFeaturesReadingGroups = kFeatureSolidGroups | kFeatureRigidGroups | kRepulsiveParticle;
+static_assert((kAllParticleFlags & (kFeatureLifetime | kFeatureBodies | kFeatureSolidGroups | kFeatureRigidGroups)) == 0,
+              "pseudo-flags must not collide with particle flags");
 
 struct StageRequirement {
   Stage stage;
@@ -33,12 +42,21 @@ inline constexpr std::array<StageRequirement, kStageCount> kStageTable = {{
     {Stage::kContacts, 0},
     {Stage::kBodyContacts, kFeatureBodies},
     {Stage::kWeights, 0},
+    {Stage::kDepth, kFeatureSolidGroups},  // Skipped too when no solid group changed.
+    {Stage::kViscous, kViscousParticle},
+    {Stage::kRepulsive, kRepulsiveParticle},
+    {Stage::kPowder, kPowderParticle},
+    {Stage::kTensile, kTensileParticle},
+    {Stage::kEjection, kFeatureSolidGroups},
     {Stage::kPressureField, 0},
     {Stage::kBodyPressure, kFeatureBodies},
     {Stage::kPressureDamping, 0},
     {Stage::kBodyDamping, kFeatureBodies},
+    {Stage::kElastic, kElasticParticle},  // Skipped too without triads.
+    {Stage::kSpring, kSpringParticle},    // Skipped too without pairs.
     {Stage::kWall, kWallParticle},
     {Stage::kBodyCollision, kFeatureBodies},
+    {Stage::kRigid, kFeatureRigidGroups},
     {Stage::kIntegrate, 0},
 }};
 

@@ -17,6 +17,7 @@
 #include "body_solve.h"
 #include "contacts.h"
 #include "integrate.h"
+#include "material_forces.h"
 #include "pressure.h"
 #include "stage_table.h"
 #include "surge/parallel/parallel_for.h"
@@ -86,7 +87,19 @@ bool stageSort(SystemState& s) {
 
 bool stageReorderHot(SystemState& s) {
   if (s.keysWereSorted) return false;
-  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), s.particles.size()));
+  const std::size_t n = s.particles.size();
+  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), s.groupsInHot);
+  if (s.pairs.size() != 0 || s.triads.size() != 0) {
+    // Pairs and triads hold particle indices: follow the particles.
+    s.newIndexOfOld.resize(n);
+    const std::uint32_t* order = s.keys.order.data();
+    std::uint32_t* newIndex = s.newIndexOfOld.data();
+    parallel::forEachChunk(n, kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) newIndex[order[i]] = static_cast<std::uint32_t>(i);
+    });
+    remapPairs(s.pairs, s.newIndexOfOld.span());
+    remapTriads(s.triads, s.newIndexOfOld.span());
+  }
   return true;
 }
 
@@ -120,7 +133,7 @@ bool stageComposeColdOrder(SystemState& s) {
 bool stageReorderCold(SystemState& s) {
   if (!s.coldPending) return false;
   ParticleStore& p = s.particles;
-  gatherCold(p, s.spare, std::span(s.coldOrder.data(), p.size()));
+  gatherCold(p, s.spare, std::span(s.coldOrder.data(), p.size()), !s.groupsInHot);
   s.coldPending = false;
   std::uint32_t* slotToIndex = s.particleHandles.indexData();
   const std::uint32_t* slot = p.slot.data();
@@ -269,6 +282,110 @@ bool stageWeights(SystemState& s) {
   return true;
 }
 
+MaterialParams materialParams(const SystemState& s) {
+  const SubstepConstants& c = s.substep;
+  const ParticleSystemDef& d = s.def;
+  MaterialParams m;
+  m.viscousStrength = d.viscousStrength;
+  m.powderImpulse = d.powderStrength * c.criticalVelocity;
+  m.repulsiveImpulse = d.repulsiveStrength * c.criticalVelocity;
+  m.tensionPressure = d.surfaceTensionPressureStrength * c.criticalVelocity;
+  m.tensionNormal = d.surfaceTensionNormalStrength * c.criticalVelocity;
+  m.maxVelocityChange = 0.5f * c.criticalVelocity;
+  m.ejectionPerDepth = d.ejectionStrength / c.dt;
+  return m;
+}
+
+bool wallShares(const SystemState& s) { return (s.features & kWallParticle) != 0; }
+
+// Solid groups that changed get their depth, from this substep's contacts.
+bool stageDepth(SystemState& s) {
+  if (!s.anySolidStale) return false;
+  ParticleStore& p = s.particles;
+  computeSolidDepth(std::span<const ContactBuffer>(s.tileContacts.data(), s.tiles.size()), p.group.span(),
+                    s.staleSolidGroups, s.substep.diameter, p.depth.span(), s.depthScratch);
+  for (std::size_t g = 0; g < s.staleSolidGroups.size(); ++g) {
+    if (s.staleSolidGroups[g]) s.groups[g].depthStale = false, s.staleSolidGroups[g] = 0;
+  }
+  s.anySolidStale = false;
+  return true;
+}
+
+bool stageViscous(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveViscous(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s));
+  });
+  return true;
+}
+
+bool stageRepulsive(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveRepulsive(s.tileContacts[t], p.flags.data(), p.group.data(), p.velocityX.data(), p.velocityY.data(), m,
+                   wallShares(s));
+  });
+  return true;
+}
+
+bool stagePowder(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solvePowder(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s));
+  });
+  return true;
+}
+
+bool stageTensile(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::size_t n = p.size();
+  s.tensionX.resize(n), s.tensionY.resize(n);
+  float* tx = s.tensionX.data();
+  float* ty = s.tensionY.data();
+  parallel::forEachChunk(n, kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) tx[i] = 0.0f, ty[i] = 0.0f;
+  });
+  forEachTileByParity(s.tiles.size(),
+                      [&](std::size_t t) { accumulateTension(s.tileContacts[t], p.flags.data(), tx, ty); });
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveTension(s.tileContacts[t], p.flags.data(), p.weight.data(), tx, ty, p.velocityX.data(), p.velocityY.data(), m,
+                 wallShares(s));
+  });
+  return true;
+}
+
+bool stageEjection(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveEjection(s.tileContacts[t], p.group.data(), p.depth.data(), p.velocityX.data(), p.velocityY.data(), m,
+                  wallShares(s));
+  });
+  return true;
+}
+
+// Pairs and triads are solved serially in creation order (LiquidFun's Gauss-Seidel); they
+// are few next to the contacts.
+bool stageElastic(SystemState& s) {
+  if (s.triads.size() == 0) return false;
+  ParticleStore& p = s.particles;
+  solveElastic(s.triads, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
+               s.def.elasticStrength);
+  return true;
+}
+
+bool stageSpring(SystemState& s) {
+  if (s.pairs.size() == 0) return false;
+  ParticleStore& p = s.particles;
+  solveSprings(s.pairs, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
+               s.def.springStrength);
+  return true;
+}
+
 bool stagePressureField(SystemState& s) {
   ParticleStore& p = s.particles;
   const SubstepConstants& c = s.substep;
@@ -312,10 +429,26 @@ bool stageWall(SystemState& s) {
   return true;
 }
 
+// LiquidFun's order: velocity limit, continuous collision, then rigid motion.
+bool stageRigid(SystemState& s) {
+  ParticleStore& p = s.particles;
+  if (!(s.features & kFeatureBodies)) {  // Otherwise the body collision stage limited them.
+    withLanes(s.useSimd, [&](auto lanes) {
+      parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+        limitVelocity<decltype(lanes)>(begin, end, p.velocityX.data(), p.velocityY.data(), s.substep.criticalVelocity);
+      });
+    });
+  }
+  solveRigidGroups(p.group.span(), s.rigidIndex, s.rigidCount, p.flags.data(), p.positionX.data(), p.positionY.data(),
+                   p.velocityX.data(), p.velocityY.data(), s.substep.dt, s.rigidSums, s.rigidMotions);
+  return true;
+}
+
 bool stageIntegrate(SystemState& s) {
   ParticleStore& p = s.particles;
   const SubstepConstants& c = s.substep;
-  const bool limited = (s.features & kFeatureBodies) != 0;  // By the body collision stage.
+  // Limited already by the body collision or the rigid stage.
+  const bool limited = (s.features & (kFeatureBodies | kFeatureRigidGroups)) != 0;
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
       if (limited) {
@@ -343,12 +476,21 @@ void buildSubstepGraph(SystemState& s) {
   const auto contacts = job("contacts", Stage::kContacts, stageContacts);
   const auto bodyContacts = job("bodyContacts", Stage::kBodyContacts, stageBodyContacts);
   const auto weights = job("weights", Stage::kWeights, stageWeights);
+  const auto depth = job("depth", Stage::kDepth, stageDepth);
+  const auto viscous = job("viscous", Stage::kViscous, stageViscous);
+  const auto repulsive = job("repulsive", Stage::kRepulsive, stageRepulsive);
+  const auto powder = job("powder", Stage::kPowder, stagePowder);
+  const auto tensile = job("tensile", Stage::kTensile, stageTensile);
+  const auto ejection = job("ejection", Stage::kEjection, stageEjection);
   const auto field = job("pressureField", Stage::kPressureField, stagePressureField);
   const auto bodyPressure = job("bodyPressure", Stage::kBodyPressure, stageBodyPressure);
   const auto solve = job("pressureDamping", Stage::kPressureDamping, stagePressureDamping);
   const auto bodyDamping = job("bodyDamping", Stage::kBodyDamping, stageBodyDamping);
+  const auto elastic = job("elastic", Stage::kElastic, stageElastic);
+  const auto spring = job("spring", Stage::kSpring, stageSpring);
   const auto wall = job("wall", Stage::kWall, stageWall);
   const auto bodyCollision = job("bodyCollision", Stage::kBodyCollision, stageBodyCollision);
+  const auto rigid = job("rigid", Stage::kRigid, stageRigid);
   const auto integrate = job("integrate", Stage::kIntegrate, stageIntegrate);
   g.depend(sort, keys);
   g.depend(reorderHot, sort);
@@ -358,13 +500,23 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(bodyContacts, reorderHot);
   g.depend(weights, contacts);
   g.depend(weights, bodyContacts);
-  g.depend(field, weights);
+  // Material stages in LiquidFun's order; each updates velocities in place.
+  g.depend(depth, weights);
+  g.depend(viscous, depth);
+  g.depend(repulsive, viscous);
+  g.depend(powder, repulsive);
+  g.depend(tensile, powder);
+  g.depend(ejection, tensile);
+  g.depend(field, ejection);
   g.depend(bodyPressure, field);
   g.depend(solve, bodyPressure);
   g.depend(bodyDamping, solve);
-  g.depend(wall, bodyDamping);
+  g.depend(elastic, bodyDamping);
+  g.depend(spring, elastic);
+  g.depend(wall, spring);
   g.depend(bodyCollision, wall);
-  g.depend(integrate, bodyCollision);
+  g.depend(rigid, bodyCollision);
+  g.depend(integrate, rigid);
 }
 
 // Per-step: OR of all flags, plus pseudo-flags.
@@ -380,7 +532,27 @@ std::uint32_t collectFeatures(SystemState& s) {
       [](std::uint32_t a, std::uint32_t b) { return a | b; });
   if (s.finiteLifetimeCount > 0 && s.def.destroyByAge) features |= kFeatureLifetime;
   if (s.coupling != nullptr) features |= kFeatureBodies;
+  for (const GroupRecord& group : s.groups) {
+    if (!group.alive) continue;
+    if (group.groupFlags & kSolidParticleGroup) features |= kFeatureSolidGroups;
+    if (group.groupFlags & kRigidParticleGroup) features |= kFeatureRigidGroups;
+  }
   return features;
+}
+
+// Per-step tables of the solid and rigid groups, by group slot.
+void collectGroupTables(SystemState& s) {
+  const std::size_t groups = s.groups.size();
+  s.staleSolidGroups.assign(groups, 0);
+  s.rigidIndex.assign(groups, -1);
+  s.anySolidStale = false;
+  s.rigidCount = 0;
+  for (std::size_t g = 0; g < groups; ++g) {
+    const GroupRecord& group = s.groups[g];
+    if (!group.alive) continue;
+    if ((group.groupFlags & kSolidParticleGroup) && group.depthStale) s.staleSolidGroups[g] = 1, s.anySolidStale = true;
+    if (group.groupFlags & kRigidParticleGroup) s.rigidIndex[g] = static_cast<std::int32_t>(s.rigidCount++);
+  }
 }
 
 bool stageLifetimes(SystemState& s, float timeStep) {
@@ -428,6 +600,8 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     runStage(s, Stage::kZombies, [&] { return stageZombies(s); });
     // Removing zombies can drop flags from the scene; otherwise the features stand.
     if (s.profile.runs(Stage::kZombies) > 0) s.features = collectFeatures(s);
+    s.groupsInHot = (s.features & kFeaturesReadingGroups) != 0;
+    if (s.features & (kFeatureSolidGroups | kFeatureRigidGroups)) collectGroupTables(s);
     s.substep.dt = timeStep / static_cast<float>(iterations);
     s.substep.diameter = 2.0f * s.def.radius;
     s.substep.criticalVelocity = s.substep.diameter / s.substep.dt;

@@ -74,6 +74,18 @@ std::string_view stageName(Stage stage) {
       return "bodyContacts";
     case Stage::kWeights:
       return "weights";
+    case Stage::kDepth:
+      return "depth";
+    case Stage::kViscous:
+      return "viscous";
+    case Stage::kRepulsive:
+      return "repulsive";
+    case Stage::kPowder:
+      return "powder";
+    case Stage::kTensile:
+      return "tensile";
+    case Stage::kEjection:
+      return "ejection";
     case Stage::kPressureField:
       return "pressureField";
     case Stage::kBodyPressure:
@@ -82,10 +94,16 @@ std::string_view stageName(Stage stage) {
       return "pressureDamping";
     case Stage::kBodyDamping:
       return "bodyDamping";
+    case Stage::kElastic:
+      return "elastic";
+    case Stage::kSpring:
+      return "spring";
     case Stage::kWall:
       return "wall";
     case Stage::kBodyCollision:
       return "bodyCollision";
+    case Stage::kRigid:
+      return "rigid";
     case Stage::kIntegrate:
       return "integrate";
     case Stage::kCount:

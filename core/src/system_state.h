@@ -10,7 +10,10 @@
 #include "cell_grid.h"
 #include "contact_buffer.h"
 #include "handle_table.h"
+#include "pairs_triads.h"
 #include "particle_store.h"
+#include "rigid_groups.h"
+#include "solid_groups.h"
 #include "surge/body_coupling.h"
 #include "surge/parallel/executor.h"
 #include "surge/parallel/job_graph.h"
@@ -28,6 +31,7 @@ struct GroupRecord {
   std::uintptr_t userData = 0;
   std::vector<std::uint32_t> memberSlots;  // Particle handle slots, in creation order.
   bool alive = false;
+  bool depthStale = false;  // Solid group: its particles' depth needs recomputing.
 };
 
 /// Values derived from the def and the substep, shared by the stages of one substep.
@@ -65,6 +69,23 @@ struct SystemState {
   std::vector<ContactBuffer> threadScratch;  // Contact search output before batching, one per worker.
   AlignedArray<float> pressure;
   AlignedArray<std::uint8_t> keep;  // Compaction mask.
+
+  // Springs and elastic triads, by current particle index (remapped on every reorder).
+  ParticlePairs pairs;
+  ParticleTriads triads;
+  AlignedArray<std::uint32_t> newIndexOfOld;  // Remapping scratch.
+  // This step the group data moves with the hot arrays (kFeaturesReadingGroups).
+  bool groupsInHot = false;
+  // Per-step group tables, by group slot: solid groups whose depth is stale, and each
+  // rigid group's index among the rigid groups (or -1).
+  std::vector<std::uint8_t> staleSolidGroups;
+  bool anySolidStale = false;
+  std::vector<std::int32_t> rigidIndex;
+  std::size_t rigidCount = 0;
+  DepthScratch depthScratch;
+  AlignedArray<float> tensionX, tensionY;
+  std::vector<RigidSums> rigidSums;
+  std::vector<RigidMotion> rigidMotions;
 
   parallel::Executor executor;
   parallel::JobGraph substepGraph;

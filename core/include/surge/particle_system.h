@@ -39,6 +39,11 @@ struct ParticleGroupInfo {
   std::uint32_t count = 0;       ///< Particles in the group now.
   float strength = 1.0f;
   std::uintptr_t userData = 0;
+  float mass = 0.0f;             ///< Sum of its particles' masses (unit: kg; per metre of depth).
+  float inertia = 0.0f;          ///< About its centre of mass (unit: kg m^2).
+  Vec2 center;                   ///< Centre of mass (unit: metre).
+  Vec2 linearVelocity;           ///< Of the centre of mass (unit: m/s).
+  float angularVelocity = 0.0f;  ///< Angular momentum over inertia (unit: rad/s).
 };
 
 class ParticleSystem {
@@ -120,6 +125,22 @@ class ParticleSystem {
     std::vector<float> weight, normalX, normalY;
   };
   ContactList contacts() const;
+
+  /// Spring pairs, made when a group with kSpringParticle is created (its particles closer
+  /// than a diameter). Indices into the buffers as they are now (valid until the next
+  /// change or step); rest length in metres.
+  struct PairView {
+    std::span<const std::uint32_t> a, b;
+    std::span<const float> restLength, strength;
+  };
+  PairView pairs() const;
+  /// Elastic triads, made when a group with kElasticParticle is created (a Delaunay
+  /// triangulation of its particles, triangles with sides under 2 diameters).
+  struct TriadView {
+    std::span<const std::uint32_t> a, b, c;
+    std::span<const float> strength;
+  };
+  TriadView triads() const;
 
   // ---- Stepping -------------------------------------------------------------------------
   /// Advances by `timeStep` seconds in `particleIterations` substeps (0: LiquidFun's

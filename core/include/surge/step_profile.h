@@ -20,12 +20,21 @@ enum class Stage : std::uint8_t {
   kContacts,
   kBodyContacts,  ///< Particle-body contacts (with a BodyCoupling only).
   kWeights,
+  kDepth,         ///< Solid groups' depth from their surface (when a group changed).
+  kViscous,       ///< Viscous particles.
+  kRepulsive,     ///< Repulsive particles of different groups.
+  kPowder,        ///< Powder particles.
+  kTensile,       ///< Surface tension.
+  kEjection,      ///< Solid groups pushed apart.
   kPressureField,
   kBodyPressure,  ///< Pressure against bodies.
   kPressureDamping,
   kBodyDamping,  ///< Damping against bodies.
+  kElastic,      ///< Elastic triads.
+  kSpring,       ///< Spring pairs.
   kWall,
   kBodyCollision,  ///< Velocity limit and continuous collision with bodies.
+  kRigid,          ///< Rigid groups move as one body.
   kIntegrate,
   kCount
 };

@@ -1,0 +1,60 @@
+#pragma once
+// Material forces between particles, LiquidFun's model (../shared/MODEL.md, "Material
+// forces"): viscous, powder, repulsive, surface tension and solid-group ejection.
+//
+// Each function works on ONE tile's ContactBuffer in the batched solve layout; padding
+// contacts (a == b) are skipped. Velocities change in place in contact-slot order
+// (Gauss-Seidel, as LiquidFun). With `wallShares` (the scene has wall particles) side a's
+// change is scaled by contacts.shareA[c] and side b's by shareB[c], as in pressure.cpp;
+// without, both by 1, so each pair's changes are equal and opposite. A contact's flags are
+// flags[a] | flags[b]; n is the unit normal from a to b and w the contact weight.
+
+#include <cstdint>
+
+#include "contact_buffer.h"
+
+namespace surge::detail {
+
+struct MaterialParams {
+  float viscousStrength = 0.0f;    // def.viscousStrength (dimensionless per substep)
+  float powderImpulse = 0.0f;      // powderStrength * v_c  (v_c = D / dt)
+  float repulsiveImpulse = 0.0f;   // repulsiveStrength * v_c
+  float tensionPressure = 0.0f;    // surfaceTensionPressureStrength * v_c
+  float tensionNormal = 0.0f;      // surfaceTensionNormalStrength * v_c
+  float maxVelocityChange = 0.0f;  // 0.5 * v_c (LiquidFun's max particle force)
+  float ejectionPerDepth = 0.0f;   // ejectionStrength / dt
+  float minWeight = 1.0f;          // w0
+};
+
+/// Contacts with kViscousParticle: f = viscousStrength * w * (v_b - v_a); v_a += f, v_b -= f.
+void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
+                  const MaterialParams& p, bool wallShares);
+
+/// Contacts with kPowderParticle and w > 0.25: f = powderImpulse * (w - 0.25) * n; v_a -= f, v_b += f.
+void solvePowder(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
+                 const MaterialParams& p, bool wallShares);
+
+/// Contacts with kRepulsiveParticle between different groups (kNoGroup counts as a group):
+/// f = repulsiveImpulse * w * n; v_a -= f, v_b += f.
+void solveRepulsive(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group, float* vx,
+                    float* vy, const MaterialParams& p, bool wallShares);
+
+/// Tension, pass 1, contacts with kTensileParticle: s = (1 - w) w n; tension[a] -= s,
+/// tension[b] += s. The caller zeroes tensionX/Y and calls this for every tile (even tiles,
+/// then odd tiles) before any pass 2.
+void accumulateTension(const ContactBuffer& contacts, const std::uint32_t* flags, float* tensionX, float* tensionY);
+
+/// Tension, pass 2, contacts with kTensileParticle:
+/// fn = min(tensionPressure (weight[a] + weight[b] - 2 w0) + tensionNormal dot(t_b - t_a, n),
+/// maxVelocityChange) * w; v_a -= fn n, v_b += fn n.
+void solveTension(const ContactBuffer& contacts, const std::uint32_t* flags, const float* weight,
+                  const float* tensionX, const float* tensionY, float* vx, float* vy, const MaterialParams& p,
+                  bool wallShares);
+
+/// Solid groups: contacts between different groups (group[a] != group[b], kNoGroup counts
+/// as a group id) are pushed apart by depth: f = ejectionPerDepth (depth[a] + depth[b]) w n;
+/// v_a -= f, v_b += f. depth is 0 outside solid groups.
+void solveEjection(const ContactBuffer& contacts, const std::int32_t* group, const float* depth, float* vx, float* vy,
+                   const MaterialParams& p, bool wallShares);
+
+}  // namespace surge::detail

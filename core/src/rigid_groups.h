@@ -1,0 +1,31 @@
+#pragma once
+// Rigid groups: each moves as one body. After the other velocity changes of a substep,
+// a rigid group's particles take the group's rigid motion: its linear velocity V (mean of
+// theirs) and angular velocity Omega (their angular momentum about the centre over their
+// moment of inertia), as the exact rotation by Omega dt over the substep:
+//   v_i = V + (R(Omega dt) - I) (p_i - c) / dt.
+// This keeps the group's linear momentum; sums are in double, per fixed chunk, folded in
+// chunk order (the same bits on any thread count).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace surge::detail {
+
+struct RigidSums {
+  double count = 0, x = 0, y = 0, vx = 0, vy = 0, cross = 0, squares = 0;
+};
+
+/// The rigid motion of one group, from its sums.
+struct RigidMotion {
+  double centerX = 0, centerY = 0, velocityX = 0, velocityY = 0, angularVelocity = 0;
+};
+
+/// rigidIndex[g] is the index among rigid groups of group slot g, or -1. Velocities of
+/// particles of rigid groups (other than wall particles) are replaced; `motions` gets one entry per rigid group.
+void solveRigidGroups(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
+                      std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y, float* vx, float* vy, float dt,
+                      std::vector<RigidSums>& chunkSums, std::vector<RigidMotion>& motions);
+
+}  // namespace surge::detail

@@ -1,0 +1,358 @@
+// The material stages in the step: that each runs only when its flag is in the scene, and
+// that each does what it is for (rigid groups stay rigid, springs keep their lengths,
+// elastic blocks keep their shape, viscous water spreads slower, solid groups are pushed
+// apart by depth), with pairs and triads following their particles through the sort and
+// through destruction. The kernels themselves: material_forces_test, pairs_triads_test.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "surge/particle_system.h"
+#include "system_state.h"
+#include "water_box.h"
+
+namespace surge {
+namespace {
+
+constexpr float kRadius = 0.05f;
+constexpr float kStride = 0.75f * 2.0f * kRadius;
+constexpr float kTimeStep = 1.0f / 60.0f;
+
+ParticleSystem emptySystem(Vec2 gravity, std::int32_t threads = 1) {
+  ParticleSystemDef def;
+  def.radius = kRadius;
+  def.gravity = gravity;
+  def.threadCount = threads;
+  return ParticleSystem(def);
+}
+
+// A box of half extents (hw, hh) centred at `center`.
+GroupHandle addBox(ParticleSystem& system, float hw, float hh, Vec2 center, std::uint32_t flags,
+                   std::uint32_t groupFlags = 0, Vec2 velocity = {}, float angularVelocity = 0.0f) {
+  const Shape box = Shape::box(hw, hh);
+  ParticleGroupDef def;
+  def.shape = &box;
+  def.position = center;
+  def.flags = flags;
+  def.groupFlags = groupFlags;
+  def.linearVelocity = velocity;
+  def.angularVelocity = angularVelocity;
+  return system.createGroup(def);
+}
+
+Vec2 positionOf(const ParticleSystem& system, ParticleHandle h) { return system.position(h); }
+
+double distance(Vec2 a, Vec2 b) { return std::hypot(double(a.x) - b.x, double(a.y) - b.y); }
+
+// Width of the particles of a group (max x - min x).
+float groupWidth(const ParticleSystem& system, GroupHandle group) {
+  float lo = 1e30f, hi = -1e30f;
+  for (ParticleHandle h : system.groupParticles(group)) lo = std::min(lo, system.position(h).x), hi = std::max(hi, system.position(h).x);
+  return hi - lo;
+}
+
+constexpr Stage kMaterialStages[] = {Stage::kDepth,   Stage::kViscous, Stage::kRepulsive, Stage::kPowder,
+                                     Stage::kTensile, Stage::kEjection, Stage::kElastic,  Stage::kSpring,
+                                     Stage::kRigid};
+
+TEST(GroupMaterials, WaterSceneRunsNoMaterialStage) {
+  scenes::WaterBoxOptions o;
+  o.boxWidth = 1.0f, o.boxHeight = 1.0f, o.waterWidth = 0.5f, o.waterHeight = 0.5f;
+  ParticleSystem system = scenes::makeWaterBox(o);
+  system.step(kTimeStep, 3);
+  for (Stage stage : kMaterialStages) EXPECT_EQ(system.profile().runs(stage), 0u) << stageName(stage);
+}
+
+TEST(GroupMaterials, EachFlagRunsItsStageEverySubstep) {
+  struct Case {
+    std::uint32_t flags, groupFlags;
+    Stage stage;
+  };
+  const Case cases[] = {
+      {kViscousParticle, 0, Stage::kViscous},     {kPowderParticle, 0, Stage::kPowder},
+      {kTensileParticle, 0, Stage::kTensile},     {kRepulsiveParticle, 0, Stage::kRepulsive},
+      {kSpringParticle, 0, Stage::kSpring},       {kElasticParticle, 0, Stage::kElastic},
+      {0, kSolidParticleGroup, Stage::kEjection}, {0, kRigidParticleGroup, Stage::kRigid},
+  };
+  for (const Case& c : cases) {
+    ParticleSystem system = emptySystem({0.0f, -10.0f});
+    addBox(system, 0.3f, 0.3f, {0.0f, 0.0f}, c.flags, c.groupFlags);
+    system.step(kTimeStep, 3);
+    EXPECT_EQ(system.profile().runs(c.stage), 3u) << stageName(c.stage);
+    // And no other material stage, except depth once for a new solid group.
+    for (Stage other : kMaterialStages) {
+      if (other == c.stage) continue;
+      const std::uint32_t expected = (other == Stage::kDepth && (c.groupFlags & kSolidParticleGroup)) ? 1u : 0u;
+      EXPECT_EQ(system.profile().runs(other), expected) << stageName(c.stage) << " ran " << stageName(other);
+    }
+  }
+}
+
+TEST(GroupMaterials, RigidGroupSpinsWithoutDeforming) {
+  for (bool rigid : {true, false}) {
+    ParticleSystem system = emptySystem({0.0f, 0.0f});
+    const GroupHandle g = addBox(system, 0.6f, 0.3f, {0.0f, 0.0f}, 0, rigid ? std::uint32_t{kRigidParticleGroup} : 0u,
+                                 {1.0f, 0.5f}, 3.0f);
+    const std::vector<ParticleHandle> members = system.groupParticles(g);
+    std::vector<Vec2> before;
+    for (ParticleHandle h : members) before.push_back(positionOf(system, h));
+    double px0 = 0, py0 = 0;
+    for (ParticleHandle h : members) px0 += system.velocity(h).x, py0 += system.velocity(h).y;
+    for (int k = 0; k < 60; ++k) system.step(kTimeStep, 3);
+    double worst = 0, px = 0, py = 0;
+    for (std::size_t i = 0; i < members.size(); i += 7) {
+      for (std::size_t j = i + 1; j < members.size(); j += 13) {
+        const double d0 = distance(before[i], before[j]);
+        const double d1 = distance(positionOf(system, members[i]), positionOf(system, members[j]));
+        worst = std::max(worst, std::abs(d1 - d0) / d0);
+      }
+    }
+    for (ParticleHandle h : members) px += system.velocity(h).x, py += system.velocity(h).y;
+    if (rigid) {
+      EXPECT_LT(worst, 2e-3) << "a rigid group changed shape";
+      EXPECT_NEAR(px, px0, 1e-3 * std::abs(px0));
+      EXPECT_NEAR(py, py0, 1e-3 * std::abs(py0));
+      // It turned by about 3 rad/s * 1 s: the first and last member's direction rotated.
+      const double a0 = std::atan2(before.back().y - before.front().y, before.back().x - before.front().x);
+      const Vec2 f = positionOf(system, members.front()), b = positionOf(system, members.back());
+      double turned = std::atan2(b.y - f.y, b.x - f.x) - a0;
+      turned = std::remainder(turned, 2.0 * M_PI);
+      EXPECT_NEAR(turned, std::remainder(3.0, 2.0 * M_PI), 0.05);
+      // The group's statistics agree.
+      const ParticleGroupInfo info = system.groupInfo(g);
+      EXPECT_NEAR(info.angularVelocity, 3.0f, 0.03f);
+      EXPECT_NEAR(info.linearVelocity.x, 1.0f, 1e-3f);
+      EXPECT_NEAR(info.linearVelocity.y, 0.5f, 1e-3f);
+      EXPECT_NEAR(info.center.x, 1.0f, 0.01f);  // Started at the origin; 1 s at (1, 0.5) m/s.
+      EXPECT_NEAR(info.center.y, 0.5f, 0.01f);
+      EXPECT_NEAR(info.mass, members.size() * system.def().density * kStride * kStride, 1e-3f);
+    } else {
+      EXPECT_GT(worst, 0.05) << "a spinning water block should fly apart (the test would not see rigidity)";
+    }
+  }
+}
+
+TEST(GroupMaterials, RigidBoxLandsInTheTankInOnePiece) {
+  scenes::WaterBoxOptions o;
+  o.boxWidth = 2.0f, o.boxHeight = 2.0f, o.waterWidth = 2.0f, o.waterHeight = 0.4f;
+  ParticleSystem system = scenes::makeWaterBox(o);
+  const GroupHandle g = addBox(system, 0.3f, 0.15f, {1.0f, 1.2f}, 0, kRigidParticleGroup | kSolidParticleGroup);
+  const std::vector<ParticleHandle> members = system.groupParticles(g);
+  const double d0 = distance(positionOf(system, members.front()), positionOf(system, members.back()));
+  for (int k = 0; k < 120; ++k) system.step(kTimeStep, 3);
+  const double d1 = distance(positionOf(system, members.front()), positionOf(system, members.back()));
+  EXPECT_NEAR(d1, d0, 0.01 * d0);
+  float lowest = 1e30f;
+  for (ParticleHandle h : members) {
+    ASSERT_TRUE(std::isfinite(system.position(h).x) && std::isfinite(system.position(h).y));
+    lowest = std::min(lowest, system.position(h).y);
+  }
+  EXPECT_GT(lowest, 0.0f) << "the box went through the floor";
+  EXPECT_LT(lowest, 1.0f) << "the box did not fall";
+}
+
+TEST(GroupMaterials, SolidDepthIsZeroOnTheSurfaceAndGrowsInside) {
+  ParticleSystem system = emptySystem({0.0f, 0.0f});
+  const GroupHandle g = addBox(system, 0.5f, 0.5f, {0.0f, 0.0f}, 0, kSolidParticleGroup);
+  system.step(kTimeStep, 1);
+  EXPECT_EQ(system.profile().runs(Stage::kDepth), 1u);
+  const auto& p = system.state().particles;
+  float centreDepth = -1.0f, maxEdgeDepth = 0.0f;
+  double centreDistance = 1e30;
+  for (ParticleHandle h : system.groupParticles(g)) {
+    const std::uint32_t i = system.indexOf(h);
+    const Vec2 x = system.position(h);
+    const float toSurface = 0.5f - std::max(std::abs(x.x), std::abs(x.y));
+    if (toSurface < 0.5f * kStride) maxEdgeDepth = std::max(maxEdgeDepth, p.depth[i]);
+    const double r = std::hypot(x.x, x.y);
+    if (r < centreDistance) centreDistance = r, centreDepth = p.depth[i];
+    // Depth measures the lattice distance to the surface layer: never more than the distance.
+    EXPECT_LE(p.depth[i], toSurface + 0.01f);
+  }
+  EXPECT_EQ(maxEdgeDepth, 0.0f);
+  EXPECT_GT(centreDepth, 0.35f);
+  // A second step does not recompute it.
+  system.step(kTimeStep, 1);
+  EXPECT_EQ(system.profile().runs(Stage::kDepth), 0u);
+}
+
+TEST(GroupMaterials, OverlappingSolidGroupsArePushedApartByEjection) {
+  double gap[2];
+  for (int withEjection = 0; withEjection < 2; ++withEjection) {
+    ParticleSystemDef def;
+    def.radius = kRadius;
+    def.gravity = {0.0f, 0.0f};
+    def.ejectionStrength = withEjection ? 0.5f : 0.0f;
+    ParticleSystem system(def);
+    const GroupHandle a = addBox(system, 0.4f, 0.4f, {0.0f, 0.0f}, 0, kSolidParticleGroup);
+    const GroupHandle b = addBox(system, 0.4f, 0.4f, {0.6f, 0.0f}, 0, kSolidParticleGroup);
+    for (int k = 0; k < 5; ++k) system.step(kTimeStep, 3);
+    auto meanX = [&](GroupHandle g) {
+      double sum = 0;
+      const auto members = system.groupParticles(g);
+      for (ParticleHandle h : members) sum += system.position(h).x;
+      return sum / static_cast<double>(members.size());
+    };
+    gap[withEjection] = meanX(b) - meanX(a);
+  }
+  EXPECT_GT(gap[1], gap[0] + 0.01) << "ejection should separate the solids faster than pressure alone";
+}
+
+// Pairs as sets of particle handles, to check they follow their particles.
+std::set<std::pair<std::uint32_t, std::uint32_t>> pairHandles(const ParticleSystem& system) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> out;
+  const auto pairs = system.pairs();
+  for (std::size_t k = 0; k < pairs.a.size(); ++k) {
+    std::uint32_t ha = system.handleAt(pairs.a[k]).slot, hb = system.handleAt(pairs.b[k]).slot;
+    out.emplace(std::min(ha, hb), std::max(ha, hb));
+  }
+  return out;
+}
+
+// Axis-neighbour springs have no shear stiffness, so a spring block sags (as LiquidFun's
+// does) but holds together where the same water block spreads over the floor.
+TEST(GroupMaterials, SpringPairsFollowTheirParticlesAndKeepTheirLength) {
+  float width[2];
+  for (int spring = 0; spring < 2; ++spring) {
+    scenes::WaterBoxOptions o;
+    o.boxWidth = 3.0f, o.boxHeight = 2.0f, o.waterWidth = 0.15f, o.waterHeight = 0.15f;
+    ParticleSystem system = scenes::makeWaterBox(o);
+    const GroupHandle g = addBox(system, 0.3f, 0.3f, {1.5f, 1.0f}, spring ? std::uint32_t{kSpringParticle} : 0u);
+    // One pair per two members closer than a diameter (brute force).
+    std::size_t close = 0;
+    const auto members = system.groupParticles(g);
+    for (std::size_t i = 0; i < members.size(); ++i)
+      for (std::size_t j = i + 1; j < members.size(); ++j)
+        close += distance(system.position(members[i]), system.position(members[j])) < 2.0 * kRadius;
+    EXPECT_EQ(system.pairs().a.size(), spring ? close : 0u);
+    for (int k = 0; k < 120; ++k) system.step(kTimeStep, 3);
+    width[spring] = groupWidth(system, g);
+  }
+  EXPECT_LT(width[1], 0.7f * width[0]);
+}
+
+TEST(GroupMaterials, SpringPairsFollowTheirParticlesThroughTheSort) {
+  scenes::WaterBoxOptions o;
+  o.boxWidth = 2.0f, o.boxHeight = 2.0f, o.waterWidth = 0.2f, o.waterHeight = 0.2f;
+  ParticleSystem system = scenes::makeWaterBox(o);
+  addBox(system, 0.3f, 0.3f, {1.0f, 1.0f}, kSpringParticle, kSolidParticleGroup);
+  const auto before = pairHandles(system);
+  ASSERT_FALSE(before.empty());
+  for (int k = 0; k < 120; ++k) system.step(kTimeStep, 3);
+  EXPECT_EQ(pairHandles(system), before);
+  const auto pairs = system.pairs();
+  double worst = 0, mean = 0;
+  for (std::size_t k = 0; k < pairs.a.size(); ++k) {
+    const double len = std::hypot(system.positionX()[pairs.a[k]] - system.positionX()[pairs.b[k]],
+                                  system.positionY()[pairs.a[k]] - system.positionY()[pairs.b[k]]);
+    const double error = std::abs(len - pairs.restLength[k]) / pairs.restLength[k];
+    worst = std::max(worst, error), mean += error;
+  }
+  mean /= static_cast<double>(pairs.a.size());
+  EXPECT_LT(mean, 0.05);
+  EXPECT_LT(worst, 0.3);
+}
+
+TEST(GroupMaterials, DestroyingParticlesDropsTheirPairsAndTriads) {
+  ParticleSystem system = emptySystem({0.0f, 0.0f});
+  addBox(system, 0.3f, 0.3f, {0.0f, 0.0f}, kSpringParticle | kElasticParticle);
+  system.step(kTimeStep, 1);  // Reorder once.
+  const std::size_t pairs0 = system.pairs().a.size(), triads0 = system.triads().a.size();
+  ASSERT_GT(pairs0, 0u);
+  ASSERT_GT(triads0, 0u);
+  const Shape half = Shape::box(0.5f, 0.5f, {0.5f, 0.0f});  // x > 0
+  const std::uint32_t removed = system.destroyParticlesInShape(half, Transform{});
+  ASSERT_GT(removed, 0u);
+  const auto pairs = system.pairs();
+  EXPECT_LT(pairs.a.size(), pairs0);
+  EXPECT_GT(pairs.a.size(), 0u);
+  for (std::size_t k = 0; k < pairs.a.size(); ++k) {
+    ASSERT_LT(pairs.a[k], system.particleCount());
+    ASSERT_LT(pairs.b[k], system.particleCount());
+    const double len = std::hypot(system.positionX()[pairs.a[k]] - system.positionX()[pairs.b[k]],
+                                  system.positionY()[pairs.a[k]] - system.positionY()[pairs.b[k]]);
+    EXPECT_NEAR(len, pairs.restLength[k], 0.02);
+  }
+  const auto triads = system.triads();
+  EXPECT_LT(triads.a.size(), triads0);
+  for (std::size_t k = 0; k < triads.a.size(); ++k) {
+    ASSERT_LT(triads.a[k], system.particleCount());
+    ASSERT_LT(triads.b[k], system.particleCount());
+    ASSERT_LT(triads.c[k], system.particleCount());
+  }
+}
+
+TEST(GroupMaterials, ElasticBlockKeepsItsShapeWhereWaterSpreads) {
+  float width[2];
+  for (int elastic = 0; elastic < 2; ++elastic) {
+    scenes::WaterBoxOptions o;
+    o.boxWidth = 3.0f, o.boxHeight = 2.0f, o.waterWidth = 0.15f, o.waterHeight = 0.15f;
+    ParticleSystem system = scenes::makeWaterBox(o);
+    const GroupHandle g = addBox(system, 0.3f, 0.3f, {1.5f, 0.5f}, elastic ? std::uint32_t{kElasticParticle} : 0u,
+                                 elastic ? std::uint32_t{kSolidParticleGroup} : 0u);
+    if (elastic) {
+      EXPECT_GT(system.triads().a.size(), 0u);
+    }
+    for (int k = 0; k < 120; ++k) system.step(kTimeStep, 3);
+    width[elastic] = groupWidth(system, g);
+  }
+  EXPECT_LT(width[1], 0.7f);
+  EXPECT_GT(width[0], 1.0f);
+}
+
+TEST(GroupMaterials, ViscousWaterSpreadsSlowerThanWater) {
+  float front[2];
+  for (int viscous = 0; viscous < 2; ++viscous) {
+    scenes::WaterBoxOptions o;
+    o.boxWidth = 3.0f, o.boxHeight = 2.0f, o.waterWidth = 0.15f, o.waterHeight = 0.15f;
+    ParticleSystem system = scenes::makeWaterBox(o);
+    const GroupHandle g = addBox(system, 0.3f, 0.45f, {0.5f, 0.5f}, viscous ? std::uint32_t{kViscousParticle} : 0u);
+    for (int k = 0; k < 45; ++k) system.step(kTimeStep, 3);
+    front[viscous] = -1e30f;
+    for (ParticleHandle h : system.groupParticles(g)) front[viscous] = std::max(front[viscous], system.position(h).x);
+  }
+  EXPECT_LT(front[1], front[0] - 0.05f);
+}
+
+// Every material stage at once, on 1, 2 and 3 threads: the same bits after every step.
+ParticleSystem mixedMaterials(std::int32_t threads) {
+  scenes::WaterBoxOptions o;
+  o.boxWidth = 4.0f, o.boxHeight = 2.0f, o.waterWidth = 0.6f, o.waterHeight = 0.6f, o.threads = threads;
+  ParticleSystem system = scenes::makeWaterBox(o);
+  addBox(system, 0.25f, 0.3f, {1.0f, 0.6f}, kViscousParticle);
+  addBox(system, 0.25f, 0.3f, {1.6f, 0.6f}, kPowderParticle);
+  addBox(system, 0.25f, 0.3f, {2.2f, 0.6f}, kTensileParticle | kRepulsiveParticle);
+  addBox(system, 0.25f, 0.3f, {2.8f, 0.6f}, kElasticParticle, kSolidParticleGroup);
+  addBox(system, 0.25f, 0.3f, {3.4f, 0.6f}, kSpringParticle, kSolidParticleGroup);
+  addBox(system, 0.3f, 0.15f, {2.0f, 1.5f}, 0, kRigidParticleGroup | kSolidParticleGroup);
+  return system;
+}
+
+bool sameState(const ParticleSystem& a, const ParticleSystem& b) {
+  auto same = [](auto x, auto y) { return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin()); };
+  return same(a.positionX(), b.positionX()) && same(a.positionY(), b.positionY()) &&
+         same(a.velocityX(), b.velocityX()) && same(a.velocityY(), b.velocityY()) &&
+         same(a.groupSlots(), b.groupSlots());
+}
+
+TEST(Determinism, EveryMaterialBitIdenticalOnOneTwoAndThreeThreads) {
+  ParticleSystem one = mixedMaterials(1), two = mixedMaterials(2), three = mixedMaterials(3);
+  for (int k = 0; k < 30; ++k) {
+    one.step(kTimeStep, 3), two.step(kTimeStep, 3), three.step(kTimeStep, 3);
+    ASSERT_TRUE(sameState(one, two)) << "step " << k;
+    ASSERT_TRUE(sameState(one, three)) << "step " << k;
+  }
+  for (Stage stage : kMaterialStages) {
+    if (stage != Stage::kDepth) {
+      EXPECT_EQ(one.profile().runs(stage), 3u) << stageName(stage);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace surge
