@@ -7,7 +7,9 @@ target_link_libraries(surge_scenes PUBLIC surge::surge)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(muparser REQUIRED)
 add_library(surge_scene_file STATIC
+  scene_file/emitter.cpp
   scene_file/expressions.cpp
+  scene_file/motion.cpp
   scene_file/scene_file.cpp
   scene_file/shapes.cpp)
 target_include_directories(surge_scene_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene_file)

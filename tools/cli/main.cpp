@@ -3,8 +3,9 @@
 //   run     a scene file (docs/scene-format.md): run it, print a JSON summary
 //   bench   time the bundled scenes (Google-Benchmark-style JSON), or compare two results
 //   sweep   run time against error on the dam break (CSV)
-// Exit code 3: `bench --compare` found a benchmark slower than its threshold.
-// Exit codes: 0 success, 2 bad arguments, 1 an error while running (message on stderr).
+// Exit codes: 0 success, 2 bad arguments, 1 an error while running (message on stderr);
+// 3: `bench --compare` found a benchmark slower than its threshold;
+// 4: `run --mp4` without ffmpeg on PATH (refused before running; run_command.h).
 
 #include <CLI/CLI.hpp>
 #include <exception>

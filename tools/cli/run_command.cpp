@@ -1,9 +1,15 @@
 #include "run_command.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -30,13 +36,126 @@ std::string hex(std::uint64_t value) {
   return text;
 }
 
+constexpr const char* kFramePrefix = "frame_";
+
+bool isFrameFile(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  return name.rfind(kFramePrefix, 0) == 0 && file.extension() == ".png";
+}
+
+// Runs argv (argv[0] the full path) with its stdout sent to our stderr (ours carries the
+// JSON summary); returns its exit status, or -1 if it could not be started or was killed.
+int runProgram(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 }  // namespace
+
+std::string findExecutable(const std::string& program, const std::string& searchPath) {
+  const auto executable = [](const std::filesystem::path& file) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(file, ec) && ::access(file.c_str(), X_OK) == 0;
+  };
+  if (program.empty()) return "";
+  if (program.find('/') != std::string::npos) return executable(program) ? program : "";
+  std::size_t begin = 0;
+  while (begin <= searchPath.size()) {
+    std::size_t end = searchPath.find(':', begin);
+    if (end == std::string::npos) end = searchPath.size();
+    const std::string dir = searchPath.substr(begin, end - begin);
+    const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / program;
+    if (executable(candidate)) return candidate.string();
+    begin = end + 1;
+  }
+  return "";
+}
+
+double framesPerSecond(double dt, long every) { return 1.0 / (dt * static_cast<double>(std::max(1L, every))); }
+
+std::vector<std::string> mp4Command(const std::string& ffmpeg, const std::string& framesDir, double fps,
+                                    const std::string& mp4) {
+  // ffmpeg expands the pattern with glob(3): escape the directory's own glob characters.
+  std::string pattern;
+  for (char c : std::filesystem::absolute(framesDir).lexically_normal().string()) {
+    if (c == '\\' || c == '*' || c == '?' || c == '[' || c == ']' || c == '{' || c == '}') pattern += '\\';
+    pattern += c;
+  }
+  if (pattern.empty() || pattern.back() != '/') pattern += '/';
+  pattern += std::string(kFramePrefix) + "*.png";
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.6g", fps);
+  // Absolute paths: never taken for an option ("-...") or a protocol ("name:...").
+  return {ffmpeg,      "-nostdin",   "-hide_banner",
+          "-loglevel", "error",      "-y",
+          "-framerate", rate,        "-pattern_type",
+          "glob",      "-i",         pattern,
+          "-vf",       "pad=ceil(iw/2)*2:ceil(ih/2)*2",  // yuv420p needs even sizes.
+          "-c:v",      "libx264",    "-pix_fmt",
+          "yuv420p",   "-movflags",  "+faststart",
+          std::filesystem::absolute(mp4).lexically_normal().string()};
+}
+
+int runCommand(const RunOptions& o, const std::string& searchPath, std::ostream& out, std::ostream& err) {
+  std::string ffmpeg;
+  if (!o.mp4.empty()) {
+    if (o.frames.empty()) {
+      err << "surge run: --mp4 needs --frames DIR (the frames it encodes)\n";
+      return 2;
+    }
+    ffmpeg = findExecutable("ffmpeg", searchPath);
+    if (ffmpeg.empty()) {
+      err << "surge run: --mp4 needs ffmpeg, and there is no ffmpeg on PATH; nothing was run (install ffmpeg, "
+             "or leave out --mp4 and encode the frames yourself)\n";
+      return kExitNoFfmpeg;
+    }
+    std::error_code ec;
+    if (std::filesystem::is_directory(o.frames, ec)) {
+      for (const auto& entry : std::filesystem::directory_iterator(o.frames, ec)) {
+        if (!isFrameFile(entry.path())) continue;
+        err << "surge run: --mp4: the frames directory '" << o.frames << "' already holds " << kFramePrefix
+            << "*.png files, which the video would include; nothing was run (use an empty directory)\n";
+        return 1;
+      }
+    }
+  }
+  nlohmann::ordered_json summary = runScene(o);
+  if (o.mp4.empty()) {
+    out << summary.dump(2) << '\n';
+    return 0;
+  }
+  const std::vector<std::string> command =
+      mp4Command(ffmpeg, o.frames, framesPerSecond(summary["dt"].get<double>(), o.every), o.mp4);
+  const int status = runProgram(command);
+  summary["mp4"] = o.mp4;
+  if (status != 0) summary["mp4"] = nullptr;
+  out << summary.dump(2) << '\n';
+  if (status != 0) {
+    err << "surge run: ffmpeg " << (status < 0 ? "could not be run" : "failed (exit " + std::to_string(status) + ")")
+        << "; the frames are in '" << o.frames << "'\n";
+    return 1;
+  }
+  return 0;
+}
 
 // Summary: scene, file, particles, bodies, steps, dt, threads, simd, ms_per_step {median,
 // p10, p90} (wall time of Bridge::step over the steps after the first 10 %),
 // particle_substeps_per_s, stages {name: median ms}, simulated_time_s, state_hash (particles
 // and bodies, see state_hash.h), escaped (outside the scene's bounds), nan_count, max_speed,
-// kinetic_energy, observables {name: value} (docs/scene-format.md).
+// kinetic_energy, observables {name: value} (docs/scene-format.md); with emitters, emitted
+// and dropped (particles due but beyond maxCount), summed over them.
 nlohmann::ordered_json runScene(const RunOptions& o) {
   if (!o.frames.empty() && !std::filesystem::is_directory(o.frames))
     throw std::runtime_error("frames directory '" + o.frames + "' does not exist");
@@ -94,7 +213,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   for (const std::string& name : scene.observables) observables[name] = observe(scene, name, initialSurface);
   const double substepsPerSecond =
       perStep.median > 0.0 ? double(p.particleCount()) * p.profile().substeps / (perStep.median * 1e-3) : 0.0;
-  return {
+  nlohmann::ordered_json summary = {
       {"scene", scene.name},
       {"file", o.scene},
       {"particles", p.particleCount()},
@@ -114,6 +233,13 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
       {"kinetic_energy", tidy(health.kineticEnergy)},
       {"observables", observables},
   };
+  if (!scene.emitters.empty()) {
+    std::uint64_t emitted = 0, dropped = 0;
+    for (const scenes::Emitter& e : scene.emitters) emitted += e.emitted(), dropped += e.dropped();
+    summary["emitted"] = emitted;
+    summary["dropped"] = dropped;
+  }
+  return summary;
 }
 
 Command addRunCommand(CLI::App& app) {
@@ -135,10 +261,17 @@ Command addRunCommand(CLI::App& app) {
       ->check(CLI::Range(1L, 1000000000L))
       ->needs(frames)
       ->capture_default_str();
+  run->add_option("--mp4", options->mp4,
+                  "After the run, encode the frames into this MP4 file with ffmpeg (H.264, yuv420p, "
+                  "1 / (every dt) frames per second); DIR must hold no frame_*.png yet")
+      ->needs(frames);
+  run->footer(
+      "Exit codes: 0 success; 1 an error loading, running or encoding (message on stderr); 2 bad arguments; " +
+      std::to_string(kExitNoFfmpeg) + " --mp4 given but no ffmpeg on PATH (refused before running).");
   return {run, [options, assignments] {
             options->set = parseAssignments(*assignments);
-            std::cout << runScene(*options).dump(2) << '\n';
-            return 0;
+            const char* path = std::getenv("PATH");
+            return runCommand(*options, path == nullptr ? "" : path, std::cout, std::cerr);
           }};
 }
 

@@ -74,7 +74,7 @@ void Expressions::define(const std::string& name, double value) {
   parser_->DefineVar(name, &it->second);
 }
 
-double Expressions::evaluate(const std::string& expression) const {
+double Expressions::evaluate(const std::string& expression, bool requireFinite) const {
   if (hasAssignment(expression)) throw std::runtime_error("assignments are not allowed");
   double value = 0.0;
   try {
@@ -85,7 +85,8 @@ double Expressions::evaluate(const std::string& expression) const {
   } catch (const mu::Parser::exception_type& e) {
     throw std::runtime_error(e.GetMsg());
   }
-  if (!std::isfinite(value)) throw std::runtime_error("the value " + number(value) + " is not finite");
+  if (requireFinite && !std::isfinite(value))
+    throw std::runtime_error("the value " + number(value) + " is not finite");
   return value;
 }
 

@@ -2,7 +2,9 @@
 // The format is documented field by field in docs/scene-format.md.
 #include "scene_file.h"
 
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -25,6 +27,7 @@ using detail::Sign;
 
 constexpr std::string_view kFormat = "surge-scene-1";
 constexpr std::int64_t kInt32Max = std::numeric_limits<std::int32_t>::max();
+constexpr double kMaxEmitterRate = 1e9;  // Particles per second.
 
 const std::vector<std::string_view>& observableNames() {
   static const std::vector<std::string_view> names = {
@@ -273,6 +276,57 @@ void createParticles(const Context& ctx, const ObjectReader& top, ParticleSystem
   }
 }
 
+// "emitters": checked now, run by LoadedScene::step().
+std::vector<Emitter> readEmitters(const Context& ctx, const ObjectReader& top) {
+  std::vector<Emitter> emitters;
+  const Json* list = top.find("emitters");
+  if (list == nullptr) return emitters;
+  detail::requireArray(ctx, *list, "emitters");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string path = element("emitters", i);
+    const ObjectReader e(ctx, (*list)[i], path,
+                         {"position", "shape", "velocity", "rate", "flags", "color", "lifetime", "start", "stop"});
+    EmitterDef def;
+    def.position = detail::readVec2(ctx, e.require("position"), e.path("position"));
+
+    // The area: a SHAPE of type box or circle (its other types are refused by name).
+    const Json& shapeJson = e.require("shape");
+    const std::string shapePath = e.path("shape");
+    if (shapeJson.is_object()) {
+      const auto type = shapeJson.find("type");
+      if (type != shapeJson.end() && type->is_string() && *type != "box" && *type != "circle")
+        ctx.fail(member(shapePath, "type"), "an emitter's area is a box or a circle, not \"" +
+                                                type->get<std::string>() + "\"");
+    }
+    const detail::ShapeSpec shape = detail::readShape(ctx, shapeJson, shapePath);
+    def.area = shape.type == detail::ShapeSpec::Type::kCircle ? EmitterDef::Area::kCircle : EmitterDef::Area::kBox;
+    def.center = shape.center;
+    def.halfWidth = shape.halfWidth;
+    def.halfHeight = shape.halfHeight;
+    def.angle = shape.angle;
+    def.radius = shape.radius;
+
+    def.velocity = e.getVec2("velocity", {});
+    def.rate = detail::readNumber(ctx, e.require("rate"), e.path("rate"));
+    detail::checkSign(ctx, def.rate, e.path("rate"), Sign::kPositive);
+    if (def.rate > kMaxEmitterRate) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%.9g", def.rate);
+      ctx.fail(e.path("rate"), std::string("must be at most 1e9 particles per second, not ") + value);
+    }
+    def.flags = e.getFlags("flags", detail::particleFlagTable(), "particle flag");
+    def.color = e.getColor("color", {});
+    def.lifetime = e.getFloat("lifetime", 0.0f, Sign::kNonNegative);
+    def.start = e.getDouble("start", 0.0, Sign::kNonNegative);
+    if (const Json* stop = e.find("stop")) {
+      def.stop = detail::readNumber(ctx, *stop, e.path("stop"));
+      if (!(def.stop > def.start)) ctx.fail(e.path("stop"), "must be later than start");
+    }
+    emitters.emplace_back(def);
+  }
+  return emitters;
+}
+
 void readObservables(const Context& ctx, const ObjectReader& top, LoadedScene& scene) {
   const Json* list = top.find("observables");
   if (list == nullptr) return;
@@ -311,7 +365,21 @@ LoadedScene& LoadedScene::operator=(LoadedScene&& other) noexcept {
   boundsUpper = other.boundsUpper;
   observables = std::move(other.observables);
   parameters = std::move(other.parameters);
+  emitters = std::move(other.emitters);
+  motions = std::move(other.motions);
   return *this;
+}
+
+void LoadedScene::step() {
+  const double t0 = particles->time();
+  // Every expression first: a failing one leaves the scene as it was.
+  std::vector<MotionVelocity> velocities;
+  velocities.reserve(motions.size());
+  for (const BodyMotion& motion : motions) velocities.push_back(evaluateMotion(motion, t0));
+  for (std::size_t i = 0; i < motions.size(); ++i) applyMotion(motions[i], velocities[i]);
+  const double t1 = t0 + double{dt};  // The particle system's clock after this step.
+  for (Emitter& emitter : emitters) emitter.emit(*particles, t0, t1);
+  bridge->step(dt, velocityIterations, positionIterations, particleIterations);
 }
 
 LoadedScene parseScene(std::string_view json, std::string_view sourceName,
@@ -330,7 +398,7 @@ LoadedScene parseScene(std::string_view json, std::string_view sourceName,
 
   const ObjectReader top(ctx, doc, "",
                          {"format", "name", "description", "parameters", "derived", "world", "particleSystem", "groups",
-                          "particles", "bodies", "duration", "bounds", "observables"});
+                          "particles", "bodies", "emitters", "duration", "bounds", "observables"});
   LoadedScene scene;
   scene.name = detail::readString(ctx, top.require("name"), "name");
   if (scene.name.empty()) ctx.fail("name", "must not be empty");
@@ -355,10 +423,11 @@ LoadedScene parseScene(std::string_view json, std::string_view sourceName,
   def.threadCount = threadCount;
 
   scene.world = std::make_unique<b2World>(b2Vec2(gravity.x, gravity.y));
-  detail::createBodies(ctx, top, *scene.world);
+  scene.motions = detail::createBodies(ctx, top, *scene.world);
   scene.particles = createParticleSystem(ctx, def, threads > 0);
   createGroups(ctx, top, *scene.particles);
   createParticles(ctx, top, *scene.particles);
+  scene.emitters = readEmitters(ctx, top);
 
   scene.duration = top.getDouble("duration", 10.0, Sign::kPositive);
   if (const Json* bounds = top.find("bounds")) {

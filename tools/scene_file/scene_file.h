@@ -16,6 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include "emitter.h"
+#include "motion.h"
 #include "surge/box2d/bridge.h"
 #include "surge/math.h"
 #include "surge/particle_system.h"
@@ -44,6 +46,8 @@ struct LoadedScene {
   Vec2 boundsLower, boundsUpper;             ///< unit: metre; only meaningful with hasBounds.
   std::vector<std::string> observables;      ///< Validated names, in file order.
   std::map<std::string, double> parameters;  ///< Final values (after overrides), incl. derived.
+  std::vector<Emitter> emitters;             ///< "emitters", in file order; run by step().
+  std::vector<BodyMotion> motions;           ///< Scripted kinematic bodies, in body order; run by step().
 
   LoadedScene() = default;
   LoadedScene(LoadedScene&&) noexcept = default;
@@ -53,7 +57,12 @@ struct LoadedScene {
   LoadedScene& operator=(LoadedScene&& other) noexcept;
   ~LoadedScene() = default;  // Members in reverse order: the bridge first.
 
-  void step() { bridge->step(dt, velocityIterations, positionIterations, particleIterations); }
+  /// One step of dt from the current time t0 = particles->time():
+  ///  1. every motion sets its body's velocities to its expressions at t = t0;
+  ///  2. every emitter (in file order) creates the particles due by t0 + dt;
+  ///  3. Bridge::step(dt, velocity, position, particle iterations): particles, then b2World::Step.
+  /// Throws SceneError if a motion expression is not finite at t0 (nothing has changed then).
+  void step();
 };
 
 /// Parses and builds. `sourceName` is used in messages (the file name). `overrides` replace

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "motion.h"
 #include "surge/math.h"
 #include "surge/particle_defs.h"
 #include "surge/shapes.h"
@@ -46,8 +47,9 @@ class Expressions {
   std::string nameProblem(const std::string& name) const;
   void define(const std::string& name, double value);
   /// The value of `expression`; throws std::runtime_error with the problem (muparser's
-  /// message, an assignment, several results, a non-finite result).
-  double evaluate(const std::string& expression) const;
+  /// message, an assignment, several results, a non-finite result unless `requireFinite`
+  /// is false).
+  double evaluate(const std::string& expression, bool requireFinite = true) const;
   const std::map<std::string, double>& values() const { return values_; }
 
  private:
@@ -149,7 +151,8 @@ Shape toParticleShape(const Context& ctx, const ShapeSpec& spec);
 /// Checks `spec` against what Box2D asserts on, then creates the fixture on `body`.
 void createFixture(const Context& ctx, b2Body& body, const ShapeSpec& spec, b2FixtureDef fixture);
 
-/// Creates the top level's "bodies" (with their fixtures) in `world`.
-void createBodies(const Context& ctx, const ObjectReader& top, b2World& world);
+/// Creates the top level's "bodies" (with their fixtures) in `world`; returns the motions
+/// of the kinematic bodies that have one, in body order.
+std::vector<BodyMotion> createBodies(const Context& ctx, const ObjectReader& top, b2World& world);
 
 }  // namespace surge::scenes::detail

@@ -10,7 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 
+#include "scene_file.h"
 #include "scene_reader.h"
 #include "surge/error.h"
 
@@ -91,6 +94,46 @@ void checkBox2DPolygon(const Context& ctx, const ShapeSpec& spec) {
 }
 
 b2Vec2 b2(Vec2 v) { return {v.x, v.y}; }
+
+// A number or an expression of t (a number is kept exactly: %.17g round-trips a double).
+TimeExpression readTimeExpression(const Context& ctx, const Json& json, const std::string& path) {
+  std::string text;
+  if (json.is_number()) {
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%.17g", readNumber(ctx, json, path));
+    text = digits;
+  } else if (json.is_string()) {
+    text = json.get<std::string>();
+  } else {
+    ctx.fail(path, "must be a number or an expression string, not " + typeName(json));
+  }
+  try {
+    return TimeExpression(text, ctx.expressions.values());
+  } catch (const std::runtime_error& e) {
+    ctx.fail(path, "bad expression \"" + text + "\": " + e.what());
+  }
+}
+
+// A body's "motion" (the body is known to be kinematic); checked at t = 0.
+BodyMotion readMotion(const Context& ctx, const Json& json, const std::string& path) {
+  const ObjectReader m(ctx, json, path, {"linearVelocity", "angularVelocity"});
+  if (ctx.expressions.values().count("t") != 0)
+    ctx.fail(path, "\"t\" is the time in motion expressions: the scene must not define a parameter or derived "
+                   "name \"t\"");
+  BodyMotion motion;
+  motion.where = ctx.source() + ": " + path;
+  if (const Json* linear = m.find("linearVelocity")) {
+    const std::string lpath = m.path("linearVelocity");
+    if (!linear->is_array()) ctx.fail(lpath, "must be an array [x, y], not " + typeName(*linear));
+    if (linear->size() != 2) ctx.fail(lpath, "must have 2 elements [x, y], not " + std::to_string(linear->size()));
+    motion.linearX = readTimeExpression(ctx, (*linear)[0], element(lpath, 0));
+    motion.linearY = readTimeExpression(ctx, (*linear)[1], element(lpath, 1));
+  }
+  if (const Json* angular = m.find("angularVelocity"))
+    motion.angular = readTimeExpression(ctx, *angular, m.path("angularVelocity"));
+  (void)evaluateMotion(motion, 0.0);  // Beyond the float range at t = 0: a SceneError at the field.
+  return motion;
+}
 
 }  // namespace
 
@@ -205,19 +248,22 @@ void createFixture(const Context& ctx, b2Body& body, const ShapeSpec& spec, b2Fi
   body.CreateFixture(&fixture);
 }
 
-void createBodies(const Context& ctx, const ObjectReader& top, b2World& world) {
+std::vector<BodyMotion> createBodies(const Context& ctx, const ObjectReader& top, b2World& world) {
+  std::vector<BodyMotion> motions;
   const Json* bodies = top.find("bodies");
-  if (bodies == nullptr) return;
+  if (bodies == nullptr) return motions;
   requireArray(ctx, *bodies, "bodies");
   for (std::size_t i = 0; i < bodies->size(); ++i) {
     const std::string path = element("bodies", i);
-    const ObjectReader b(
-        ctx, (*bodies)[i], path,
-        {"type", "position", "angle", "linearVelocity", "angularVelocity", "fixedRotation", "bullet", "fixtures"});
+    const ObjectReader b(ctx, (*bodies)[i], path,
+                         {"type", "position", "angle", "linearVelocity", "angularVelocity", "fixedRotation", "bullet",
+                          "fixtures", "motion"});
     b2BodyDef def;
     def.type = b2_staticBody;
+    std::string typeName = "static";
     if (const Json* type = b.find("type")) {
       const std::string name = readString(ctx, *type, b.path("type"));
+      typeName = name;
       if (name == "static") {
         def.type = b2_staticBody;
       } else if (name == "kinematic") {
@@ -263,9 +309,20 @@ void createBodies(const Context& ctx, const ObjectReader& top, b2World& world) {
         fixtures.push_back(std::move(fixture));
       }
     }
+    std::optional<BodyMotion> motion;
+    if (const Json* json = b.find("motion")) {
+      if (def.type != b2_kinematicBody)
+        ctx.fail(b.path("motion"), "only a kinematic body can have a motion (this body is " + typeName + ")");
+      motion = readMotion(ctx, *json, b.path("motion"));
+    }
     b2Body* body = world.CreateBody(&def);
     for (const Fixture& fixture : fixtures) createFixture(ctx, *body, fixture.shape, fixture.def);
+    if (motion) {
+      motion->body = body;
+      motions.push_back(std::move(*motion));
+    }
   }
+  return motions;
 }
 
 }  // namespace surge::scenes::detail
