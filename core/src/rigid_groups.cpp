@@ -17,7 +17,7 @@ std::int32_t rigidOf(std::int32_t g, std::uint32_t flags, std::span<const std::i
   return rigidIndex[static_cast<std::size_t>(g)];
 }
 
-RigidMotion motionOf(const RigidSums& s) {
+RigidMotion motionOf(const RigidSums& s, double dt) {
   RigidMotion m;
   if (s.count == 0) return m;
   m.centerX = s.x / s.count, m.centerY = s.y / s.count;
@@ -26,6 +26,9 @@ RigidMotion motionOf(const RigidSums& s) {
   const double momentum = s.cross - s.count * (m.centerX * m.velocityY - m.centerY * m.velocityX);
   const double inertia = s.squares - s.count * (m.centerX * m.centerX + m.centerY * m.centerY);
   m.angularVelocity = inertia > 0 ? momentum / inertia : 0.0;
+  // cos - 1 = -2 sin^2(angle / 2) keeps small angles exact.
+  const double angle = m.angularVelocity * dt, half = std::sin(0.5 * angle);
+  m.cosMinusOne = -2.0 * half * half, m.sine = std::sin(angle);
   return m;
 }
 
@@ -56,20 +59,16 @@ void solveRigidGroups(std::span<const std::int32_t> group, std::span<const std::
       total.count += s.count, total.x += s.x, total.y += s.y, total.vx += s.vx, total.vy += s.vy;
       total.cross += s.cross, total.squares += s.squares;
     }
-    motions[r] = motionOf(total);
+    motions[r] = motionOf(total, dt);
   }
   parallel::forEachChunk(n, kRigidChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
     for (std::size_t i = begin; i < end; ++i) {
       const std::int32_t r = rigidOf(group[i], flags[i], rigidIndex);
       if (r < 0) continue;
       const RigidMotion& m = motions[static_cast<std::size_t>(r)];
-      const double angle = m.angularVelocity * dt;
-      // (R - I) / dt, written with cos - 1 = -2 sin^2(angle / 2) to keep small angles exact.
-      const double half = std::sin(0.5 * angle);
-      const double cosMinusOne = -2.0 * half * half, sine = std::sin(angle);
       const double rx = x[i] - m.centerX, ry = y[i] - m.centerY;
-      vx[i] = static_cast<float>(m.velocityX + (cosMinusOne * rx - sine * ry) / dt);
-      vy[i] = static_cast<float>(m.velocityY + (sine * rx + cosMinusOne * ry) / dt);
+      vx[i] = static_cast<float>(m.velocityX + (m.cosMinusOne * rx - m.sine * ry) / dt);
+      vy[i] = static_cast<float>(m.velocityY + (m.sine * rx + m.cosMinusOne * ry) / dt);
     }
   });
 }

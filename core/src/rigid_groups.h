@@ -20,6 +20,7 @@ struct RigidSums {
 /// The rigid motion of one group, from its sums.
 struct RigidMotion {
   double centerX = 0, centerY = 0, velocityX = 0, velocityY = 0, angularVelocity = 0;
+  double cosMinusOne = 0, sine = 0;  // Of the rotation over the substep, Omega dt.
 };
 
 /// rigidIndex[g] is the index among rigid groups of group slot g, or -1. Velocities of
