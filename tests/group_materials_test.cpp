@@ -66,6 +66,7 @@ TEST(GroupMaterials, WaterSceneRunsNoMaterialStage) {
   ParticleSystem system = scenes::makeWaterBox(o);
   system.step(kTimeStep, 3);
   for (Stage stage : kMaterialStages) EXPECT_EQ(system.profile().runs(stage), 0u) << stageName(stage);
+  EXPECT_EQ(system.profile().runs(Stage::kMaterialContacts), 0u);
 }
 
 TEST(GroupMaterials, EachFlagRunsItsStageEverySubstep) {

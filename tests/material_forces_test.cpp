@@ -91,22 +91,29 @@ const char* name(Kernel k) {
 }
 
 // One kernel over one buffer; tension runs both passes from zeroed sums.
-void run(Kernel k, const ContactBuffer& c, Particles& s, const MaterialParams& p, bool shares) {
+// With `lists`, each kernel visits only its listed contacts (listMaterialContacts).
+void run(Kernel k, const ContactBuffer& c, Particles& s, const MaterialParams& p, bool shares,
+         const MaterialContacts* lists = nullptr) {
+  auto pick = [&](const AlignedArray<std::uint32_t>& list) {
+    return lists != nullptr ? ContactSelection::of(list) : ContactSelection{};
+  };
+  const MaterialContacts none;
+  const MaterialContacts& l = lists != nullptr ? *lists : none;
   switch (k) {
-    case Kernel::kViscous: solveViscous(c, s.flags.data(), s.vx.data(), s.vy.data(), p, shares); break;
-    case Kernel::kPowder: solvePowder(c, s.flags.data(), s.vx.data(), s.vy.data(), p, shares); break;
+    case Kernel::kViscous: solveViscous(c, s.flags.data(), s.vx.data(), s.vy.data(), p, shares, pick(l.viscous)); break;
+    case Kernel::kPowder: solvePowder(c, s.flags.data(), s.vx.data(), s.vy.data(), p, shares, pick(l.powder)); break;
     case Kernel::kRepulsive:
-      solveRepulsive(c, s.flags.data(), s.group.data(), s.vx.data(), s.vy.data(), p, shares);
+      solveRepulsive(c, s.flags.data(), s.group.data(), s.vx.data(), s.vy.data(), p, shares, pick(l.repulsive));
       break;
     case Kernel::kTension:
       std::fill(s.tensionX.begin(), s.tensionX.end(), 0.0f);
       std::fill(s.tensionY.begin(), s.tensionY.end(), 0.0f);
-      accumulateTension(c, s.flags.data(), s.tensionX.data(), s.tensionY.data());
+      accumulateTension(c, s.flags.data(), s.tensionX.data(), s.tensionY.data(), pick(l.tensile));
       solveTension(c, s.flags.data(), s.weight.data(), s.tensionX.data(), s.tensionY.data(), s.vx.data(), s.vy.data(),
-                   p, shares);
+                   p, shares, pick(l.tensile));
       break;
     case Kernel::kEjection:
-      solveEjection(c, s.group.data(), s.depth.data(), s.vx.data(), s.vy.data(), p, shares);
+      solveEjection(c, s.group.data(), s.depth.data(), s.vx.data(), s.vy.data(), p, shares, pick(l.ejection));
       break;
   }
 }
@@ -330,6 +337,52 @@ TEST(MaterialForces, MomentumIsConservedOverRandomCloud) {
     EXPECT_GT(moved, 1.0) << name(k);  // Not a vacuous pass.
     EXPECT_NEAR(sumX, 0.0, 1e-4) << name(k);
     EXPECT_NEAR(sumY, 0.0, 1e-4) << name(k);
+  }
+}
+
+// The listed path (each stage visits only the contacts its gate passes) gives the same bits
+// as the plain path (every contact, gate checked inside), kernel by kernel, with and
+// without wall shares; and lists are not vacuous.
+TEST(MaterialForces, ListedContactsGiveTheSameBitsAsEveryContact) {
+  constexpr std::uint32_t kCount = 300;
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), velocity(-1.0f, 1.0f), angle(0.0f, 6.2831853f);
+  std::uniform_int_distribution<std::uint32_t> index(0, kCount - 1), groupId(0, 3);
+  Particles cloud(kCount);
+  for (std::uint32_t i = 0; i < kCount; ++i) {
+    cloud.vx[i] = velocity(rng), cloud.vy[i] = velocity(rng);
+    cloud.weight[i] = 0.5f + 2.0f * unit(rng);
+    cloud.depth[i] = unit(rng) < 0.5f ? 0.0f : unit(rng);  // Half outside solids.
+    const std::uint32_t g = groupId(rng);
+    cloud.group[i] = g == 0 ? kNoGroup : static_cast<std::int32_t>(g);
+    for (std::uint32_t m : {kViscousParticle, kPowderParticle, kRepulsiveParticle, kTensileParticle})
+      if (unit(rng) < 0.3f) cloud.flags[i] |= m;
+  }
+  std::vector<RawContact> list;
+  while (list.size() < 1000) {
+    std::uint32_t a = index(rng), b = index(rng);
+    if (a == b) continue;
+    if (a > b) std::swap(a, b);
+    const float t = angle(rng);
+    list.push_back({a, b, unit(rng), unitX(t), unitY(t)});
+  }
+  ContactBuffer c = batchedLayout(list, 0);
+  c.shareA.resize(c.size()), c.shareB.resize(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) c.shareA[k] = unit(rng) < 0.2f ? 2.0f : 1.0f, c.shareB[k] = 1.0f;
+  MaterialContacts lists;
+  listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), cloud.depth.data(), kAllMaterials, lists);
+  for (const auto* l : {&lists.viscous, &lists.powder, &lists.repulsive, &lists.tensile, &lists.ejection}) {
+    EXPECT_GT(l->size(), 10u);
+    EXPECT_LT(l->size(), c.realCount);
+  }
+  const MaterialParams p = testParams();
+  for (bool shares : {false, true}) {
+    for (Kernel k : kAllKernels) {
+      Particles plain = cloud, listed = cloud;
+      run(k, c, plain, p, shares);
+      run(k, c, listed, p, shares, &lists);
+      EXPECT_TRUE(sameBits(plain.vx, listed.vx) && sameBits(plain.vy, listed.vy)) << name(k) << " shares " << shares;
+    }
   }
 }
 

@@ -9,11 +9,18 @@ namespace surge::detail {
 
 namespace {
 
-// Calls fn(c, a, b) for each contact of the tile in slot order. Padding contacts are
-// interleaved with real ones in the solve layout (not only past realCount), so each slot
-// is checked.
+// Calls fn(c, a, b) for each selected contact of the tile in slot order. Padding contacts
+// are interleaved with real ones in the solve layout (not only past realCount), so each
+// slot is checked; lists hold no padding.
 template <class Fn>
-void forEachContact(const ContactBuffer& contacts, Fn&& fn) {
+void forEachContact(const ContactBuffer& contacts, ContactSelection selection, Fn&& fn) {
+  if (!selection.all) {
+    for (std::size_t k = 0; k < selection.count; ++k) {
+      const std::uint32_t c = selection.slots[k];
+      fn(c, contacts.a[c], contacts.b[c]);
+    }
+    return;
+  }
   const std::size_t n = contacts.size();
   for (std::size_t c = 0; c < n; ++c) {
     const std::uint32_t a = contacts.a[c], b = contacts.b[c];
@@ -38,12 +45,42 @@ bool hasFlag(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b, std::
 // Contacts between particles closer than 0.75 D (LiquidFun's particle stride) only.
 constexpr float kPowderMinWeight = 1.0f - 0.75f;
 
+// The gates: which contacts each kernel acts on (shared by the kernels and the lists).
+bool viscousGate(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b) {
+  return hasFlag(flags, a, b, kViscousParticle);
+}
+bool powderGate(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b, float w) {
+  return hasFlag(flags, a, b, kPowderParticle) && w > kPowderMinWeight;
+}
+bool repulsiveGate(const std::uint32_t* flags, const std::int32_t* group, std::uint32_t a, std::uint32_t b) {
+  return hasFlag(flags, a, b, kRepulsiveParticle) && group[a] != group[b];
+}
+bool tensileGate(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b) {
+  return hasFlag(flags, a, b, kTensileParticle);
+}
+// Zero depth on both sides pushes nothing, so the list leaves those out too.
+bool ejectionGate(const std::int32_t* group, std::uint32_t a, std::uint32_t b) { return group[a] != group[b]; }
+
 }  // namespace
 
+void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group,
+                          const float* depth, std::uint32_t features, MaterialContacts& out) {
+  out.viscous.clear(), out.powder.clear(), out.repulsive.clear(), out.tensile.clear(), out.ejection.clear();
+  const bool ejection = group != nullptr && depth != nullptr;
+  forEachContact(contacts, ContactSelection{}, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
+    const auto slot = static_cast<std::uint32_t>(c);
+    if ((features & kViscousParticle) && viscousGate(flags, a, b)) out.viscous.push_back(slot);
+    if ((features & kPowderParticle) && powderGate(flags, a, b, contacts.weight[c])) out.powder.push_back(slot);
+    if ((features & kRepulsiveParticle) && repulsiveGate(flags, group, a, b)) out.repulsive.push_back(slot);
+    if ((features & kTensileParticle) && tensileGate(flags, a, b)) out.tensile.push_back(slot);
+    if (ejection && ejectionGate(group, a, b) && depth[a] + depth[b] > 0.0f) out.ejection.push_back(slot);
+  });
+}
+
 void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
-                  const MaterialParams& p, bool wallShares) {
-  forEachContact(contacts, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (!hasFlag(flags, a, b, kViscousParticle)) return;
+                  const MaterialParams& p, bool wallShares, ContactSelection selection) {
+  forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
+    if (selection.all && !viscousGate(flags, a, b)) return;
     // Reads the velocities as earlier contacts of this sweep left them (Gauss-Seidel).
     const float s = p.viscousStrength * contacts.weight[c];
     const float fx = s * (vx[b] - vx[a]), fy = s * (vy[b] - vy[a]);
@@ -52,27 +89,28 @@ void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, flo
 }
 
 void solvePowder(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
-                 const MaterialParams& p, bool wallShares) {
-  forEachContact(contacts, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
+                 const MaterialParams& p, bool wallShares, ContactSelection selection) {
+  forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
     const float w = contacts.weight[c];
-    if (!hasFlag(flags, a, b, kPowderParticle) || !(w > kPowderMinWeight)) return;
+    if (selection.all && !powderGate(flags, a, b, w)) return;
     const float f = p.powderImpulse * (w - kPowderMinWeight);
     exchange(contacts, c, a, b, f * contacts.normalX[c], f * contacts.normalY[c], vx, vy, wallShares);
   });
 }
 
 void solveRepulsive(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group, float* vx,
-                    float* vy, const MaterialParams& p, bool wallShares) {
-  forEachContact(contacts, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (!hasFlag(flags, a, b, kRepulsiveParticle) || group[a] == group[b]) return;
+                    float* vy, const MaterialParams& p, bool wallShares, ContactSelection selection) {
+  forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
+    if (selection.all && !repulsiveGate(flags, group, a, b)) return;
     const float f = p.repulsiveImpulse * contacts.weight[c];
     exchange(contacts, c, a, b, f * contacts.normalX[c], f * contacts.normalY[c], vx, vy, wallShares);
   });
 }
 
-void accumulateTension(const ContactBuffer& contacts, const std::uint32_t* flags, float* tensionX, float* tensionY) {
-  forEachContact(contacts, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (!hasFlag(flags, a, b, kTensileParticle)) return;
+void accumulateTension(const ContactBuffer& contacts, const std::uint32_t* flags, float* tensionX, float* tensionY,
+                       ContactSelection selection) {
+  forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
+    if (selection.all && !tensileGate(flags, a, b)) return;
     // Largest at half overlap, zero at touching and at full overlap: points away from where
     // the neighbours are, so it is large at the surface and cancels inside.
     const float w = contacts.weight[c];
@@ -85,9 +123,9 @@ void accumulateTension(const ContactBuffer& contacts, const std::uint32_t* flags
 
 void solveTension(const ContactBuffer& contacts, const std::uint32_t* flags, const float* weight,
                   const float* tensionX, const float* tensionY, float* vx, float* vy, const MaterialParams& p,
-                  bool wallShares) {
-  forEachContact(contacts, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (!hasFlag(flags, a, b, kTensileParticle)) return;
+                  bool wallShares, ContactSelection selection) {
+  forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
+    if (selection.all && !tensileGate(flags, a, b)) return;
     const float nx = contacts.normalX[c], ny = contacts.normalY[c];
     // Pressure from the pair's weights beyond rest, plus the pull of the surface normals
     // (the tension sums) along the contact; capped like LiquidFun's max particle force.
@@ -101,9 +139,9 @@ void solveTension(const ContactBuffer& contacts, const std::uint32_t* flags, con
 }
 
 void solveEjection(const ContactBuffer& contacts, const std::int32_t* group, const float* depth, float* vx, float* vy,
-                   const MaterialParams& p, bool wallShares) {
-  forEachContact(contacts, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (group[a] == group[b]) return;
+                   const MaterialParams& p, bool wallShares, ContactSelection selection) {
+  forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
+    if (selection.all && !ejectionGate(group, a, b)) return;
     // Particles deep inside their solid push hardest, so interpenetrated solids separate.
     const float f = p.ejectionPerDepth * (depth[a] + depth[b]) * contacts.weight[c];
     exchange(contacts, c, a, b, f * contacts.normalX[c], f * contacts.normalY[c], vx, vy, wallShares);

@@ -11,9 +11,31 @@
 
 #include <cstdint>
 
+#include "aligned_array.h"
 #include "contact_buffer.h"
 
 namespace surge::detail {
+
+/// The contacts a kernel visits: every slot of the tile (checking its gate), or a list of
+/// slots already known to pass it (from listMaterialContacts), so a stage whose material
+/// is a small part of the scene does not walk every contact.
+struct ContactSelection {
+  const std::uint32_t* slots = nullptr;
+  std::size_t count = 0;
+  bool all = true;
+  static ContactSelection of(const AlignedArray<std::uint32_t>& list) { return {list.data(), list.size(), false}; }
+};
+
+/// Per tile, the contact slots of each material stage, in slot order.
+struct MaterialContacts {
+  AlignedArray<std::uint32_t> viscous, powder, repulsive, tensile, ejection;
+};
+
+/// One pass over a tile's contacts: fills the lists of the stages whose flag is in
+/// `features` (kViscousParticle, kPowderParticle, kRepulsiveParticle, kTensileParticle;
+/// `ejection` when group and depth are given), with the same gates as the kernels below.
+void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group,
+                          const float* depth, std::uint32_t features, MaterialContacts& out);
 
 struct MaterialParams {
   float viscousStrength = 0.0f;    // def.viscousStrength (dimensionless per substep)
@@ -28,33 +50,34 @@ struct MaterialParams {
 
 /// Contacts with kViscousParticle: f = viscousStrength * w * (v_b - v_a); v_a += f, v_b -= f.
 void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
-                  const MaterialParams& p, bool wallShares);
+                  const MaterialParams& p, bool wallShares, ContactSelection selection = {});
 
 /// Contacts with kPowderParticle and w > 0.25: f = powderImpulse * (w - 0.25) * n; v_a -= f, v_b += f.
 void solvePowder(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
-                 const MaterialParams& p, bool wallShares);
+                 const MaterialParams& p, bool wallShares, ContactSelection selection = {});
 
 /// Contacts with kRepulsiveParticle between different groups (kNoGroup counts as a group):
 /// f = repulsiveImpulse * w * n; v_a -= f, v_b += f.
 void solveRepulsive(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group, float* vx,
-                    float* vy, const MaterialParams& p, bool wallShares);
+                    float* vy, const MaterialParams& p, bool wallShares, ContactSelection selection = {});
 
 /// Tension, pass 1, contacts with kTensileParticle: s = (1 - w) w n; tension[a] -= s,
 /// tension[b] += s. The caller zeroes tensionX/Y and calls this for every tile (even tiles,
 /// then odd tiles) before any pass 2.
-void accumulateTension(const ContactBuffer& contacts, const std::uint32_t* flags, float* tensionX, float* tensionY);
+void accumulateTension(const ContactBuffer& contacts, const std::uint32_t* flags, float* tensionX, float* tensionY,
+                       ContactSelection selection = {});
 
 /// Tension, pass 2, contacts with kTensileParticle:
 /// fn = min(tensionPressure (weight[a] + weight[b] - 2 w0) + tensionNormal dot(t_b - t_a, n),
 /// maxVelocityChange) * w; v_a -= fn n, v_b += fn n.
 void solveTension(const ContactBuffer& contacts, const std::uint32_t* flags, const float* weight,
                   const float* tensionX, const float* tensionY, float* vx, float* vy, const MaterialParams& p,
-                  bool wallShares);
+                  bool wallShares, ContactSelection selection = {});
 
 /// Solid groups: contacts between different groups (group[a] != group[b], kNoGroup counts
 /// as a group id) are pushed apart by depth: f = ejectionPerDepth (depth[a] + depth[b]) w n;
 /// v_a -= f, v_b += f. depth is 0 outside solid groups.
 void solveEjection(const ContactBuffer& contacts, const std::int32_t* group, const float* depth, float* vx, float* vy,
-                   const MaterialParams& p, bool wallShares);
+                   const MaterialParams& p, bool wallShares, ContactSelection selection = {});
 
 }  // namespace surge::detail

@@ -43,6 +43,8 @@ inline constexpr std::array<StageRequirement, kStageCount> kStageTable = {{
     {Stage::kBodyContacts, kFeatureBodies},
     {Stage::kWeights, 0},
     {Stage::kDepth, kFeatureSolidGroups},  // Skipped too when no solid group changed.
+    {Stage::kMaterialContacts,
+     kViscousParticle | kRepulsiveParticle | kPowderParticle | kTensileParticle | kFeatureSolidGroups},
     {Stage::kViscous, kViscousParticle},
     {Stage::kRepulsive, kRepulsiveParticle},
     {Stage::kPowder, kPowderParticle},

@@ -311,11 +311,25 @@ bool stageDepth(SystemState& s) {
   return true;
 }
 
+// One pass over the contacts lists, per tile, the contacts of each material stage, so a
+// material that is a small part of the scene does not walk every contact.
+bool stageMaterialContacts(SystemState& s) {
+  ParticleStore& p = s.particles;
+  if (s.tileMaterials.size() < s.tiles.size()) s.tileMaterials.resize(s.tiles.size());
+  const bool solids = (s.features & kFeatureSolidGroups) != 0;
+  parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
+    listMaterialContacts(s.tileContacts[t], p.flags.data(), p.group.data(), solids ? p.depth.data() : nullptr,
+                         s.features, s.tileMaterials[t]);
+  });
+  return true;
+}
+
 bool stageViscous(SystemState& s) {
   ParticleStore& p = s.particles;
   const MaterialParams m = materialParams(s);
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    solveViscous(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s));
+    solveViscous(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
+                 ContactSelection::of(s.tileMaterials[t].viscous));
   });
   return true;
 }
@@ -325,7 +339,7 @@ bool stageRepulsive(SystemState& s) {
   const MaterialParams m = materialParams(s);
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
     solveRepulsive(s.tileContacts[t], p.flags.data(), p.group.data(), p.velocityX.data(), p.velocityY.data(), m,
-                   wallShares(s));
+                   wallShares(s), ContactSelection::of(s.tileMaterials[t].repulsive));
   });
   return true;
 }
@@ -334,7 +348,8 @@ bool stagePowder(SystemState& s) {
   ParticleStore& p = s.particles;
   const MaterialParams m = materialParams(s);
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    solvePowder(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s));
+    solvePowder(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
+                ContactSelection::of(s.tileMaterials[t].powder));
   });
   return true;
 }
@@ -349,11 +364,14 @@ bool stageTensile(SystemState& s) {
     for (std::size_t i = begin; i < end; ++i) tx[i] = 0.0f, ty[i] = 0.0f;
   });
   forEachTileByParity(s.tiles.size(),
-                      [&](std::size_t t) { accumulateTension(s.tileContacts[t], p.flags.data(), tx, ty); });
+                      [&](std::size_t t) {
+                        accumulateTension(s.tileContacts[t], p.flags.data(), tx, ty,
+                                          ContactSelection::of(s.tileMaterials[t].tensile));
+                      });
   const MaterialParams m = materialParams(s);
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
     solveTension(s.tileContacts[t], p.flags.data(), p.weight.data(), tx, ty, p.velocityX.data(), p.velocityY.data(), m,
-                 wallShares(s));
+                 wallShares(s), ContactSelection::of(s.tileMaterials[t].tensile));
   });
   return true;
 }
@@ -363,7 +381,7 @@ bool stageEjection(SystemState& s) {
   const MaterialParams m = materialParams(s);
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
     solveEjection(s.tileContacts[t], p.group.data(), p.depth.data(), p.velocityX.data(), p.velocityY.data(), m,
-                  wallShares(s));
+                  wallShares(s), ContactSelection::of(s.tileMaterials[t].ejection));
   });
   return true;
 }
@@ -477,6 +495,7 @@ void buildSubstepGraph(SystemState& s) {
   const auto bodyContacts = job("bodyContacts", Stage::kBodyContacts, stageBodyContacts);
   const auto weights = job("weights", Stage::kWeights, stageWeights);
   const auto depth = job("depth", Stage::kDepth, stageDepth);
+  const auto materialContacts = job("materialContacts", Stage::kMaterialContacts, stageMaterialContacts);
   const auto viscous = job("viscous", Stage::kViscous, stageViscous);
   const auto repulsive = job("repulsive", Stage::kRepulsive, stageRepulsive);
   const auto powder = job("powder", Stage::kPowder, stagePowder);
@@ -502,7 +521,8 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(weights, bodyContacts);
   // Material stages in LiquidFun's order; each updates velocities in place.
   g.depend(depth, weights);
-  g.depend(viscous, depth);
+  g.depend(materialContacts, depth);
+  g.depend(viscous, materialContacts);
   g.depend(repulsive, viscous);
   g.depend(powder, repulsive);
   g.depend(tensile, powder);

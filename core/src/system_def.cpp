@@ -76,6 +76,8 @@ std::string_view stageName(Stage stage) {
       return "weights";
     case Stage::kDepth:
       return "depth";
+    case Stage::kMaterialContacts:
+      return "materialContacts";
     case Stage::kViscous:
       return "viscous";
     case Stage::kRepulsive:

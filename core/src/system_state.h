@@ -10,6 +10,7 @@
 #include "cell_grid.h"
 #include "contact_buffer.h"
 #include "handle_table.h"
+#include "material_forces.h"
 #include "pairs_triads.h"
 #include "particle_store.h"
 #include "rigid_groups.h"
@@ -83,6 +84,7 @@ struct SystemState {
   std::vector<std::int32_t> rigidIndex;
   std::size_t rigidCount = 0;
   DepthScratch depthScratch;
+  std::vector<MaterialContacts> tileMaterials;  // One per tile; grows only.
   AlignedArray<float> tensionX, tensionY;
   std::vector<RigidSums> rigidSums;
   std::vector<RigidMotion> rigidMotions;

@@ -21,6 +21,7 @@ enum class Stage : std::uint8_t {
   kBodyContacts,  ///< Particle-body contacts (with a BodyCoupling only).
   kWeights,
   kDepth,         ///< Solid groups' depth from their surface (when a group changed).
+  kMaterialContacts,  ///< Lists of the contacts each material stage acts on.
   kViscous,       ///< Viscous particles.
   kRepulsive,     ///< Repulsive particles of different groups.
   kPowder,        ///< Powder particles.
