@@ -33,7 +33,7 @@ ParticleSystem emptySystem(Vec2 gravity, std::int32_t threads = 1) {
 
 // A box of half extents (hw, hh) centred at `center`.
 GroupHandle addBox(ParticleSystem& system, float hw, float hh, Vec2 center, std::uint32_t flags,
-                   std::uint32_t groupFlags = 0, Vec2 velocity = {}, float angularVelocity = 0.0f) {
+                   std::uint32_t groupFlags = 0, Vec2 velocity = {}, float angularVelocity = 0.0f, Color color = {}) {
   const Shape box = Shape::box(hw, hh);
   ParticleGroupDef def;
   def.shape = &box;
@@ -42,6 +42,7 @@ GroupHandle addBox(ParticleSystem& system, float hw, float hh, Vec2 center, std:
   def.groupFlags = groupFlags;
   def.linearVelocity = velocity;
   def.angularVelocity = angularVelocity;
+  def.color = color;
   return system.createGroup(def);
 }
 
@@ -325,8 +326,8 @@ ParticleSystem mixedMaterials(std::int32_t threads) {
   scenes::WaterBoxOptions o;
   o.boxWidth = 4.0f, o.boxHeight = 2.0f, o.waterWidth = 0.6f, o.waterHeight = 0.6f, o.threads = threads;
   ParticleSystem system = scenes::makeWaterBox(o);
-  addBox(system, 0.25f, 0.3f, {1.0f, 0.6f}, kViscousParticle);
-  addBox(system, 0.25f, 0.3f, {1.6f, 0.6f}, kPowderParticle);
+  addBox(system, 0.25f, 0.3f, {1.0f, 0.6f}, kViscousParticle | kColorMixingParticle, 0, {}, 0.0f, {255, 0, 0, 255});
+  addBox(system, 0.25f, 0.3f, {1.6f, 0.6f}, kPowderParticle | kColorMixingParticle, 0, {}, 0.0f, {0, 0, 255, 255});
   addBox(system, 0.25f, 0.3f, {2.2f, 0.6f}, kTensileParticle | kRepulsiveParticle);
   addBox(system, 0.25f, 0.3f, {2.8f, 0.6f}, kElasticParticle, kSolidParticleGroup);
   addBox(system, 0.25f, 0.3f, {3.4f, 0.6f}, kSpringParticle, kSolidParticleGroup);
@@ -338,7 +339,7 @@ bool sameState(const ParticleSystem& a, const ParticleSystem& b) {
   auto same = [](auto x, auto y) { return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin()); };
   return same(a.positionX(), b.positionX()) && same(a.positionY(), b.positionY()) &&
          same(a.velocityX(), b.velocityX()) && same(a.velocityY(), b.velocityY()) &&
-         same(a.groupSlots(), b.groupSlots());
+         same(a.groupSlots(), b.groupSlots()) && same(a.colors(), b.colors());
 }
 
 TEST(Determinism, EveryMaterialBitIdenticalOnOneTwoAndThreeThreads) {

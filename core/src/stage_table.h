@@ -50,6 +50,7 @@ inline constexpr std::array<StageRequirement, kStageCount> kStageTable = {{
     {Stage::kPowder, kPowderParticle},
     {Stage::kTensile, kTensileParticle},
     {Stage::kEjection, kFeatureSolidGroups},
+    {Stage::kColorMixing, kColorMixingParticle},
     {Stage::kPressureField, 0},
     {Stage::kBodyPressure, kFeatureBodies},
     {Stage::kPressureDamping, 0},

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "body_solve.h"
+#include "color_mixing.h"
 #include "contacts.h"
 #include "integrate.h"
 #include "material_forces.h"
@@ -386,6 +387,18 @@ bool stageEjection(SystemState& s) {
   return true;
 }
 
+// Colours are cold: a current particle's colour is at coldOrder[i] once this step has
+// sorted (composeColdOrder of this substep has run), else at i.
+bool stageColorMixing(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::uint32_t* coldIndex = s.coldPending ? s.coldOrder.data() : nullptr;
+  const std::int32_t k = colorMixingFactor(s.def.colorMixingStrength);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    mixColors(s.tileContacts[t], p.flags.data(), coldIndex, p.color.data(), k);
+  });
+  return true;
+}
+
 // Pairs and triads are solved serially in creation order (LiquidFun's Gauss-Seidel); they
 // are few next to the contacts.
 bool stageElastic(SystemState& s) {
@@ -501,6 +514,7 @@ void buildSubstepGraph(SystemState& s) {
   const auto powder = job("powder", Stage::kPowder, stagePowder);
   const auto tensile = job("tensile", Stage::kTensile, stageTensile);
   const auto ejection = job("ejection", Stage::kEjection, stageEjection);
+  const auto colorMixing = job("colorMixing", Stage::kColorMixing, stageColorMixing);
   const auto field = job("pressureField", Stage::kPressureField, stagePressureField);
   const auto bodyPressure = job("bodyPressure", Stage::kBodyPressure, stageBodyPressure);
   const auto solve = job("pressureDamping", Stage::kPressureDamping, stagePressureDamping);
@@ -528,6 +542,9 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(tensile, powder);
   g.depend(ejection, tensile);
   g.depend(field, ejection);
+  // Colours only: beside the velocity stages, once the cold order of this substep is known.
+  g.depend(colorMixing, contacts);
+  g.depend(colorMixing, reorderCold);
   g.depend(bodyPressure, field);
   g.depend(solve, bodyPressure);
   g.depend(bodyDamping, solve);

@@ -88,6 +88,8 @@ std::string_view stageName(Stage stage) {
       return "tensile";
     case Stage::kEjection:
       return "ejection";
+    case Stage::kColorMixing:
+      return "colorMixing";
     case Stage::kPressureField:
       return "pressureField";
     case Stage::kBodyPressure:

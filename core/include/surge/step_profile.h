@@ -27,6 +27,7 @@ enum class Stage : std::uint8_t {
   kPowder,        ///< Powder particles.
   kTensile,       ///< Surface tension.
   kEjection,      ///< Solid groups pushed apart.
+  kColorMixing,   ///< Colours of touching colour-mixing particles mix.
   kPressureField,
   kBodyPressure,  ///< Pressure against bodies.
   kPressureDamping,
