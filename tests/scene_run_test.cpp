@@ -346,13 +346,13 @@ TEST(RunMp4, WithoutFfmpegItIsRefusedBeforeRunning) {
   EXPECT_EQ(frameCount(dir / "frames"), 0u) << "no frames: nothing ran";
   // The documented exit code is in `surge run --help`.
   CLI::App app;
-  cli::addRunCommand(app);
+  const cli::Command command = cli::addRunCommand(app);
   EXPECT_NE(app.get_subcommand("run")->help().find("4 --mp4 given but no ffmpeg on PATH"), std::string::npos);
 }
 
 TEST(RunMp4, NeedsFrames) {
   CLI::App app;
-  cli::addRunCommand(app);
+  const cli::Command command = cli::addRunCommand(app);  // Owns the options parse writes to.
   EXPECT_THROW(app.parse("run scene.json --mp4 a.mp4", false), CLI::RequiresError);
   std::ostringstream out, err;
   cli::RunOptions o = smallRun("dam_break.json", 1);

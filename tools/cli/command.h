@@ -8,8 +8,9 @@
 
 namespace surge::cli {
 
-/// A registered subcommand.
-struct Command {
+/// A registered subcommand. Keep it while the app parses: its options are bound to storage
+/// that `run` owns (hence [[nodiscard]]).
+struct [[nodiscard]] Command {
   CLI::App* app = nullptr;   ///< The CLI11 subcommand (parsed() tells whether it was chosen).
   std::function<int()> run;  ///< Runs it; returns the process exit code.
 };
