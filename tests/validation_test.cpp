@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rest_compression.h"
 #include "surge_front.h"
 #include "water_box.h"
 
@@ -77,23 +78,21 @@ TEST(Validation, WaterAtRestCompressesLikeLiquidFun) {
   options.threads = 2;
   ParticleSystem system = scenes::makeWaterBox(options);
   for (int step = 0; step < 600; ++step) system.step(1.0f / 60.0f, 3);
-  std::vector<float> heights;
+  std::uint32_t water = 0;
   double weightSum = 0.0;
   float maxSpeed = 0.0f;
   for (std::uint32_t i = 0; i < system.particleCount(); ++i) {
     if (system.flags()[i] & kWallParticle) continue;
-    heights.push_back(system.positionY()[i]);
+    ++water;
     weightSum += system.weights()[i];
     maxSpeed = std::max(maxSpeed, std::hypot(system.velocityX()[i], system.velocityY()[i]));
   }
-  ASSERT_EQ(heights.size(), 30380u);
-  std::sort(heights.begin(), heights.end());
-  const float surface = heights[static_cast<std::size_t>(0.99 * static_cast<double>(heights.size()))];
-  const float lattice = static_cast<float>(heights.size()) * 0.075f * 0.075f / (4.0f * w);
-  const float ratio = surface / lattice;
-  const double meanWeight = weightSum / static_cast<double>(heights.size());
+  ASSERT_EQ(water, 30380u);
+  // The measure `surge sweep` reports as rest_compression (tools/validation).
+  const double ratio = validation::restCompression(system, 4.0 * w);
+  const double meanWeight = weightSum / water;
   RecordProperty("surface_ratio", std::to_string(ratio));
-  EXPECT_NEAR(ratio, 0.64f, 0.05f);
+  EXPECT_NEAR(ratio, 0.64, 0.05);
   EXPECT_NEAR(meanWeight, 2.27, 0.3);
   EXPECT_LT(maxSpeed, 1.0f) << "not at rest after 10 s";
 }

@@ -15,10 +15,11 @@ add_library(surge_scene_file STATIC
 target_include_directories(surge_scene_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene_file)
 target_link_libraries(surge_scene_file PUBLIC surge::surge PRIVATE nlohmann_json::nlohmann_json muparser::muparser)
 
-# The dam-break front against Martin & Moyce (tools/data), shared by `surge sweep` and the tests.
-add_library(surge_validation STATIC validation/surge_front.cpp)
+# Validation measures shared by `surge sweep` and the tests: the dam-break front against
+# Martin & Moyce (tools/data) and the compression of water at rest.
+add_library(surge_validation STATIC validation/rest_compression.cpp validation/surge_front.cpp)
 target_include_directories(surge_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation)
-target_link_libraries(surge_validation PUBLIC surge_options)
+target_link_libraries(surge_validation PUBLIC surge::surge surge_options)
 target_compile_definitions(surge_validation PUBLIC SURGE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Comparison of benchmark result files (`surge bench --compare`), shared with the tests.
@@ -50,6 +51,7 @@ add_library(surge_cli_commands STATIC
   cli/body_outlines.cpp
   cli/demo_command.cpp
   cli/progress.cpp
+  cli/resolve_command.cpp
   cli/run_command.cpp
   cli/scene_metrics.cpp
   cli/sweep_command.cpp

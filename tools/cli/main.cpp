@@ -1,6 +1,7 @@
 // surge: the Surge command-line program. Subcommands:
 //   demo    water-box run with a JSON report and a picture
 //   run     a scene file (docs/scene-format.md): run it, print a JSON summary
+//   resolve a scene file's resolved form (overrides, expressions and defaults as numbers)
 //   bench   time the bundled scenes (Google-Benchmark-style JSON), or compare two results
 //   sweep   run time against error on the dam break (CSV)
 // Exit codes: 0 success, 2 bad arguments, 1 an error while running (message on stderr);
@@ -15,6 +16,7 @@
 #include "bench_command.h"
 #include "command.h"
 #include "demo_command.h"
+#include "resolve_command.h"
 #include "run_command.h"
 #include "surge/error.h"
 #include "sweep_command.h"
@@ -22,9 +24,9 @@
 int main(int argc, char** argv) {
   CLI::App app{"Surge: 2D particle engine"};
   app.require_subcommand(1);
-  const std::vector<surge::cli::Command> commands = {surge::cli::addDemoCommand(app), surge::cli::addRunCommand(app),
-                                                     surge::cli::addBenchCommand(app),
-                                                     surge::cli::addSweepCommand(app)};
+  const std::vector<surge::cli::Command> commands = {
+      surge::cli::addDemoCommand(app), surge::cli::addRunCommand(app), surge::cli::addResolveCommand(app),
+      surge::cli::addBenchCommand(app), surge::cli::addSweepCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "step_stats.h"
+#include "rest_compression.h"
 
 namespace surge::cli {
 namespace {
@@ -27,14 +27,7 @@ double parameterOr(const scenes::LoadedScene& scene, const char* name, double fa
 
 }  // namespace
 
-double surfaceHeight(const ParticleSystem& particles) {
-  std::vector<double> heights;
-  heights.reserve(particles.particleCount());
-  for (std::uint32_t i = 0; i < particles.particleCount(); ++i)
-    if (movable(particles.flags()[i]) && std::isfinite(particles.positionY()[i]))
-      heights.push_back(particles.positionY()[i]);
-  return quantile(heights, 0.99);
-}
+double surfaceHeight(const ParticleSystem& particles) { return validation::surfaceHeight(particles); }
 
 SceneHealth measureHealth(const scenes::LoadedScene& scene) {
   const ParticleSystem& p = *scene.particles;

@@ -24,7 +24,8 @@ SceneHealth measureHealth(const scenes::LoadedScene& scene);
 /// unknown name.
 nlohmann::ordered_json observe(const scenes::LoadedScene& scene, const std::string& name, double initialSurface);
 
-/// 99th percentile of particle heights (m): the water surface.
+/// 99th percentile of the heights of the particles that are not walls (m): the water
+/// surface (validation::surfaceHeight, shared with `surge sweep`'s rest tank).
 double surfaceHeight(const ParticleSystem& particles);
 
 }  // namespace surge::cli

@@ -1,17 +1,23 @@
 #include "sweep_command.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "assignments.h"
+#include "rest_compression.h"
 #include "scene_file.h"
 #include "scene_metrics.h"
 #include "step_stats.h"
@@ -28,6 +34,8 @@ struct SweepOptions {
   std::vector<int> threads = {1, 2};
   std::vector<std::string> kernels = {"simd", "scalar"};
   std::string csv = "time_vs_error.csv";
+  bool noRest = false;
+  double restTime = 12.0;  // Simulated seconds the rest tank settles.
 };
 
 // "1/60" or "0.0166".
@@ -96,6 +104,38 @@ double pathRms(const Trace& a, const Trace& b) {
   return n > 0 ? std::sqrt(sum / n) : 0.0;
 }
 
+// Rest runs with the same substeps are the same run: Surge's step divides dt by the
+// iterations in float (step_pipeline.cpp) and its results depend on that substep alone, so
+// e.g. 1/30 s x 4, 1/60 s x 2 and 1/120 s x 1 end in the same bits (tests/sweep_rest_test.cpp
+// checks it). The key: the float substep's bits and the number of substeps.
+using RestKey = std::pair<std::uint32_t, long>;
+
+RestKey restKey(double dt, int iterations, double seconds) {
+  const float substep = static_cast<float>(dt) / static_cast<float>(iterations);
+  return {std::bit_cast<std::uint32_t>(substep), std::lround(seconds / dt) * iterations};
+}
+
+// The scene file with its particles replaced by the rest tank's layer.
+std::string restTankJson(const std::filesystem::path& sceneFile) {
+  std::ifstream in(sceneFile);
+  if (!in) throw scenes::SceneError(sceneFile.filename().string() + ": cannot read the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::ordered_json scene;
+  try {
+    scene = nlohmann::ordered_json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw scenes::SceneError(sceneFile.filename().string() + ": invalid JSON: " + e.what());
+  }
+  if (!scene.is_object()) throw scenes::SceneError(sceneFile.filename().string() + ": not a JSON object");
+  scene.erase("particles");
+  scene.erase("emitters");
+  scene["groups"] = nlohmann::ordered_json::array(
+      {{{"shape", {{"type", "box"}, {"halfWidth", "2 * w"}, {"halfHeight", "w / 4"}, {"center", {"2 * w", "w / 4"}}}},
+        {"flags", {"water"}}}});
+  return scene.dump();
+}
+
 int runSweep(const SweepOptions& o) {
   const std::map<std::string, double> overrides = parseAssignments(o.set);
   const auto experiment =
@@ -105,13 +145,42 @@ int runSweep(const SweepOptions& o) {
   if (!csv) throw std::runtime_error("cannot write '" + o.csv + "'");
   csv << "# surge sweep: " << o.scene << "; E_MM: front RMS relative error against Martin & Moyce at T in [0.41, "
       << endT << "] before the far wall; E_fast_*: against the scalar one-thread run with the same dt and iterations "
-      << "(front and kinetic energy: RMS difference over the reference's RMS; com: RMS distance / w)\n";
+      << "(front and kinetic energy: RMS difference over the reference's RMS; com: RMS distance / w); ";
+  if (!o.noRest)
+    csv << "rest_compression: layer [0, 4w] x [0, w/2] settled " << o.restTime
+        << " s, surface (99th percentile of y) over N s^2 / (4w), one run per substep dt / iterations "
+           "(equal substeps give the same bits); E_rest = |rest_compression - 1|; rest_drift: (max - min) of the "
+           "surface over the last second (every step) / the final surface; rest_particles: the layer's count\n";
+  else
+    csv << "rest tank not run (--no-rest): rest columns empty\n";
   csv << "N,particles,dt,iterations,substep,threads,simd,ms_per_step,ms_per_sim_second,E_MM,E_fast_front,E_fast_ke,"
-         "E_fast_com,escaped\n";
+         "E_fast_com,escaped,rest_compression,E_rest,rest_drift,rest_particles\n";
+  // The rest tank runs with the fastest variant the sweep lists: all give the same bits.
+  const int restThreads = *std::max_element(o.threads.begin(), o.threads.end());
+  const bool restSimd = std::find(o.kernels.begin(), o.kernels.end(), "simd") != o.kernels.end();
+  std::map<RestKey, RestResult> restRuns;
   for (const std::string& dtText : o.dts) {
     const double dt = parseTime(dtText);
     for (int iterations : o.iterations) {
       const Trace exact = runTrace(o, overrides, dt, iterations, 1, false, endT);
+      std::optional<RestResult> rest;
+      if (!o.noRest) {
+        const RestKey key = restKey(dt, iterations, o.restTime);
+        const auto known = restRuns.find(key);
+        if (known != restRuns.end()) {
+          rest = known->second;
+          std::cerr << "dt " << dtText << " iterations " << iterations << ": rest compression " << rest->compression
+                    << " (the same substeps as an earlier rest run)\n";
+        } else {
+          const auto start = std::chrono::steady_clock::now();
+          scenes::LoadedScene tank = loadRestTank(o.scene, overrides, restThreads);
+          rest = settleRestTank(tank, dt, iterations, restSimd, o.restTime);
+          restRuns.emplace(key, *rest);
+          std::cerr << "dt " << dtText << " iterations " << iterations << ": rest compression " << rest->compression
+                    << " (surface range over the last second " << rest->drift << "), "
+                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+        }
+      }
       for (int threads : o.threads) {
         for (const std::string& kernels : o.kernels) {
           const bool simd = kernels == "simd";
@@ -123,7 +192,13 @@ int runSweep(const SweepOptions& o) {
               << msPerStep << ',' << msPerStep / dt << ',' << validation::frontRmsError(t.front, experiment, wallZ)
               << ',' << relativeRms(frontZ(t), frontZ(exact)) << ','
               << relativeRms(t.kineticEnergy, exact.kineticEnergy) << ',' << pathRms(t, exact) << ',' << t.escaped
-              << '\n';
+              << ',';
+          if (rest)
+            csv << rest->compression << ',' << std::abs(rest->compression - 1.0) << ',' << rest->drift << ','
+                << rest->particles;
+          else
+            csv << ",,,";
+          csv << '\n';
           std::cerr << "dt " << dtText << " iterations " << iterations << " threads " << threads << ' ' << kernels
                     << ": " << msPerStep << " ms/step\n";
         }
@@ -134,6 +209,34 @@ int runSweep(const SweepOptions& o) {
 }
 
 }  // namespace
+
+scenes::LoadedScene loadRestTank(const std::filesystem::path& sceneFile, const std::map<std::string, double>& overrides,
+                                 int threads) {
+  return scenes::parseScene(restTankJson(sceneFile), sceneFile.filename().string(), overrides, threads);
+}
+
+RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds) {
+  tank.dt = static_cast<float>(dt);
+  tank.particleIterations = iterations;
+  tank.particles->setSimdEnabled(simd);
+  const long steps = std::lround(seconds / dt), lastSecond = std::lround(1.0 / dt);
+  // The surface after every step of the last second: the tank's vertical oscillation has a
+  // period near 1 s, so two samples 1 s apart could miss it.
+  double low = 1e300, high = -1e300;
+  for (long step = 1; step <= steps; ++step) {
+    tank.step();
+    if (step > steps - lastSecond) {
+      const double surface = validation::surfaceHeight(*tank.particles);
+      low = std::min(low, surface), high = std::max(high, surface);
+    }
+  }
+  RestResult r;
+  r.particles = tank.particles->particleCount();
+  r.compression = validation::restCompression(*tank.particles, 4.0 * tank.parameters.at("w"));
+  const double surface = validation::surfaceHeight(*tank.particles);
+  r.drift = steps >= lastSecond && surface > 0.0 ? (high - low) / surface : 0.0;
+  return r;
+}
 
 Command addSweepCommand(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
@@ -155,6 +258,10 @@ Command addSweepCommand(CLI::App& app) {
       ->check(CLI::IsMember({"simd", "scalar"}))
       ->capture_default_str();
   sweep->add_option("--csv", o->csv, "Output CSV")->capture_default_str();
+  sweep->add_option("--rest-time", o->restTime, "Simulated seconds the rest tank settles")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  sweep->add_flag("--no-rest", o->noRest, "Skip the rest tank (rest columns left empty)");
   return {sweep, [o] { return runSweep(*o); }};
 }
 

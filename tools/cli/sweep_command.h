@@ -4,12 +4,43 @@
 /// iteration count, thread count and kernel choice, runs the scene to T = 3.33 (Martin &
 /// Moyce's units) and writes one CSV row: ms per step and per simulated second, the front's
 /// RMS error against Martin & Moyce, and the fast path's error against the exact path (the
-/// scalar, one-thread run with the same dt and iterations).
+/// scalar, one-thread run with the same dt and iterations). Unless `--no-rest`, it also
+/// settles a rest tank (loadRestTank, settleRestTank) and adds its compression to the rows
+/// of that dt and iteration count. One rest run serves every thread count and kernel choice,
+/// and every configuration with the same substep: those all give the same bits.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
 
 #include "command.h"
+#include "scene_file.h"
 
 namespace surge::cli {
 
 Command addSweepCommand(CLI::App& app);
+
+/// The rest tank: the dam-break scene file's world and container with its particles
+/// replaced by one water layer [0, 4w] x [0, w/2] on the lattice (w the scene's parameter).
+/// For dam_break that is its block's N particles spread over the container's width (the
+/// block [0, w] x [0, 2w] holds N s^2 = 2 w^2), the shape of LiquidFun's bodies scene without
+/// the bodies. `threads` (> 0) replaces world.threads. Throws scenes::SceneError as loadScene
+/// does (a file without the parameter w fails on the layer's expressions).
+scenes::LoadedScene loadRestTank(const std::filesystem::path& sceneFile,
+                                 const std::map<std::string, double>& overrides = {}, int threads = 0);
+
+/// What settling the rest tank gives.
+struct RestResult {
+  double compression = 0.0;  ///< Surface (99th percentile of y) over the lattice height N s^2 / (4w).
+  /// (max - min) of the surface over the last second, after every step, over the final
+  /// surface; 0 for a run shorter than 1 s.
+  double drift = 0.0;
+  std::uint32_t particles = 0;
+};
+
+/// Steps the rest tank for `seconds` of simulated time (round(seconds / dt) steps of dt with
+/// `iterations` particle iterations; SIMD kernels as `simd`) and measures it.
+RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds);
 
 }  // namespace surge::cli

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -90,6 +91,15 @@ double Expressions::evaluate(const std::string& expression, bool requireFinite) 
   return value;
 }
 
+bool Expressions::uses(const std::string& expression, const std::string& name) const {
+  try {
+    parser_->SetExpr(expression);
+    return parser_->GetUsedVar().count(name) != 0;
+  } catch (const mu::Parser::exception_type&) {
+    return true;  // Not a valid expression: nothing is known about it.
+  }
+}
+
 // ---- Messages -------------------------------------------------------------------------
 
 void Context::fail(const std::string& path, const std::string& problem) const {
@@ -97,6 +107,78 @@ void Context::fail(const std::string& path, const std::string& problem) const {
   for (char& c : message)
     if (c == '\n' || c == '\r') c = ' ';  // One line, even for keys or expressions with line breaks.
   throw SceneError(message);
+}
+
+// ---- The resolved document ------------------------------------------------------------
+
+Json* Context::node(const std::string& path) const {
+  if (resolved_ == nullptr) return nullptr;
+  Json* at = resolved_;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '[') {  // "[INDEX]": an array element.
+      const std::size_t close = path.find(']', i);
+      const std::size_t index = std::stoul(path.substr(i + 1, close - i - 1));
+      if (!at->is_array()) *at = Json::array();
+      while (at->size() <= index) at->push_back(nullptr);
+      at = &(*at)[index];
+      i = close + 1;
+    } else {  // "KEY" or ".KEY": a member (keys are field names or identifiers: no '.', no '[').
+      if (path[i] == '.') ++i;
+      const std::size_t end = std::min(path.find_first_of(".[", i), path.size());
+      if (!at->is_object()) *at = Json::object();
+      at = &(*at)[path.substr(i, end - i)];
+      i = end;
+    }
+  }
+  return at;
+}
+
+void Context::record(const std::string& path, Json value) const {
+  if (Json* at = node(path)) *at = std::move(value);
+}
+
+void Context::recordObject(const std::string& path) const {
+  Json* at = node(path);
+  if (at != nullptr && at->is_null()) *at = Json::object();
+}
+
+void Context::recordArray(const std::string& path) const {
+  Json* at = node(path);
+  if (at != nullptr && at->is_null()) *at = Json::array();
+}
+
+void Context::orderRecorded(const std::string& path, const std::vector<std::string_view>& keys) const {
+  Json* at = node(path);
+  if (at == nullptr || !at->is_object()) return;
+  Json ordered = Json::object();
+  for (std::string_view key : keys) {
+    const auto it = at->find(key);
+    if (it != at->end()) ordered[std::string(key)] = *it;
+  }
+  for (const auto& item : at->items())
+    if (!ordered.contains(item.key())) ordered[item.key()] = item.value();  // None expected.
+  *at = std::move(ordered);
+}
+
+Json resolvedNumber(double value) {
+  constexpr double kExactIntegers = 9007199254740992.0;  // 2^53.
+  if (value == std::floor(value) && std::abs(value) < kExactIntegers && !(value == 0.0 && std::signbit(value)))
+    return static_cast<std::int64_t>(value);
+  return value;
+}
+
+Json resolvedFloat(float value) {
+  // Fewest significant digits first; each candidate is checked the way the loader reads
+  // it back (text -> double -> float), so the check, not a digit-count argument, is the proof.
+  for (int digits = 1; digits <= std::numeric_limits<float>::max_digits10; ++digits) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*g", digits, double{value});
+    const double candidate = std::strtod(text, nullptr);
+    if (static_cast<float>(candidate) == value && std::signbit(candidate) == std::signbit(value))
+      return resolvedNumber(candidate);
+  }
+  return resolvedNumber(double{value});  // Exact: every float is a double.
 }
 
 std::string typeName(const Json& json) {
@@ -118,7 +200,10 @@ std::string typeName(const Json& json) {
 
 // ---- Readers --------------------------------------------------------------------------
 
-double readNumber(const Context& ctx, const Json& json, const std::string& path) {
+namespace {
+
+// readNumber without recording (its callers record the value of their own type).
+double numberAt(const Context& ctx, const Json& json, const std::string& path) {
   if (json.is_number()) {
     const double value = json.get<double>();
     if (!std::isfinite(value)) ctx.fail(path, "must be finite");
@@ -133,34 +218,48 @@ double readNumber(const Context& ctx, const Json& json, const std::string& path)
   }
 }
 
+}  // namespace
+
+double readNumber(const Context& ctx, const Json& json, const std::string& path) {
+  const double value = numberAt(ctx, json, path);
+  ctx.record(path, resolvedNumber(value));
+  return value;
+}
+
 float readFloat(const Context& ctx, const Json& json, const std::string& path) {
-  const double value = readNumber(ctx, json, path);
+  const double value = numberAt(ctx, json, path);
   if (std::abs(value) > static_cast<double>(std::numeric_limits<float>::max()))
     ctx.fail(path, number(value) + " is out of the float range");
+  ctx.record(path, resolvedFloat(static_cast<float>(value)));
   return static_cast<float>(value);
 }
 
 std::int64_t readInteger(const Context& ctx, const Json& json, const std::string& path, std::int64_t lo,
                          std::int64_t hi) {
-  const double value = readNumber(ctx, json, path);
+  const double value = numberAt(ctx, json, path);
   if (value != std::floor(value)) ctx.fail(path, "must be an integer, not " + number(value));
   if (value < static_cast<double>(lo) || value > static_cast<double>(hi))
     ctx.fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " + number(value));
-  return static_cast<std::int64_t>(value);
+  const auto result = static_cast<std::int64_t>(value);
+  ctx.record(path, result);
+  return result;
 }
 
 bool readBool(const Context& ctx, const Json& json, const std::string& path) {
   if (!json.is_boolean()) ctx.fail(path, "must be true or false, not " + typeName(json));
+  ctx.record(path, json.get<bool>());
   return json.get<bool>();
 }
 
 std::string readString(const Context& ctx, const Json& json, const std::string& path) {
   if (!json.is_string()) ctx.fail(path, "must be a string, not " + typeName(json));
+  ctx.record(path, json);
   return json.get<std::string>();
 }
 
 const Json& requireArray(const Context& ctx, const Json& json, const std::string& path) {
   if (!json.is_array()) ctx.fail(path, "must be an array, not " + typeName(json));
+  ctx.recordArray(path);
   return json;
 }
 
@@ -215,6 +314,7 @@ const FlagTable& groupFlagTable() {
 std::uint32_t readFlags(const Context& ctx, const Json& json, const std::string& path, const FlagTable& table,
                         std::string_view what) {
   if (!json.is_array()) ctx.fail(path, "must be an array of " + std::string(what) + " names, not " + typeName(json));
+  ctx.recordArray(path);
   std::uint32_t bits = 0;
   for (std::size_t i = 0; i < json.size(); ++i) {
     const std::string name = readString(ctx, json[i], element(path, i));
@@ -245,17 +345,23 @@ const Json& emptyObject() {
   return empty;
 }
 
+const Json& emptyArray() {
+  static const Json empty = Json::array();
+  return empty;
+}
+
 // ---- ObjectReader ---------------------------------------------------------------------
 
 ObjectReader::ObjectReader(const Context& ctx, const Json& json, std::string path,
                            std::initializer_list<std::string_view> fields)
-    : ctx_(ctx), json_(json), path_(std::move(path)) {
+    : ctx_(ctx), json_(json), path_(std::move(path)), fields_(fields) {
   if (!json_.is_object()) ctx_.fail(path_.empty() ? "(top level)" : path_, "must be an object, not " + typeName(json_));
   for (const auto& item : json_.items()) {
     bool known = false;
     for (std::string_view field : fields) known = known || field == item.key();
     if (!known) ctx_.fail(member(path_, item.key()), "unknown field");
   }
+  ctx_.recordObject(path_);
 }
 
 const Json* ObjectReader::find(std::string_view key) const {
@@ -269,9 +375,14 @@ const Json& ObjectReader::require(std::string_view key) const {
   return *value;
 }
 
+// An absent optional field: its default is recorded as if it had been read.
+
 float ObjectReader::getFloat(std::string_view key, float fallback, Sign sign) const {
   const Json* value = find(key);
-  if (value == nullptr) return fallback;
+  if (value == nullptr) {
+    ctx_.record(path(key), resolvedFloat(fallback));
+    return fallback;
+  }
   const float result = readFloat(ctx_, *value, path(key));
   checkSign(ctx_, result, path(key), sign);
   return result;
@@ -279,7 +390,10 @@ float ObjectReader::getFloat(std::string_view key, float fallback, Sign sign) co
 
 double ObjectReader::getDouble(std::string_view key, double fallback, Sign sign) const {
   const Json* value = find(key);
-  if (value == nullptr) return fallback;
+  if (value == nullptr) {
+    ctx_.record(path(key), resolvedNumber(fallback));
+    return fallback;
+  }
   const double result = readNumber(ctx_, *value, path(key));
   checkSign(ctx_, result, path(key), sign);
   return result;
@@ -288,27 +402,49 @@ double ObjectReader::getDouble(std::string_view key, double fallback, Sign sign)
 std::int64_t ObjectReader::getInteger(std::string_view key, std::int64_t fallback, std::int64_t lo,
                                       std::int64_t hi) const {
   const Json* value = find(key);
-  return value == nullptr ? fallback : readInteger(ctx_, *value, path(key), lo, hi);
+  if (value != nullptr) return readInteger(ctx_, *value, path(key), lo, hi);
+  ctx_.record(path(key), fallback);
+  return fallback;
 }
 
 bool ObjectReader::getBool(std::string_view key, bool fallback) const {
   const Json* value = find(key);
-  return value == nullptr ? fallback : readBool(ctx_, *value, path(key));
+  if (value != nullptr) return readBool(ctx_, *value, path(key));
+  ctx_.record(path(key), fallback);
+  return fallback;
+}
+
+std::string ObjectReader::getString(std::string_view key, const std::string& fallback) const {
+  const Json* value = find(key);
+  if (value != nullptr) return readString(ctx_, *value, path(key));
+  ctx_.record(path(key), fallback);
+  return fallback;
 }
 
 Vec2 ObjectReader::getVec2(std::string_view key, Vec2 fallback) const {
   const Json* value = find(key);
-  return value == nullptr ? fallback : readVec2(ctx_, *value, path(key));
+  if (value != nullptr) return readVec2(ctx_, *value, path(key));
+  ctx_.record(path(key), Json::array({resolvedFloat(fallback.x), resolvedFloat(fallback.y)}));
+  return fallback;
 }
 
 Color ObjectReader::getColor(std::string_view key, Color fallback) const {
   const Json* value = find(key);
-  return value == nullptr ? fallback : readColor(ctx_, *value, path(key));
+  if (value != nullptr) return readColor(ctx_, *value, path(key));
+  ctx_.record(path(key), Json::array({fallback.r, fallback.g, fallback.b, fallback.a}));
+  return fallback;
 }
 
 std::uint32_t ObjectReader::getFlags(std::string_view key, const FlagTable& table, std::string_view what) const {
   const Json* value = find(key);
-  return value == nullptr ? 0u : readFlags(ctx_, *value, path(key), table, what);
+  if (value != nullptr) return readFlags(ctx_, *value, path(key), table, what);
+  ctx_.record(path(key), Json::array());  // No flags: water.
+  return 0u;
+}
+
+const Json& ObjectReader::getArray(std::string_view key) const {
+  const Json* value = find(key);
+  return requireArray(ctx_, value == nullptr ? emptyArray() : *value, path(key));
 }
 
 }  // namespace surge::scenes::detail

@@ -40,6 +40,8 @@ TimeExpression& TimeExpression::operator=(TimeExpression&&) noexcept = default;
 
 const std::string& TimeExpression::text() const { return impl_->text; }
 
+bool TimeExpression::usesTime() const { return impl_->expressions.uses(impl_->text, "t"); }
+
 double TimeExpression::operator()(double t) const {
   impl_->expressions.define("t", t);
   const double value = impl_->expressions.evaluate(impl_->text, /*requireFinite=*/false);

@@ -26,6 +26,8 @@ class TimeExpression {
   TimeExpression& operator=(TimeExpression&&) noexcept;
 
   const std::string& text() const;
+  /// Whether the expression uses t (false for a constant one such as "A * omega").
+  bool usesTime() const;
   /// The value at time t; throws std::runtime_error ("at t = T: the value inf is not finite").
   double operator()(double t) const;
 

@@ -114,8 +114,10 @@ Json parseJson(const Context& ctx, std::string_view text) {
   }
 }
 
+// Resolved: "parameters" with the final values (after overrides), "derived" with their values.
 void readParameters(Context& ctx, const ObjectReader& top, const std::map<std::string, double>& overrides) {
   std::set<std::string> declared;
+  ctx.recordObject("parameters");
   if (const Json* parameters = top.find("parameters")) {
     if (!parameters->is_object()) ctx.fail("parameters", "must be an object, not " + detail::typeName(*parameters));
     for (const auto& item : parameters->items()) {
@@ -137,7 +139,9 @@ void readParameters(Context& ctx, const ObjectReader& top, const std::map<std::s
     }
     if (!std::isfinite(value)) ctx.fail("parameters", "override of \"" + name + "\" is not finite");
     ctx.expressions.define(name, value);
+    ctx.record(member("parameters", name), detail::resolvedNumber(value));
   }
+  ctx.recordObject("derived");
   if (const Json* derived = top.find("derived")) {
     if (!derived->is_object()) ctx.fail("derived", "must be an object, not " + detail::typeName(*derived));
     for (const auto& item : derived->items()) {
@@ -225,9 +229,7 @@ std::unique_ptr<ParticleSystem> createParticleSystem(const Context& ctx, const P
 }
 
 void createGroups(const Context& ctx, const ObjectReader& top, ParticleSystem& particles) {
-  const Json* groups = top.find("groups");
-  if (groups == nullptr) return;
-  detail::requireArray(ctx, *groups, "groups");
+  const Json* groups = &top.getArray("groups");
   for (std::size_t i = 0; i < groups->size(); ++i) {
     const std::string path = element("groups", i);
     const ObjectReader g(ctx, (*groups)[i], path,
@@ -256,9 +258,7 @@ void createGroups(const Context& ctx, const ObjectReader& top, ParticleSystem& p
 }
 
 void createParticles(const Context& ctx, const ObjectReader& top, ParticleSystem& particles) {
-  const Json* list = top.find("particles");
-  if (list == nullptr) return;
-  detail::requireArray(ctx, *list, "particles");
+  const Json* list = &top.getArray("particles");
   for (std::size_t i = 0; i < list->size(); ++i) {
     const std::string path = element("particles", i);
     const ObjectReader p(ctx, (*list)[i], path, {"position", "velocity", "flags", "color", "lifetime"});
@@ -279,9 +279,7 @@ void createParticles(const Context& ctx, const ObjectReader& top, ParticleSystem
 // "emitters": checked now, run by LoadedScene::step().
 std::vector<Emitter> readEmitters(const Context& ctx, const ObjectReader& top) {
   std::vector<Emitter> emitters;
-  const Json* list = top.find("emitters");
-  if (list == nullptr) return emitters;
-  detail::requireArray(ctx, *list, "emitters");
+  const Json* list = &top.getArray("emitters");
   for (std::size_t i = 0; i < list->size(); ++i) {
     const std::string path = element("emitters", i);
     const ObjectReader e(ctx, (*list)[i], path,
@@ -328,9 +326,7 @@ std::vector<Emitter> readEmitters(const Context& ctx, const ObjectReader& top) {
 }
 
 void readObservables(const Context& ctx, const ObjectReader& top, LoadedScene& scene) {
-  const Json* list = top.find("observables");
-  if (list == nullptr) return;
-  detail::requireArray(ctx, *list, "observables");
+  const Json* list = &top.getArray("observables");
   std::string valid;
   for (std::string_view name : observableNames()) valid += (valid.empty() ? "" : ", ") + std::string(name);
   for (std::size_t i = 0; i < list->size(); ++i) {
@@ -382,9 +378,12 @@ void LoadedScene::step() {
   bridge->step(dt, velocityIterations, positionIterations, particleIterations);
 }
 
-LoadedScene parseScene(std::string_view json, std::string_view sourceName,
-                       const std::map<std::string, double>& overrides, int threads) {
-  Context ctx{std::string(sourceName)};
+namespace {
+
+// parseScene, and when `resolved` is given the resolved form written into it by the readers.
+LoadedScene buildScene(std::string_view json, std::string_view sourceName,
+                       const std::map<std::string, double>& overrides, int threads, Json* resolved) {
+  Context ctx{std::string(sourceName), resolved};
   const Json doc = parseJson(ctx, json);
   if (!doc.is_object()) ctx.fail("(top level)", "must be an object, not " + detail::typeName(doc));
 
@@ -402,8 +401,7 @@ LoadedScene parseScene(std::string_view json, std::string_view sourceName,
   LoadedScene scene;
   scene.name = detail::readString(ctx, top.require("name"), "name");
   if (scene.name.empty()) ctx.fail("name", "must not be empty");
-  if (const Json* description = top.find("description"))
-    scene.description = detail::readString(ctx, *description, "description");
+  scene.description = top.getString("description", "");
 
   readParameters(ctx, top, overrides);
 
@@ -440,19 +438,42 @@ LoadedScene parseScene(std::string_view json, std::string_view sourceName,
   }
   readObservables(ctx, top, scene);
 
+  top.orderRecorded();  // "bodies" were read before "groups" (the world is built first).
   scene.parameters = ctx.expressions.values();
   scene.bridge = std::make_unique<box2d::Bridge>(*scene.particles, *scene.world);
   return scene;
 }
 
-LoadedScene loadScene(const std::filesystem::path& file, const std::map<std::string, double>& overrides, int threads) {
+std::string readFile(const std::filesystem::path& file) {
   const std::string name = file.filename().string();
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError(name + ": cannot open " + file.string());
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw SceneError(name + ": cannot read " + file.string());
-  return parseScene(text.str(), name, overrides, threads);
+  return text.str();
+}
+
+}  // namespace
+
+LoadedScene parseScene(std::string_view json, std::string_view sourceName,
+                       const std::map<std::string, double>& overrides, int threads) {
+  return buildScene(json, sourceName, overrides, threads, nullptr);
+}
+
+LoadedScene loadScene(const std::filesystem::path& file, const std::map<std::string, double>& overrides, int threads) {
+  return parseScene(readFile(file), file.filename().string(), overrides, threads);
+}
+
+std::string resolveSceneText(std::string_view json, std::string_view sourceName,
+                             const std::map<std::string, double>& overrides) {
+  Json resolved = Json::object();
+  (void)buildScene(json, sourceName, overrides, 0, &resolved);  // Built in full: every check runs.
+  return resolved.dump(2) + "\n";
+}
+
+std::string resolveScene(const std::filesystem::path& file, const std::map<std::string, double>& overrides) {
+  return resolveSceneText(readFile(file), file.filename().string(), overrides);
 }
 
 }  // namespace surge::scenes

@@ -5,6 +5,8 @@
 /// parseScene / loadScene check the whole file (unknown fields, types, ranges, shapes Box2D
 /// would assert on) and build a runnable scene, or throw a SceneError naming the file, the
 /// JSON path of the bad value and the problem.
+/// resolveScene / resolveSceneText write the resolved form: the same scene with every
+/// override, expression and default spelled out as a number.
 
 #include <box2d/b2_world.h>
 
@@ -76,5 +78,26 @@ LoadedScene parseScene(std::string_view json, std::string_view sourceName,
 /// @throws SceneError also when the file cannot be read.
 LoadedScene loadScene(const std::filesystem::path& file, const std::map<std::string, double>& overrides = {},
                       int threads = 0);
+
+/// The resolved form of a scene (docs/scene-format.md, "The resolved form"): the same
+/// format "surge-scene-1", as JSON text (2-space indent, a final newline), that builds the
+/// same scene bit for bit with no overrides:
+///  - `overrides` applied; "parameters" keep their final values and "derived" their values,
+///    as plain numbers (for reference, and for the motion expressions that use them);
+///  - every other number evaluated: an expression string becomes the number the loader
+///    used (a float field the shortest decimal that reads back to the same float, an
+///    integer an integer), except motion expressions that use t, which stay as they are;
+///  - every field the loader reads written out, absent ones with the default it used, in
+///    the order of docs/scene-format.md. Fields whose absence means "none" (bounds, motion
+///    and its components, an emitter's stop) stay absent.
+/// The scene is built in full (and discarded), so a file is refused exactly as parseScene
+/// refuses it. Resolving a resolved text gives the same text.
+/// @throws SceneError for any invalid input.
+std::string resolveSceneText(std::string_view json, std::string_view sourceName,
+                             const std::map<std::string, double>& overrides = {});
+
+/// Reads the file and calls resolveSceneText with its file name as sourceName.
+/// @throws SceneError also when the file cannot be read.
+std::string resolveScene(const std::filesystem::path& file, const std::map<std::string, double>& overrides = {});
 
 }  // namespace surge::scenes

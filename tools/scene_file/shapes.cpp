@@ -96,6 +96,7 @@ void checkBox2DPolygon(const Context& ctx, const ShapeSpec& spec) {
 b2Vec2 b2(Vec2 v) { return {v.x, v.y}; }
 
 // A number or an expression of t (a number is kept exactly: %.17g round-trips a double).
+// Resolved: an expression that uses t as it is, any other as its value.
 TimeExpression readTimeExpression(const Context& ctx, const Json& json, const std::string& path) {
   std::string text;
   if (json.is_number()) {
@@ -108,7 +109,9 @@ TimeExpression readTimeExpression(const Context& ctx, const Json& json, const st
     ctx.fail(path, "must be a number or an expression string, not " + typeName(json));
   }
   try {
-    return TimeExpression(text, ctx.expressions.values());
+    TimeExpression expression(text, ctx.expressions.values());
+    if (json.is_string()) ctx.record(path, expression.usesTime() ? Json(text) : resolvedNumber(expression(0.0)));
+    return expression;
   } catch (const std::runtime_error& e) {
     ctx.fail(path, "bad expression \"" + text + "\": " + e.what());
   }
@@ -172,6 +175,7 @@ ShapeSpec readShape(const Context& ctx, const Json& json, const std::string& pat
     spec.type = ShapeSpec::Type::kChain;
     spec.loop = shape.getBool("loop", false);
     spec.vertices = readVertices(ctx, shape, spec.loop ? 3 : 2);
+    shape.orderRecorded();  // "loop" was read first.
   } else {
     ctx.fail(member(path, "type"), "unknown shape type \"" + type + "\" (valid: box, circle, polygon, edge, chain)");
   }
@@ -250,29 +254,22 @@ void createFixture(const Context& ctx, b2Body& body, const ShapeSpec& spec, b2Fi
 
 std::vector<BodyMotion> createBodies(const Context& ctx, const ObjectReader& top, b2World& world) {
   std::vector<BodyMotion> motions;
-  const Json* bodies = top.find("bodies");
-  if (bodies == nullptr) return motions;
-  requireArray(ctx, *bodies, "bodies");
+  const Json* bodies = &top.getArray("bodies");
   for (std::size_t i = 0; i < bodies->size(); ++i) {
     const std::string path = element("bodies", i);
     const ObjectReader b(ctx, (*bodies)[i], path,
                          {"type", "position", "angle", "linearVelocity", "angularVelocity", "fixedRotation", "bullet",
                           "fixtures", "motion"});
     b2BodyDef def;
-    def.type = b2_staticBody;
-    std::string typeName = "static";
-    if (const Json* type = b.find("type")) {
-      const std::string name = readString(ctx, *type, b.path("type"));
-      typeName = name;
-      if (name == "static") {
-        def.type = b2_staticBody;
-      } else if (name == "kinematic") {
-        def.type = b2_kinematicBody;
-      } else if (name == "dynamic") {
-        def.type = b2_dynamicBody;
-      } else {
-        ctx.fail(b.path("type"), "unknown body type \"" + name + "\" (valid: static, kinematic, dynamic)");
-      }
+    const std::string typeName = b.getString("type", "static");
+    if (typeName == "static") {
+      def.type = b2_staticBody;
+    } else if (typeName == "kinematic") {
+      def.type = b2_kinematicBody;
+    } else if (typeName == "dynamic") {
+      def.type = b2_dynamicBody;
+    } else {
+      ctx.fail(b.path("type"), "unknown body type \"" + typeName + "\" (valid: static, kinematic, dynamic)");
     }
     def.position = b2(b.getVec2("position", {}));
     def.angle = b.getFloat("angle", 0.0f);
@@ -288,26 +285,24 @@ std::vector<BodyMotion> createBodies(const Context& ctx, const ObjectReader& top
       b2FixtureDef def;
     };
     std::vector<Fixture> fixtures;
-    if (const Json* list = b.find("fixtures")) {
-      requireArray(ctx, *list, b.path("fixtures"));
-      for (std::size_t k = 0; k < list->size(); ++k) {
-        const std::string fpath = element(b.path("fixtures"), k);
-        const ObjectReader f(ctx, (*list)[k], fpath,
-                             {"shape", "density", "friction", "restitution", "isSensor", "filter"});
-        Fixture fixture;
-        fixture.shape = readShape(ctx, f.require("shape"), f.path("shape"));
-        fixture.def.density = f.getFloat("density", 0.0f, Sign::kNonNegative);
-        fixture.def.friction = f.getFloat("friction", 0.2f, Sign::kNonNegative);
-        fixture.def.restitution = f.getFloat("restitution", 0.0f, Sign::kNonNegative);
-        fixture.def.isSensor = f.getBool("isSensor", false);
-        if (const Json* filter = f.find("filter")) {
-          const ObjectReader fl(ctx, *filter, f.path("filter"), {"categoryBits", "maskBits", "groupIndex"});
-          fixture.def.filter.categoryBits = static_cast<std::uint16_t>(fl.getInteger("categoryBits", 1, 0, 0xFFFF));
-          fixture.def.filter.maskBits = static_cast<std::uint16_t>(fl.getInteger("maskBits", 0xFFFF, 0, 0xFFFF));
-          fixture.def.filter.groupIndex = static_cast<std::int16_t>(fl.getInteger("groupIndex", 0, -32768, 32767));
-        }
-        fixtures.push_back(std::move(fixture));
-      }
+    const Json& list = b.getArray("fixtures");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string fpath = element(b.path("fixtures"), k);
+      const ObjectReader f(ctx, list[k], fpath, {"shape", "density", "friction", "restitution", "isSensor", "filter"});
+      Fixture fixture;
+      fixture.shape = readShape(ctx, f.require("shape"), f.path("shape"));
+      fixture.def.density = f.getFloat("density", 0.0f, Sign::kNonNegative);
+      fixture.def.friction = f.getFloat("friction", 0.2f, Sign::kNonNegative);
+      fixture.def.restitution = f.getFloat("restitution", 0.0f, Sign::kNonNegative);
+      fixture.def.isSensor = f.getBool("isSensor", false);
+      // An absent filter reads as {}: its defaults are Box2D's b2Filter defaults.
+      const Json* filter = f.find("filter");
+      const ObjectReader fl(ctx, filter == nullptr ? emptyObject() : *filter, f.path("filter"),
+                            {"categoryBits", "maskBits", "groupIndex"});
+      fixture.def.filter.categoryBits = static_cast<std::uint16_t>(fl.getInteger("categoryBits", 1, 0, 0xFFFF));
+      fixture.def.filter.maskBits = static_cast<std::uint16_t>(fl.getInteger("maskBits", 0xFFFF, 0, 0xFFFF));
+      fixture.def.filter.groupIndex = static_cast<std::int16_t>(fl.getInteger("groupIndex", 0, -32768, 32767));
+      fixtures.push_back(std::move(fixture));
     }
     std::optional<BodyMotion> motion;
     if (const Json* json = b.find("motion")) {
