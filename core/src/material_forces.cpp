@@ -65,16 +65,32 @@ bool ejectionGate(const std::int32_t* group, std::uint32_t a, std::uint32_t b) {
 
 void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group,
                           const float* depth, std::uint32_t features, MaterialContacts& out) {
-  out.viscous.clear(), out.powder.clear(), out.repulsive.clear(), out.tensile.clear(), out.ejection.clear();
-  const bool ejection = group != nullptr && depth != nullptr;
+  // Room for every contact up front (the lists only grow), then plain stores: this pass
+  // runs every substep over every contact.
+  const std::size_t n = contacts.size();
+  AlignedArray<std::uint32_t>* lists[] = {&out.viscous, &out.powder, &out.repulsive, &out.tensile, &out.ejection};
+  for (AlignedArray<std::uint32_t>* list : lists) list->reserve(n);
+  std::uint32_t* viscous = out.viscous.data();
+  std::uint32_t* powder = out.powder.data();
+  std::uint32_t* repulsive = out.repulsive.data();
+  std::uint32_t* tensile = out.tensile.data();
+  std::uint32_t* ejection = out.ejection.data();
+  std::size_t nv = 0, np = 0, nr = 0, nt = 0, ne = 0;
+  const bool solids = group != nullptr && depth != nullptr;
+  const bool wantsGroups = solids || (features & kRepulsiveParticle) != 0;
   forEachContact(contacts, ContactSelection{}, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
     const auto slot = static_cast<std::uint32_t>(c);
-    if ((features & kViscousParticle) && viscousGate(flags, a, b)) out.viscous.push_back(slot);
-    if ((features & kPowderParticle) && powderGate(flags, a, b, contacts.weight[c])) out.powder.push_back(slot);
-    if ((features & kRepulsiveParticle) && repulsiveGate(flags, group, a, b)) out.repulsive.push_back(slot);
-    if ((features & kTensileParticle) && tensileGate(flags, a, b)) out.tensile.push_back(slot);
-    if (ejection && ejectionGate(group, a, b) && depth[a] + depth[b] > 0.0f) out.ejection.push_back(slot);
+    // The gates of the kernels, with each particle's flags read once.
+    const std::uint32_t either = (flags[a] | flags[b]) & features;
+    const bool otherGroup = wantsGroups && group[a] != group[b];
+    viscous[nv] = slot, nv += (either & kViscousParticle) != 0;
+    powder[np] = slot, np += (either & kPowderParticle) != 0 && contacts.weight[c] > kPowderMinWeight;
+    repulsive[nr] = slot, nr += (either & kRepulsiveParticle) != 0 && otherGroup;
+    tensile[nt] = slot, nt += (either & kTensileParticle) != 0;
+    ejection[ne] = slot, ne += solids && otherGroup && depth[a] + depth[b] > 0.0f;
   });
+  out.viscous.resize(nv), out.powder.resize(np), out.repulsive.resize(nr), out.tensile.resize(nt);
+  out.ejection.resize(ne);
 }
 
 void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
