@@ -13,21 +13,14 @@
 #include <vector>
 
 #include "scene_file.h"
+#include "scene_text.h"
 #include "state_hash.h"
 
 namespace surge::scenes {
 namespace {
 
-std::string scene(const std::string& fields) { return R"({"format": "surge-scene-1", "name": "t", )" + fields + "}"; }
-
-std::string errorOf(const std::string& json) {
-  try {
-    parseScene(json, "t.json");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::errorOf;
+using testing::scene;
 
 // A scene of just `emitters` (JSON array text), no gravity so positions stay put, dt 1/60.
 std::string emitterScene(const std::string& emitters, const std::string& more = "") {

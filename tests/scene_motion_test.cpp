@@ -9,20 +9,13 @@
 #include <string>
 
 #include "scene_file.h"
+#include "scene_text.h"
 
 namespace surge::scenes {
 namespace {
 
-std::string scene(const std::string& fields) { return R"({"format": "surge-scene-1", "name": "t", )" + fields + "}"; }
-
-std::string errorOf(const std::string& json) {
-  try {
-    parseScene(json, "t.json");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::errorOf;
+using testing::scene;
 
 // One body of `type` with `fields` (JSON members) and a small box fixture.
 std::string bodyScene(const std::string& type, const std::string& fields, const std::string& top = "") {
