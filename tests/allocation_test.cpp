@@ -199,3 +199,38 @@ TEST(Allocation, SteadyStateStepsAllocateNothingTwoThreads) {
 
 }  // namespace
 }  // namespace surge
+
+namespace surge {
+namespace {
+
+// Every material stage at once (lists, tension sums, static pressure, depth, rigid sums,
+// pairs and triads remapped through the sort) allocates nothing once warmed up.
+TEST(Allocation, EveryMaterialStepsAllocateNothing) {
+  scenes::WaterBoxOptions options;
+  options.boxWidth = 4.0f, options.boxHeight = 2.0f, options.waterWidth = 0.6f, options.waterHeight = 0.6f;
+  options.threads = 2;
+  ParticleSystem system = scenes::makeWaterBox(options);
+  const std::uint32_t flags[] = {kViscousParticle | kColorMixingParticle, kPowderParticle,
+                                 kTensileParticle | kRepulsiveParticle, kElasticParticle, kSpringParticle,
+                                 kStaticPressureParticle};
+  for (int k = 0; k < 6; ++k) {
+    const Shape box = Shape::box(0.2f, 0.25f);
+    ParticleGroupDef def;
+    def.shape = &box;
+    def.position = {1.0f + 0.5f * static_cast<float>(k), 0.5f};
+    def.flags = flags[k];
+    def.groupFlags = (k == 3 || k == 4) ? std::uint32_t{kSolidParticleGroup} : 0u;
+    def.color = {static_cast<std::uint8_t>(40 * k), 0, 0, 255};
+    system.createGroup(def);
+  }
+  const Shape rigid = Shape::box(0.3f, 0.1f);
+  ParticleGroupDef boat;
+  boat.shape = &rigid;
+  boat.position = {2.0f, 1.4f};
+  boat.groupFlags = kRigidParticleGroup | kSolidParticleGroup;
+  system.createGroup(boat);
+  expectNoAllocationsInSteadyState(system, 3, 60);
+}
+
+}  // namespace
+}  // namespace surge

@@ -57,9 +57,10 @@ float groupWidth(const ParticleSystem& system, GroupHandle group) {
   return hi - lo;
 }
 
-constexpr Stage kMaterialStages[] = {Stage::kDepth,   Stage::kViscous, Stage::kRepulsive, Stage::kPowder,
-                                     Stage::kTensile, Stage::kEjection, Stage::kElastic,  Stage::kSpring,
-                                     Stage::kRigid};
+constexpr Stage kMaterialStages[] = {Stage::kDepth,       Stage::kViscous,        Stage::kRepulsive,
+                                     Stage::kPowder,      Stage::kTensile,        Stage::kEjection,
+                                     Stage::kColorMixing, Stage::kStaticPressure, Stage::kElastic,
+                                     Stage::kSpring,      Stage::kRigid};
 
 TEST(GroupMaterials, WaterSceneRunsNoMaterialStage) {
   scenes::WaterBoxOptions o;
@@ -80,6 +81,7 @@ TEST(GroupMaterials, EachFlagRunsItsStageEverySubstep) {
       {kTensileParticle, 0, Stage::kTensile},     {kRepulsiveParticle, 0, Stage::kRepulsive},
       {kSpringParticle, 0, Stage::kSpring},       {kElasticParticle, 0, Stage::kElastic},
       {0, kSolidParticleGroup, Stage::kEjection}, {0, kRigidParticleGroup, Stage::kRigid},
+      {kColorMixingParticle, 0, Stage::kColorMixing}, {kStaticPressureParticle, 0, Stage::kStaticPressure},
   };
   for (const Case& c : cases) {
     ParticleSystem system = emptySystem({0.0f, -10.0f});
@@ -321,12 +323,44 @@ TEST(GroupMaterials, ViscousWaterSpreadsSlowerThanWater) {
   EXPECT_LT(front[1], front[0] - 0.05f);
 }
 
+// 99th percentile of the heights of a group's particles.
+float surfaceOf(const ParticleSystem& system, GroupHandle group) {
+  std::vector<float> y;
+  for (ParticleHandle h : system.groupParticles(group)) y.push_back(system.position(h).y);
+  std::sort(y.begin(), y.end());
+  return y[static_cast<std::size_t>(0.99 * static_cast<double>(y.size() - 1))];
+}
+
+// LiquidFun's measured effect (anchors: a settled 10k tank's surface at 1.04 of the lattice
+// height with static pressure, 0.74 without): static pressure holds a tank up against its
+// own weight; without it the layer sinks into itself.
+TEST(GroupMaterials, StaticPressureHoldsASettledLayerUp) {
+  float surface[2];
+  float lattice = 0.0f;
+  for (int withStatic = 0; withStatic < 2; ++withStatic) {
+    scenes::WaterBoxOptions o;
+    o.boxWidth = 2.0f, o.boxHeight = 2.0f, o.waterWidth = 0.1f, o.waterHeight = 0.1f;
+    ParticleSystem system = scenes::makeWaterBox(o);
+    const GroupHandle g = addBox(system, 0.95f, 0.4f, {1.0f, 0.45f},
+                                 withStatic ? std::uint32_t{kStaticPressureParticle} : 0u);
+    lattice = surfaceOf(system, g);
+    for (int k = 0; k < 300; ++k) system.step(kTimeStep, 3);
+    surface[withStatic] = surfaceOf(system, g);
+    for (float v : system.velocityY()) ASSERT_TRUE(std::isfinite(v));
+  }
+  EXPECT_LT(surface[0], 0.9f * lattice) << "plain water should sink into itself";
+  EXPECT_GT(surface[1], surface[0] + 0.1f * lattice);
+  EXPECT_GT(surface[1], 0.9f * lattice);
+  EXPECT_LT(surface[1], 1.1f * lattice);
+}
+
 // Every material stage at once, on 1, 2 and 3 threads: the same bits after every step.
 ParticleSystem mixedMaterials(std::int32_t threads) {
   scenes::WaterBoxOptions o;
   o.boxWidth = 4.0f, o.boxHeight = 2.0f, o.waterWidth = 0.6f, o.waterHeight = 0.6f, o.threads = threads;
   ParticleSystem system = scenes::makeWaterBox(o);
-  addBox(system, 0.25f, 0.3f, {1.0f, 0.6f}, kViscousParticle | kColorMixingParticle, 0, {}, 0.0f, {255, 0, 0, 255});
+  addBox(system, 0.25f, 0.3f, {1.0f, 0.6f}, kViscousParticle | kColorMixingParticle | kStaticPressureParticle, 0, {},
+         0.0f, {255, 0, 0, 255});
   addBox(system, 0.25f, 0.3f, {1.6f, 0.6f}, kPowderParticle | kColorMixingParticle, 0, {}, 0.0f, {0, 0, 255, 255});
   addBox(system, 0.25f, 0.3f, {2.2f, 0.6f}, kTensileParticle | kRepulsiveParticle);
   addBox(system, 0.25f, 0.3f, {2.8f, 0.6f}, kElasticParticle, kSolidParticleGroup);

@@ -69,7 +69,9 @@ void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* fl
   // runs every substep over every contact.
   const std::size_t n = contacts.size();
   AlignedArray<std::uint32_t>* lists[] = {&out.viscous, &out.powder, &out.repulsive, &out.tensile, &out.ejection};
-  for (AlignedArray<std::uint32_t>* list : lists) list->reserve(n);
+  // The tile buffer's capacity, not its size: rows move between tiles as the flow changes,
+  // and the contact stage sizes every tile for the largest (so steady steps never allocate).
+  for (AlignedArray<std::uint32_t>* list : lists) list->reserve(std::max(n, contacts.a.capacity()));
   std::uint32_t* viscous = out.viscous.data();
   std::uint32_t* powder = out.powder.data();
   std::uint32_t* repulsive = out.repulsive.data();

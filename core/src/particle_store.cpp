@@ -36,7 +36,7 @@ std::size_t ParticleStore::grow(std::size_t n) {
   const std::size_t total = first + n;
   positionX.resize(total), positionY.resize(total), velocityX.resize(total), velocityY.resize(total);
   flags.resize(total), weight.resize(total), staticWeight.resize(total), slot.resize(total), group.resize(total),
-      depth.resize(total), color.resize(total);
+      depth.resize(total), staticPressure.resize(total), color.resize(total);
   userData.resize(total), lifetime.resize(total);
   return first;
 }
@@ -45,12 +45,13 @@ std::size_t ParticleStore::compact(std::span<const std::uint8_t> keep) {
   compactArray(positionX, keep), compactArray(positionY, keep);
   compactArray(velocityX, keep), compactArray(velocityY, keep);
   compactArray(flags, keep), compactArray(weight, keep), compactArray(staticWeight, keep), compactArray(slot, keep);
-  compactArray(group, keep), compactArray(depth, keep), compactArray(color, keep), compactArray(userData, keep);
+  compactArray(group, keep), compactArray(depth, keep), compactArray(staticPressure, keep), compactArray(color, keep), compactArray(userData, keep);
   compactArray(lifetime, keep);
   return size();
 }
 
-void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups) {
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups,
+               bool withStaticPressure) {
   gatherArray(store.positionX, spare.positionX, order);
   gatherArray(store.positionY, spare.positionY, order);
   gatherArray(store.velocityX, spare.velocityX, order);
@@ -61,6 +62,7 @@ void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::
     gatherArray(store.group, spare.group, order);
     gatherArray(store.depth, spare.depth, order);
   }
+  if (withStaticPressure) gatherArray(store.staticPressure, spare.staticPressure, order);
   store.weight.resize(order.size());  // Recomputed from contacts: no need to move it.
 }
 

@@ -29,6 +29,9 @@ struct ParticleStore {
   // rigid groups, repulsive particles); then it moves with the hot arrays.
   AlignedArray<std::int32_t> group;  // Group slot or kNoGroup.
   AlignedArray<float> depth;         // Distance from the surface of its solid group (metre), else 0.
+  // Static pressure (kStaticPressureParticle), warm-started from substep to substep: moves
+  // with the hot arrays in scenes that have the flag, and is reset when the flag comes back.
+  AlignedArray<float> staticPressure;
 
   // Cold: bookkeeping and API.
   AlignedArray<std::uint32_t> slot;  // Handle slot (stable identity).
@@ -45,8 +48,9 @@ struct ParticleStore {
 };
 
 /// newArray[i] = array[order[i]] for the hot arrays (positions, velocities, flags), and the
-/// group data if `withGroups`.
-void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups);
+/// group data if `withGroups`, the static pressure if `withStaticPressure`.
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups,
+               bool withStaticPressure);
 /// Same for the cold arrays (slot, colour, user data, lifetime), and the group data if `withGroups`.
 void gatherCold(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups);
 

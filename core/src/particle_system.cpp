@@ -80,6 +80,7 @@ std::size_t appendParticles(SystemState& s, std::size_t n, std::uint32_t flags, 
     p.lifetime[i] = life;
     p.group[i] = group;
     p.depth[i] = 0.0f;
+    p.staticPressure[i] = 0.0f;
     p.slot[i] = s.particleHandles.acquire(static_cast<std::uint32_t>(i));
   }
   if (std::isfinite(life)) s.finiteLifetimeCount += static_cast<std::uint32_t>(n);
@@ -131,10 +132,11 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
     for (std::size_t g = 0; g < s.groups.size(); ++g) {
       GroupRecord& group = s.groups[g];
       if (!group.alive) continue;
+      const std::size_t before = group.memberSlots.size();
       std::erase_if(group.memberSlots, [&](std::uint32_t slot) {
         return s.particleHandles.find(slot, s.particleHandles.generation(slot)) == kNoIndex;
       });
-      group.depthStale = true;  // Its surface may have changed.
+      if (group.memberSlots.size() != before) group.depthStale = true;  // Its surface may have changed.
       if (group.memberSlots.empty() && !(group.groupFlags & kParticleGroupCanBeEmpty)) {
         group.alive = false;
         s.groupHandles.release(static_cast<std::uint32_t>(g));

@@ -51,6 +51,7 @@ inline constexpr std::array<StageRequirement, kStageCount> kStageTable = {{
     {Stage::kTensile, kTensileParticle},
     {Stage::kEjection, kFeatureSolidGroups},
     {Stage::kColorMixing, kColorMixingParticle},
+    {Stage::kStaticPressure, kStaticPressureParticle},
     {Stage::kPressureField, 0},
     {Stage::kBodyPressure, kFeatureBodies},
     {Stage::kPressureDamping, 0},

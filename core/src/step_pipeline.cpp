@@ -21,6 +21,7 @@
 #include "material_forces.h"
 #include "pressure.h"
 #include "stage_table.h"
+#include "static_pressure.h"
 #include "surge/parallel/parallel_for.h"
 #include "system_state.h"
 
@@ -89,7 +90,8 @@ bool stageSort(SystemState& s) {
 bool stageReorderHot(SystemState& s) {
   if (s.keysWereSorted) return false;
   const std::size_t n = s.particles.size();
-  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), s.groupsInHot);
+  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), s.groupsInHot,
+            (s.features & kStaticPressureParticle) != 0);
   if (s.pairs.size() != 0 || s.triads.size() != 0) {
     // Pairs and triads hold particle indices: follow the particles.
     s.newIndexOfOld.resize(n);
@@ -155,7 +157,9 @@ bool stageContacts(SystemState& s) {
   ParticleStore& p = s.particles;
   const std::uint32_t* wallFlags = (s.features & kWallParticle) ? p.flags.data() : nullptr;
   ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter, wallFlags};
-  inputs.skipWallPairs = wallFlags != nullptr && s.staticWeightsValid;
+  // Colour mixing and tension act on wall-wall contacts too, so those keep them.
+  inputs.skipWallPairs = wallFlags != nullptr && s.staticWeightsValid &&
+                         !(s.features & (kColorMixingParticle | kTensileParticle));
   // The search output is scratch: one buffer per worker thread is enough, and which
   // thread searches a tile does not change the tile's result.
   const auto workers = static_cast<std::size_t>(s.executor.threadCount());
@@ -416,6 +420,38 @@ bool stageSpring(SystemState& s) {
   return true;
 }
 
+// LiquidFun's iterations of the static pressure, Jacobi, from last substep's values.
+bool stageStaticPressure(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::size_t n = p.size();
+  float* pressure = p.staticPressure.data();
+  if (!s.staticPressureValid) {
+    for (std::size_t i = 0; i < n; ++i) pressure[i] = 0.0f;
+    s.staticPressureValid = true;
+  }
+  const SubstepConstants& c = s.substep;
+  StaticPressureParams params;
+  params.pressurePerWeight = s.def.staticPressureStrength * c.criticalPressure;
+  params.maxPressure = 0.25f * c.criticalPressure;
+  params.relaxation = s.def.staticPressureRelaxation;
+  s.staticPressureSums.resize(n), s.staticPressureNext.resize(n);
+  float* sums = s.staticPressureSums.data();
+  for (std::int32_t iteration = 0; iteration < s.def.staticPressureIterations; ++iteration) {
+    parallel::forEachChunk(n, kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) sums[i] = 0.0f;
+    });
+    forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+      accumulateStaticPressure(s.tileContacts[t], p.flags.data(), pressure, sums);
+    });
+    parallel::forEachChunk(n, kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      relaxStaticPressure(begin, end, p.flags.data(), p.weight.data(), sums, s.staticPressureNext.data(), params);
+    });
+    p.staticPressure.swap(s.staticPressureNext);
+    pressure = p.staticPressure.data();
+  }
+  return true;
+}
+
 bool stagePressureField(SystemState& s) {
   ParticleStore& p = s.particles;
   const SubstepConstants& c = s.substep;
@@ -431,6 +467,22 @@ bool stagePressureField(SystemState& s) {
                                             p.velocityY.data(), params);
     });
   });
+  // LiquidFun: powder and tensile particles have no weight-based pressure (their own
+  // forces replace it), and static pressure adds to it.
+  constexpr std::uint32_t kNoPressure = kPowderParticle | kTensileParticle;
+  const bool noPressure = (s.features & kNoPressure) != 0;
+  const bool staticPressure = (s.features & kStaticPressureParticle) != 0;
+  if (noPressure || staticPressure) {
+    const std::uint32_t* flags = p.flags.data();
+    const float* extra = p.staticPressure.data();
+    float* pressure = s.pressure.data();
+    parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (noPressure && (flags[i] & kNoPressure)) pressure[i] = 0.0f;
+        if (staticPressure && (flags[i] & kStaticPressureParticle)) pressure[i] += extra[i];
+      }
+    });
+  }
   return true;
 }
 
@@ -514,6 +566,7 @@ void buildSubstepGraph(SystemState& s) {
   const auto tensile = job("tensile", Stage::kTensile, stageTensile);
   const auto ejection = job("ejection", Stage::kEjection, stageEjection);
   const auto colorMixing = job("colorMixing", Stage::kColorMixing, stageColorMixing);
+  const auto staticPressure = job("staticPressure", Stage::kStaticPressure, stageStaticPressure);
   const auto field = job("pressureField", Stage::kPressureField, stagePressureField);
   const auto bodyPressure = job("bodyPressure", Stage::kBodyPressure, stageBodyPressure);
   const auto solve = job("pressureDamping", Stage::kPressureDamping, stagePressureDamping);
@@ -540,7 +593,8 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(powder, repulsive);
   g.depend(tensile, powder);
   g.depend(ejection, tensile);
-  g.depend(field, ejection);
+  g.depend(staticPressure, ejection);
+  g.depend(field, staticPressure);
   // Colours only: beside the velocity stages, once the cold order of this substep is known.
   g.depend(colorMixing, contacts);
   g.depend(colorMixing, reorderCold);
@@ -637,6 +691,7 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     // Removing zombies can drop flags from the scene; otherwise the features stand.
     if (s.profile.runs(Stage::kZombies) > 0) s.features = collectFeatures(s);
     s.groupsInHot = (s.features & kFeaturesReadingGroups) != 0;
+    if (!(s.features & kStaticPressureParticle)) s.staticPressureValid = false;  // Not kept in order.
     if (s.features & (kFeatureSolidGroups | kFeatureRigidGroups)) collectGroupTables(s);
     s.substep.dt = timeStep / static_cast<float>(iterations);
     s.substep.diameter = 2.0f * s.def.radius;
@@ -644,11 +699,18 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     s.substep.criticalPressure = s.def.density * s.substep.criticalVelocity * s.substep.criticalVelocity;
     const float stride = 0.75f * s.substep.diameter;  // LiquidFun's particle stride.
     s.substep.particleMass = s.def.density * stride * stride;
-    for (std::int32_t k = 0; k < iterations; ++k) {
-      s.substepIndex = static_cast<std::uint32_t>(k);
-      s.substepGraph.run(s.executor);
+    try {
+      for (std::int32_t k = 0; k < iterations; ++k) {
+        s.substepIndex = static_cast<std::uint32_t>(k);
+        s.substepGraph.run(s.executor);
+      }
+      if (s.coupling != nullptr) s.coupling->endStep(s.bodies);
+    } catch (...) {
+      // A coupling that throws mid-step: the cold arrays and handles still catch up with
+      // the hot ones, so the system stays consistent (if part-way through the step).
+      stageReorderCold(s);
+      throw;
     }
-    if (s.coupling != nullptr) s.coupling->endStep(s.bodies);
     runStage(s, Stage::kReorderCold, [&] { return stageReorderCold(s); });
   });
   s.time += timeStep;

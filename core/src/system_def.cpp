@@ -90,6 +90,8 @@ std::string_view stageName(Stage stage) {
       return "ejection";
     case Stage::kColorMixing:
       return "colorMixing";
+    case Stage::kStaticPressure:
+      return "staticPressure";
     case Stage::kPressureField:
       return "pressureField";
     case Stage::kBodyPressure:

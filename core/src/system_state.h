@@ -15,6 +15,7 @@
 #include "particle_store.h"
 #include "rigid_groups.h"
 #include "solid_groups.h"
+#include "static_pressure.h"
 #include "surge/body_coupling.h"
 #include "surge/parallel/executor.h"
 #include "surge/parallel/job_graph.h"
@@ -86,6 +87,10 @@ struct SystemState {
   DepthScratch depthScratch;
   std::vector<MaterialContacts> tileMaterials;  // One per tile; grows only.
   AlignedArray<float> tensionX, tensionY;
+  AlignedArray<float> staticPressureSums, staticPressureNext;
+  // particles.staticPressure is in particle order (it was gathered every substep since the
+  // flag appeared); false resets it to 0 before use.
+  bool staticPressureValid = false;
   std::vector<RigidSums> rigidSums;
   std::vector<RigidMotion> rigidMotions;
 

@@ -8,7 +8,8 @@
 
 namespace surge {
 
-/// Every stage of a step, in pipeline order. Names in stageName().
+/// Every stage of a step, in pipeline order. Names in stageName(). The numeric values follow
+/// the pipeline and change when stages are added: store names, not numbers.
 enum class Stage : std::uint8_t {
   kLifetimes,
   kZombies,
@@ -28,6 +29,7 @@ enum class Stage : std::uint8_t {
   kTensile,       ///< Surface tension.
   kEjection,      ///< Solid groups pushed apart.
   kColorMixing,   ///< Colours of touching colour-mixing particles mix.
+  kStaticPressure,  ///< Iterative static pressure.
   kPressureField,
   kBodyPressure,  ///< Pressure against bodies.
   kPressureDamping,
