@@ -119,5 +119,26 @@ TEST(WallParticles, WallPairWeightsAreKeptWhenPairsAreSkipped) {
   EXPECT_GT(after[index], expected[0] + 0.5);  // It now overlaps its new neighbours.
 }
 
+// Colour mixing (like surface tension) acts on wall-wall contacts, so the search keeps
+// those pairs; their stored weights must then not be added a second time.
+TEST(WallParticles, WallPairWeightsCountOnceWhenPairsAreKept) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem system(def);
+  const Shape slab = Shape::box(0.5f, 0.2f, {0.0f, 0.0f});
+  ParticleGroupDef walls;
+  walls.flags = kWallParticle | kColorMixingParticle;
+  walls.stride = 0.05f;
+  walls.shape = &slab;
+  system.createGroup(walls);
+  for (int step = 0; step < 3; ++step) system.step(1.0f / 60.0f, 3);
+  EXPECT_GT(system.profile().contactCount, 0u) << "colour mixing keeps wall-wall pairs";
+  const std::vector<double> expected = bruteForceWeights(system);
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i) {
+    ASSERT_GT(expected[i], 0.5);
+    ASSERT_NEAR(system.weights()[i], expected[i], 1e-5) << "particle " << i;
+  }
+}
+
 }  // namespace
 }  // namespace surge

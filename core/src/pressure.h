@@ -35,9 +35,12 @@ struct ContactSolveParams {
 
 /// Pressure then damping over one tile's contacts (batched solve layout). With
 /// `wallShares` (scenes with wall particles) each side takes its share of the exchange from
-/// contacts.shareA / shareB (set by the contact stage, or computeWallShares).
+/// contacts.shareA / shareB (set by the contact stage, or computeWallShares). `scratch`
+/// holds the pressure impulses between computing and applying them (a local buffer when
+/// null); the step passes one per worker so it allocates nothing.
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p, bool wallShares = false);
+                             const ContactSolveParams& p, bool wallShares = false,
+                             AlignedArray<float>* scratch = nullptr);
 
 }  // namespace surge::detail

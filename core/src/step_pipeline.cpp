@@ -160,6 +160,7 @@ bool stageContacts(SystemState& s) {
   // Colour mixing and tension act on wall-wall contacts too, so those keep them.
   inputs.skipWallPairs = wallFlags != nullptr && s.staticWeightsValid &&
                          !(s.features & (kColorMixingParticle | kTensileParticle));
+  s.wallPairsSkipped = inputs.skipWallPairs;
   // The search output is scratch: one buffer per worker thread is enough, and which
   // thread searches a tile does not change the tile's result.
   const auto workers = static_cast<std::size_t>(s.executor.threadCount());
@@ -266,8 +267,9 @@ bool stageWeights(SystemState& s) {
   ParticleStore& p = s.particles;
   float* weight = p.weight.data();
   const bool walls = (s.features & kWallParticle) != 0;
-  // With known wall-wall weights the search skipped those pairs: start from them.
-  const float* start = walls && s.staticWeightsValid ? p.staticWeight.data() : nullptr;
+  // When the search skipped wall-wall pairs, their stored weights are the starting point
+  // (not otherwise: colour mixing and tension keep those pairs, which would count twice).
+  const float* start = s.wallPairsSkipped ? p.staticWeight.data() : nullptr;
   parallel::forEachChunk(p.size(), kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
     for (std::size_t i = begin; i < end; ++i) weight[i] = start != nullptr ? start[i] : 0.0f;
   });
@@ -494,10 +496,18 @@ bool stagePressureDamping(SystemState& s) {
   params.linearDamping = s.def.dampingStrength;
   params.quadraticDamping = 1.0f / c.criticalVelocity;
   const bool wallShares = (s.features & kWallParticle) != 0;  // Shares set by the contact stage.
+  const auto workers = static_cast<std::size_t>(s.executor.threadCount());
+  if (s.solveScratch.size() < workers) s.solveScratch.resize(workers);
+  // Every worker gets room for the largest tile, so whether one grows does not depend on
+  // which worker happened to take which tile.
+  std::size_t largestTile = 0;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) largestTile = std::max(largestTile, s.tileContacts[t].size());
+  for (AlignedArray<float>& scratch : s.solveScratch) scratch.reserve(largestTile);
   withLanes(s.useSimd, [&](auto lanes) {
     forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+      const auto worker = static_cast<std::size_t>(tbb::this_task_arena::current_thread_index());
       solvePressureAndDamping<decltype(lanes)>(s.tileContacts[t], s.pressure.data(), p.velocityX.data(),
-                                               p.velocityY.data(), params, wallShares);
+                                               p.velocityY.data(), params, wallShares, &s.solveScratch[worker]);
     });
   });
   return true;

@@ -65,9 +65,11 @@ struct SystemState {
   bool coldPending = false;                               // Cold arrays lag the hot ones by coldOrder.
   // staticWeight is up to date with the wall particles (reset by every API change).
   bool staticWeightsValid = false;
+  bool wallPairsSkipped = false;    // This substep's search left wall-wall pairs out.
   parallel::RadixSorter sorter;
   std::vector<Tile> tiles;
   std::vector<ContactBuffer> tileContacts;   // One per tile, batched solve layout; grows only.
+  std::vector<AlignedArray<float>> solveScratch;  // Per worker: pressure impulses of a tile.
   std::vector<ContactBuffer> threadScratch;  // Contact search output before batching, one per worker.
   AlignedArray<float> pressure;
   AlignedArray<std::uint8_t> keep;  // Compaction mask.
