@@ -24,7 +24,6 @@ struct ContactBuffer {
   void clear() { a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(), realCount = 0; }
   void reserve(std::size_t n) { a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n); }
   void reserveShares(std::size_t n) { shareA.reserve(n), shareB.reserve(n); }
-  void reserveSharesExact(std::size_t n) { shareA.reserveExact(n), shareB.reserveExact(n); }
   void reserveExact(std::size_t n) {
     a.reserveExact(n), b.reserveExact(n), weight.reserveExact(n), normalX.reserveExact(n), normalY.reserveExact(n);
   }

@@ -135,67 +135,87 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
   }
 }
 
-// Turns the search output (d^2 and offset per contact, in search order) into weight
-// w = 1 - d/D and unit normal in place (a dense wide pass: the sparse search does no square
-// root or division), pads it to whole rows of kSolveBatch with padding contacts, then
-// interleaves its kSolveBatch segments into the batched solve layout: slot i * 16 + s takes
-// contact s * rows + i. Element-wise arithmetic and pure data moves, so any width gives the
-// same bits. Coincident particles get the normal +x instead of 0/0.
+// Weight, unit normal and wall shares of `count` contacts (a multiple of the width, with
+// room) from d^2 and offset, written to out[0 ..). Padding contacts (a == b) get zero
+// weight, normal and shares. Coincident particles get the normal +x instead of 0/0.
+// Element-wise arithmetic only, so any width gives the same bits.
+template <class Lanes>
+inline void finishContacts(std::size_t count, const std::int32_t* inA, const std::int32_t* inB, const float* inD2,
+                           const float* inDx, const float* inDy, float inverseDiameter, const std::int32_t* flags,
+                           std::uint32_t* outA, std::uint32_t* outB, float* outW, float* outNx, float* outNy,
+                           float* outShareA, float* outShareB) {
+  using F = typename Lanes::F;
+  constexpr std::size_t W = Lanes::width;
+  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), two = Lanes::splat(2.0f);
+  const F invD = Lanes::splat(inverseDiameter);
+  for (std::size_t k = 0; k < count; k += W) {
+    const auto a = Lanes::loadAligned(inA + k), b = Lanes::loadAligned(inB + k);
+    const auto real = Lanes::lessThan(a, b);  // Padding has a == b.
+    const F d2 = Lanes::loadAligned(inD2 + k);
+    const F d = Lanes::sqrt(d2);
+    const auto separated = d2 > zero;
+    const F inverse = one / Lanes::select(separated, d, one);
+    Lanes::storeUnaligned(reinterpret_cast<std::int32_t*>(outA) + k, a);
+    Lanes::storeUnaligned(reinterpret_cast<std::int32_t*>(outB) + k, b);
+    Lanes::storeUnaligned(outW + k, Lanes::select(real, one - d * invD, zero));
+    Lanes::storeUnaligned(outNx + k,
+                          Lanes::select(real, Lanes::select(separated, Lanes::loadAligned(inDx + k) * inverse, one), zero));
+    Lanes::storeUnaligned(outNy + k,
+                          Lanes::select(real, Lanes::select(separated, Lanes::loadAligned(inDy + k) * inverse, zero), zero));
+    if (flags != nullptr) {
+      // Shares by inverse mass: wall particles (inverse mass 0) take none of the exchange.
+      const auto movableA = Lanes::noBitsSet(Lanes::gather(flags, a), static_cast<std::int32_t>(kWallParticle));
+      const auto movableB = Lanes::noBitsSet(Lanes::gather(flags, b), static_cast<std::int32_t>(kWallParticle));
+      Lanes::storeUnaligned(outShareA + k, Lanes::select(real & movableA, Lanes::select(movableB, one, two), zero));
+      Lanes::storeUnaligned(outShareB + k, Lanes::select(real & movableB, Lanes::select(movableA, one, two), zero));
+    }
+  }
+}
+
+// Turns the search output (d^2 and offset per contact, in search order) into the batched
+// solve layout with weight w = 1 - d/D, unit normal and wall shares: pads it to whole rows
+// of kSolveBatch with padding contacts, then takes 16 rows at a time, interleaves their
+// kSolveBatch segments (slot i * 16 + s takes contact s * rows + i) into a small buffer
+// while in cache, and finishes them from there (the sparse search does no square root or
+// division, and each contact is read and written once here).
 template <class Lanes>
 void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex,
                         const std::uint32_t* wallFlags) {
-  using F = typename Lanes::F;
-  constexpr std::size_t W = Lanes::width;
   static_assert(kSolveBatch == simd::kInterleaveSegments, "the solve layout is a 16-segment interleave");
+  constexpr std::size_t kBlockRows = 16, kBlock = kBlockRows * kSolveBatch;
   const std::size_t n = c.size();
   const std::size_t rows = (n + kSolveBatch - 1) / kSolveBatch;
   const std::size_t slots = rows * kSolveBatch;
   const bool walls = wallFlags != nullptr;
-  if (walls) c.shareA.resize(slots), c.shareB.resize(slots);
-  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), two = Lanes::splat(2.0f);
-  const F invD = Lanes::splat(inverseDiameter);
-  const auto* flags = reinterpret_cast<const std::int32_t*>(wallFlags);
-  const auto* inA = reinterpret_cast<const std::int32_t*>(c.a.data());
-  const auto* inB = reinterpret_cast<const std::int32_t*>(c.b.data());
-  // Whole vectors: lanes past n compute garbage that the padding below overwrites.
-  for (std::size_t k = 0; k < n; k += W) {
-    const F d2 = Lanes::loadAligned(c.weight.data() + k);
-    const F d = Lanes::sqrt(d2);
-    const auto separated = d2 > zero;
-    const F inverse = one / Lanes::select(separated, d, one);
-    Lanes::storeAligned(c.weight.data() + k, one - d * invD);
-    Lanes::storeAligned(c.normalX.data() + k,
-                        Lanes::select(separated, Lanes::loadAligned(c.normalX.data() + k) * inverse, one));
-    Lanes::storeAligned(c.normalY.data() + k,
-                        Lanes::select(separated, Lanes::loadAligned(c.normalY.data() + k) * inverse, zero));
-    if (walls) {
-      // Shares by inverse mass: wall particles (inverse mass 0) take none of the exchange.
-      const auto a = Lanes::loadAligned(inA + k), b = Lanes::loadAligned(inB + k);
-      const auto movableA = Lanes::noBitsSet(Lanes::gather(flags, a), static_cast<std::int32_t>(kWallParticle));
-      const auto movableB = Lanes::noBitsSet(Lanes::gather(flags, b), static_cast<std::int32_t>(kWallParticle));
-      Lanes::storeAligned(c.shareA.data() + k, Lanes::select(movableA, Lanes::select(movableB, one, two), zero));
-      Lanes::storeAligned(c.shareB.data() + k, Lanes::select(movableB, Lanes::select(movableA, one, two), zero));
-    }
-  }
   c.a.resize(slots), c.b.resize(slots), c.weight.resize(slots), c.normalX.resize(slots), c.normalY.resize(slots);
   for (std::size_t k = n; k < slots; ++k) {
     c.a[k] = c.b[k] = paddingIndex;
     c.weight[k] = c.normalX[k] = c.normalY[k] = 0.0f;
-    if (walls) c.shareA[k] = c.shareB[k] = 0.0f;
   }
   out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
   out.normalX.resize(slots), out.normalY.resize(slots);
-  simd::interleaveSegments(c.a.data(), rows, out.a.data());
-  simd::interleaveSegments(c.b.data(), rows, out.b.data());
-  simd::interleaveSegments(c.weight.data(), rows, out.weight.data());
-  simd::interleaveSegments(c.normalX.data(), rows, out.normalX.data());
-  simd::interleaveSegments(c.normalY.data(), rows, out.normalY.data());
   if (walls) {
     out.shareA.resize(slots), out.shareB.resize(slots);
-    simd::interleaveSegments(c.shareA.data(), rows, out.shareA.data());
-    simd::interleaveSegments(c.shareB.data(), rows, out.shareB.data());
   } else {
     out.shareA.clear(), out.shareB.clear();
+  }
+  alignas(simd::kAlignment) std::int32_t blockA[kBlock], blockB[kBlock];
+  alignas(simd::kAlignment) float blockD2[kBlock], blockDx[kBlock], blockDy[kBlock];
+  const auto* inA = reinterpret_cast<const std::int32_t*>(c.a.data());
+  const auto* inB = reinterpret_cast<const std::int32_t*>(c.b.data());
+  const auto* flags = reinterpret_cast<const std::int32_t*>(wallFlags);
+  for (std::size_t first = 0; first < rows; first += kBlockRows) {
+    const std::size_t count = std::min(kBlockRows, rows - first);
+    simd::interleaveBlock(inA, rows, first, count, blockA);
+    simd::interleaveBlock(inB, rows, first, count, blockB);
+    simd::interleaveBlock(c.weight.data(), rows, first, count, blockD2);
+    simd::interleaveBlock(c.normalX.data(), rows, first, count, blockDx);
+    simd::interleaveBlock(c.normalY.data(), rows, first, count, blockDy);
+    const std::size_t at = first * kSolveBatch;
+    finishContacts<Lanes>(count * kSolveBatch, blockA, blockB, blockD2, blockDx, blockDy, inverseDiameter, flags,
+                          out.a.data() + at, out.b.data() + at, out.weight.data() + at, out.normalX.data() + at,
+                          out.normalY.data() + at, walls ? out.shareA.data() + at : nullptr,
+                          walls ? out.shareB.data() + at : nullptr);
   }
 }
 

@@ -176,10 +176,7 @@ bool stageContacts(SystemState& s) {
     scratchCapacity = std::max(scratchCapacity, scratch.a.capacity());
   if (largestTileRoom > scratchCapacity)  // Grow with headroom, as AlignedArray::reserve does.
     scratchCapacity = std::max(largestTileRoom + largestTileRoom / 4, scratchCapacity + scratchCapacity / 2);
-  for (ContactBuffer& scratch : s.threadScratch) {
-    scratch.reserveExact(scratchCapacity);
-    if (wallFlags != nullptr) scratch.reserveSharesExact(scratchCapacity);  // The finish pass writes shares there.
-  }
+  for (ContactBuffer& scratch : s.threadScratch) scratch.reserveExact(scratchCapacity);
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
       const int worker = tbb::this_task_arena::current_thread_index();

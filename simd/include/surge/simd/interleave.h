@@ -52,6 +52,28 @@ inline void transposeStage(__m512i* r) {
 }  // namespace detail
 #endif
 
+/// One block of interleaveSegments: out[k * 16 + s] = in[s * rows + first + k] for
+/// k < count (count <= 16) and s < 16. Lets a caller work on the interleaved block while it
+/// is in registers or L1, instead of interleaving whole arrays first. T is a 4-byte type.
+template <class T>
+void interleaveBlock(const T* in, std::size_t rows, std::size_t first, std::size_t count, T* out) {
+  static_assert(sizeof(T) == 4, "interleaveBlock moves 32-bit words");
+#if SURGE_SIMD && defined(__AVX512F__)
+  if (count == 16) {
+    __m512i r[16];
+    for (std::size_t s = 0; s < 16; ++s) r[s] = _mm512_loadu_si512(static_cast<const void*>(in + s * rows + first));
+    detail::transposeStage<1>(r);
+    detail::transposeStage<2>(r);
+    detail::transposeStage<4>(r);
+    detail::transposeStage<8>(r);
+    for (std::size_t k = 0; k < 16; ++k) _mm512_storeu_si512(static_cast<void*>(out + k * 16), r[k]);
+    return;
+  }
+#endif
+  for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t s = 0; s < kInterleaveSegments; ++s) out[k * kInterleaveSegments + s] = in[s * rows + first + k];
+}
+
 /// out[i * 16 + s] = in[s * rows + i] for i < rows and s < 16. T is a 4-byte type; `out`
 /// must not overlap `in`.
 template <class T>
