@@ -28,6 +28,14 @@ void computePressureField(std::size_t begin, std::size_t end, const float* weigh
   }
 }
 
+void packVelocityPairs(std::size_t begin, std::size_t end, const float* vx, const float* vy, float* pairs) {
+  for (std::size_t i = begin; i < end; ++i) pairs[2 * i] = vx[i], pairs[2 * i + 1] = vy[i];
+}
+
+void unpackVelocityPairs(std::size_t begin, std::size_t end, const float* pairs, float* vx, float* vy) {
+  for (std::size_t i = begin; i < end; ++i) vx[i] = pairs[2 * i], vy[i] = pairs[2 * i + 1];
+}
+
 namespace {
 
 // Impulses of one batch: v_a += (fxA, fyA), v_b -= (fxB, fyB), applied in slot order.
@@ -36,38 +44,45 @@ struct BatchImpulses {
   alignas(simd::kAlignment) float fxB[kSolveBatch], fyB[kSolveBatch];
 };
 
-inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const BatchImpulses& f, float* vx, float* vy) {
-  for (std::size_t k = 0; k < kSolveBatch; ++k) {
-    vx[ia[k]] += f.fxA[k], vy[ia[k]] += f.fyA[k];
-    vx[ib[k]] -= f.fxB[k], vy[ib[k]] -= f.fyB[k];
-  }
-}
-
-// Stores one vector of pair impulses (magnitude along the normal). With wall particles in
+// Computes one vector of pair impulses (magnitude along the normal) and applies them, or
+// for lanes narrower than a batch keeps them until the whole batch is computed (a batch's
+// impulses all come from the velocities as the batch starts). With wall particles in
 // the scene a pair's exchange is shared by inverse mass: a wall particle (inverse mass 0)
 // takes none and its partner all of it (2f), as a particle against a static body in
 // LiquidFun's body contacts; equal masses take f each, LiquidFun's particle rule exactly.
 // (Shares are computed with the contacts, see finishTileContacts.)
 template <class Lanes, bool kWalls>
-inline void storeImpulses(typename Lanes::F impulse, typename Lanes::F normalX, typename Lanes::F normalY,
-                          const ContactBuffer& contacts, std::size_t c, BatchImpulses& out, std::size_t lane) {
+inline void addImpulses(typename Lanes::F impulse, typename Lanes::F normalX, typename Lanes::F normalY,
+                        const ContactBuffer& contacts, std::size_t c, std::size_t lane, BatchImpulses& batch,
+                        float* velocity) {
   using F = typename Lanes::F;
   const F fx = impulse * normalX, fy = impulse * normalY;
+  F fxA = fx, fyA = fy, fxB = fx, fyB = fy;
   if constexpr (kWalls) {
     const F shareA = Lanes::loadAligned(contacts.shareA.data() + c);
     const F shareB = Lanes::loadAligned(contacts.shareB.data() + c);
-    Lanes::storeAligned(out.fxA + lane, shareA * fx), Lanes::storeAligned(out.fyA + lane, shareA * fy);
-    Lanes::storeAligned(out.fxB + lane, shareB * fx), Lanes::storeAligned(out.fyB + lane, shareB * fy);
+    fxA = shareA * fx, fyA = shareA * fy, fxB = shareB * fx, fyB = shareB * fy;
+  }
+  if constexpr (Lanes::width == kSolveBatch) {
+    (void)lane, (void)batch;
+    Lanes::applyPairImpulses(velocity, contacts.a.data() + c, contacts.b.data() + c, fxA, fyA, fxB, fyB);
   } else {
-    (void)contacts, (void)c;
-    Lanes::storeAligned(out.fxA + lane, fx), Lanes::storeAligned(out.fyA + lane, fy);
-    Lanes::storeAligned(out.fxB + lane, fx), Lanes::storeAligned(out.fyB + lane, fy);
+    Lanes::storeAligned(batch.fxA + lane, fxA), Lanes::storeAligned(batch.fyA + lane, fyA);
+    Lanes::storeAligned(batch.fxB + lane, fxB), Lanes::storeAligned(batch.fyB + lane, fyB);
+    if (lane + Lanes::width == kSolveBatch) {  // The batch's last vector: apply in slot order.
+      const std::size_t base = c + Lanes::width - kSolveBatch;
+      for (std::size_t k = 0; k < kSolveBatch; ++k) {
+        const std::size_t a = contacts.a[base + k], b = contacts.b[base + k];
+        velocity[2 * a] += batch.fxA[k], velocity[2 * a + 1] += batch.fyA[k];
+        velocity[2 * b] -= batch.fxB[k], velocity[2 * b + 1] -= batch.fyB[k];
+      }
+    }
   }
 }
 
 template <class Lanes, bool kWalls>
-void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                const ContactSolveParams& p, AlignedArray<float>& magnitudes) {
+void solveTyped(const ContactBuffer& contacts, const float* pressure, float* velocity, const ContactSolveParams& p,
+                AlignedArray<float>& magnitudes) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
@@ -78,7 +93,7 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx,
   const float* w = contacts.weight.data();
   const float* nx = contacts.normalX.data();
   const float* ny = contacts.normalY.data();
-  BatchImpulses impulses;
+  BatchImpulses batch;
 
   // Pressure: impulses depend only on this substep's pressures. v_a -= f, v_b += f with
   // f = dt / (density D) * w * (h_a + h_b) * n, applied as v_a += (-f). All magnitudes are
@@ -93,58 +108,67 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vx,
     Lanes::storeAligned(magnitude + c,
                         scale * Lanes::loadAligned(w + c) * (Lanes::gather(pressure, a) + Lanes::gather(pressure, b)));
   }
-  for (std::size_t base = 0; base < n; base += kSolveBatch) {
-    for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
-      const std::size_t c = base + lane;
-      storeImpulses<Lanes, kWalls>(Lanes::loadAligned(magnitude + c), Lanes::loadAligned(nx + c),
-                                   Lanes::loadAligned(ny + c), contacts, c, impulses, lane);
-    }
-    applyBatch(ia + base, ib + base, impulses, vx, vy);
+  for (std::size_t c = 0; c < n; c += W) {
+    addImpulses<Lanes, kWalls>(Lanes::loadAligned(magnitude + c), Lanes::loadAligned(nx + c), Lanes::loadAligned(ny + c),
+                               contacts, c, c % kSolveBatch, batch, velocity);
   }
 
   // Damping of approaching pairs (vn < 0), from the velocities as they are when the batch
   // starts: f = max(dampingStrength w, min(-vn / v_c, 0.5)) vn n, v_a += f, v_b -= f.
   const F linear = Lanes::splat(p.linearDamping), quadratic = Lanes::splat(-p.quadraticDamping);
   const F half = Lanes::splat(0.5f), zero = Lanes::splat(0.0f);
-  for (std::size_t base = 0; base < n; base += kSolveBatch) {
-    for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
-      const std::size_t c = base + lane;
-      const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
-      const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
-      const F normalX = Lanes::loadAligned(nx + c), normalY = Lanes::loadAligned(ny + c);
-      const F vn = (Lanes::gather(vx, b) - Lanes::gather(vx, a)) * normalX +
-                   (Lanes::gather(vy, b) - Lanes::gather(vy, a)) * normalY;
-      const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
-      const F impulse = Lanes::select(vn < zero, damping * vn, zero);
-      storeImpulses<Lanes, kWalls>(impulse, normalX, normalY, contacts, c, impulses, lane);
-    }
-    applyBatch(ia + base, ib + base, impulses, vx, vy);
+  for (std::size_t c = 0; c < n; c += W) {
+    const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
+    const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
+    F vxA, vyA, vxB, vyB;
+    Lanes::gatherPairs(velocity, a, vxA, vyA);
+    Lanes::gatherPairs(velocity, b, vxB, vyB);
+    const F normalX = Lanes::loadAligned(nx + c), normalY = Lanes::loadAligned(ny + c);
+    const F vn = (vxB - vxA) * normalX + (vyB - vyA) * normalY;
+    const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
+    const F impulse = Lanes::select(vn < zero, damping * vn, zero);
+    addImpulses<Lanes, kWalls>(impulse, normalX, normalY, contacts, c, c % kSolveBatch, batch, velocity);
   }
 }
 
 }  // namespace
 
 template <class Lanes>
-void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p, bool wallShares, AlignedArray<float>* scratch) {
-  AlignedArray<float> ownScratch;
-  AlignedArray<float>& magnitudes = scratch != nullptr ? *scratch : ownScratch;
+void solvePressureAndDampingPairs(const ContactBuffer& contacts, const float* pressure, float* velocityPairs,
+                                  const ContactSolveParams& p, bool wallShares, AlignedArray<float>& scratch) {
   if (wallShares) {
-    solveTyped<Lanes, true>(contacts, pressure, vx, vy, p, magnitudes);
+    solveTyped<Lanes, true>(contacts, pressure, velocityPairs, p, scratch);
   } else {
-    solveTyped<Lanes, false>(contacts, pressure, vx, vy, p, magnitudes);
+    solveTyped<Lanes, false>(contacts, pressure, velocityPairs, p, scratch);
   }
+}
+
+template <class Lanes>
+void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
+                             const ContactSolveParams& p, bool wallShares) {
+  std::size_t count = 0;
+  for (std::size_t c = 0; c < contacts.size(); ++c) count = std::max<std::size_t>(count, contacts.b[c] + 1);
+  for (std::size_t c = 0; c < contacts.size(); ++c) count = std::max<std::size_t>(count, contacts.a[c] + 1);
+  AlignedArray<float> pairs, scratch;
+  pairs.resize(2 * count);
+  packVelocityPairs(0, count, vx, vy, pairs.data());
+  solvePressureAndDampingPairs<Lanes>(contacts, pressure, pairs.data(), p, wallShares, scratch);
+  unpackVelocityPairs(0, count, pairs.data(), vx, vy);
 }
 
 template void computePressureField<simd::ScalarLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,
                                                       const PressureFieldParams&);
 template void solvePressureAndDamping<simd::ScalarLanes>(const ContactBuffer&, const float*, float*, float*,
-                                                         const ContactSolveParams&, bool, AlignedArray<float>*);
+                                                         const ContactSolveParams&, bool);
+template void solvePressureAndDampingPairs<simd::ScalarLanes>(const ContactBuffer&, const float*, float*,
+                                                              const ContactSolveParams&, bool, AlignedArray<float>&);
 #if SURGE_SIMD
 template void computePressureField<simd::WideLanes>(std::size_t, std::size_t, const float*, float*, float*, float*,
                                                     const PressureFieldParams&);
 template void solvePressureAndDamping<simd::WideLanes>(const ContactBuffer&, const float*, float*, float*,
-                                                       const ContactSolveParams&, bool, AlignedArray<float>*);
+                                                       const ContactSolveParams&, bool);
+template void solvePressureAndDampingPairs<simd::WideLanes>(const ContactBuffer&, const float*, float*,
+                                                            const ContactSolveParams&, bool, AlignedArray<float>&);
 #endif
 
 }  // namespace surge::detail

@@ -33,14 +33,24 @@ struct ContactSolveParams {
   float quadraticDamping = 0.0f;     // 1 / v_c.
 };
 
-/// Pressure then damping over one tile's contacts (batched solve layout). With
-/// `wallShares` (scenes with wall particles) each side takes its share of the exchange from
-/// contacts.shareA / shareB (set by the contact stage, or computeWallShares). `scratch`
-/// holds the pressure impulses between computing and applying them (a local buffer when
-/// null); the step passes one per worker so it allocates nothing.
+/// Velocities as (vx, vy) pairs, pairs[2 i] and pairs[2 i + 1], for particles [begin, end):
+/// the contact solve reads and writes both components of a particle together.
+void packVelocityPairs(std::size_t begin, std::size_t end, const float* vx, const float* vy, float* pairs);
+void unpackVelocityPairs(std::size_t begin, std::size_t end, const float* pairs, float* vx, float* vy);
+
+/// Pressure then damping over one tile's contacts (batched solve layout), on velocities
+/// packed as pairs. With `wallShares` (scenes with wall particles) each side takes its
+/// share of the exchange from contacts.shareA / shareB (set by the contact stage, or
+/// computeWallShares). `scratch` holds the pressure impulses between computing and
+/// applying them; the step passes one per worker so it allocates nothing.
+template <class Lanes>
+void solvePressureAndDampingPairs(const ContactBuffer& contacts, const float* pressure, float* velocityPairs,
+                                  const ContactSolveParams& p, bool wallShares, AlignedArray<float>& scratch);
+
+/// The same on separate velocity arrays (packs the particles the contacts name; for tests
+/// and single tiles, allocates).
 template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
-                             const ContactSolveParams& p, bool wallShares = false,
-                             AlignedArray<float>* scratch = nullptr);
+                             const ContactSolveParams& p, bool wallShares = false);
 
 }  // namespace surge::detail

@@ -80,6 +80,15 @@ struct ScalarLanes {
   /// Lane k takes lane perm[k] of lo when perm[k] < width, else lane perm[k] - width of hi.
   static F permuteTwo(F lo, F hi, I perm) { return perm == 0 ? lo : hi; }
   static I permuteTwo(I lo, I hi, I perm) { return perm == 0 ? lo : hi; }
+  /// From an array of (x, y) pairs: x = pairs[2 index], y = pairs[2 index + 1] per lane.
+  static void gatherPairs(const float* pairs, I index, F& x, F& y) {
+    x = pairs[2 * static_cast<std::size_t>(index)], y = pairs[2 * static_cast<std::size_t>(index) + 1];
+  }
+  /// Lane by lane, in lane order: pair a[k] += (ax, ay), then pair b[k] -= (bx, by).
+  static void applyPairImpulses(float* pairs, const std::uint32_t* a, const std::uint32_t* b, F ax, F ay, F bx, F by) {
+    pairs[2 * std::size_t{*a}] += ax, pairs[2 * std::size_t{*a} + 1] += ay;
+    pairs[2 * std::size_t{*b}] -= bx, pairs[2 * std::size_t{*b} + 1] -= by;
+  }
 };
 
 #if SURGE_SIMD
@@ -190,6 +199,70 @@ struct WideLanes {
     return permuteTwoGeneric<std::int32_t>(lo, hi, perm);
 #endif
   }
+  /// From an array of (x, y) pairs: x = pairs[2 index], y = pairs[2 index + 1] per lane.
+  /// On AVX-512 one 8-byte gather per lane (half the elements of two 4-byte gathers),
+  /// then a split of the pairs.
+  static void gatherPairs(const float* pairs, I index, F& x, F& y) {
+#if defined(__AVX512F__)
+    alignas(kAlignment) static constexpr std::int32_t kEven[16] = {0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30};
+    alignas(kAlignment) static constexpr std::int32_t kOdd[16] = {1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31};
+    const __m512i whole = index;
+    const __m512 low = _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_castsi512_si256(whole), pairs, 8));
+    const __m512 high = _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_extracti64x4_epi64(whole, 1), pairs, 8));
+    x = F(_mm512_permutex2var_ps(low, _mm512_load_si512(kEven), high));
+    y = F(_mm512_permutex2var_ps(low, _mm512_load_si512(kOdd), high));
+#else
+    alignas(kAlignment) std::int32_t idx[width];
+    alignas(kAlignment) float xs[width], ys[width];
+    index.store_aligned(idx);
+    for (std::size_t k = 0; k < width; ++k) {
+      xs[k] = pairs[2 * static_cast<std::size_t>(idx[k])], ys[k] = pairs[2 * static_cast<std::size_t>(idx[k]) + 1];
+    }
+    x = F::load_aligned(xs), y = F::load_aligned(ys);
+#endif
+  }
+  /// Lane by lane, in lane order: pair a[k] += (ax, ay), then pair b[k] -= (bx, by). On
+  /// AVX-512 each update is one 8-byte load, add and store, its operand taken from a
+  /// register (a round trip through memory would wait for the vector store to land).
+  static void applyPairImpulses(float* pairs, const std::uint32_t* a, const std::uint32_t* b, F ax, F ay, F bx, F by) {
+#if defined(__AVX512F__)
+    alignas(kAlignment) static constexpr std::int32_t kLow[16] = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23};
+    alignas(kAlignment) static constexpr std::int32_t kHigh[16] = {8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
+    const __m512i low = _mm512_load_si512(kLow), high = _mm512_load_si512(kHigh);
+    const __m512 toA[2] = {_mm512_permutex2var_ps(ax, low, ay), _mm512_permutex2var_ps(ax, high, ay)};
+    const __m512 toB[2] = {_mm512_permutex2var_ps(bx, low, by), _mm512_permutex2var_ps(bx, high, by)};
+#pragma GCC unroll 16
+    for (int k = 0; k < 16; ++k) {
+      float* pairA = pairs + 2 * std::size_t{a[k]};
+      const __m128 stored = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(pairA)));
+      _mm_store_sd(reinterpret_cast<double*>(pairA), _mm_castps_pd(_mm_add_ps(stored, pairOfLane(toA, k))));
+      float* pairB = pairs + 2 * std::size_t{b[k]};
+      const __m128 storedB = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(pairB)));
+      _mm_store_sd(reinterpret_cast<double*>(pairB), _mm_castps_pd(_mm_sub_ps(storedB, pairOfLane(toB, k))));
+    }
+#else
+    alignas(kAlignment) float values[4][width];
+    ax.store_aligned(values[0]), ay.store_aligned(values[1]), bx.store_aligned(values[2]), by.store_aligned(values[3]);
+    for (std::size_t k = 0; k < width; ++k) {
+      pairs[2 * std::size_t{a[k]}] += values[0][k], pairs[2 * std::size_t{a[k]} + 1] += values[1][k];
+      pairs[2 * std::size_t{b[k]}] -= values[2][k], pairs[2 * std::size_t{b[k]} + 1] -= values[3][k];
+    }
+#endif
+  }
+#if defined(__AVX512F__)
+  // Pair k of 16 interleaved (x, y) pairs held in two registers, in the low half of an xmm.
+  static __m128 pairOfLane(const __m512* halves, int k) {
+    const __m512 half = halves[k >> 3];
+    __m128 lane;
+    switch ((k >> 1) & 3) {  // The extract's lane must be a constant; unrolled, this folds.
+      case 0: lane = _mm512_extractf32x4_ps(half, 0); break;
+      case 1: lane = _mm512_extractf32x4_ps(half, 1); break;
+      case 2: lane = _mm512_extractf32x4_ps(half, 2); break;
+      default: lane = _mm512_extractf32x4_ps(half, 3); break;
+    }
+    return (k & 1) ? _mm_movehl_ps(lane, lane) : lane;
+  }
+#endif
   template <class T, class V>
   static V permuteTwoGeneric(V lo, V hi, I perm) {
     alignas(kAlignment) T both[2 * width];
