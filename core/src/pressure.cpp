@@ -44,13 +44,22 @@ struct BatchImpulses {
   alignas(simd::kAlignment) float fxB[kSolveBatch], fyB[kSolveBatch];
 };
 
-// Computes one vector of pair impulses (magnitude along the normal) and applies them, or
-// for lanes narrower than a batch keeps them until the whole batch is computed (a batch's
-// impulses all come from the velocities as the batch starts). With wall particles in
-// the scene a pair's exchange is shared by inverse mass: a wall particle (inverse mass 0)
-// takes none and its partner all of it (2f), as a particle against a static body in
-// LiquidFun's body contacts; equal masses take f each, LiquidFun's particle rule exactly.
-// (Shares are computed with the contacts, see finishTileContacts.)
+inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const BatchImpulses& f, float* velocity) {
+  for (std::size_t k = 0; k < kSolveBatch; ++k) {
+    const std::size_t a = ia[k], b = ib[k];
+    velocity[2 * a] += f.fxA[k], velocity[2 * a + 1] += f.fyA[k];
+    velocity[2 * b] -= f.fxB[k], velocity[2 * b + 1] -= f.fyB[k];
+  }
+}
+
+// Computes one vector of pair impulses (magnitude along the normal) and applies them when
+// the vector is a whole batch; narrower lanes keep them in `batch` until the whole batch
+// is computed (a batch's impulses all come from the velocities as the batch starts; the
+// caller then calls applyBatch). With wall particles in the scene a pair's exchange is
+// shared by inverse mass: a wall particle (inverse mass 0) takes none and its partner all
+// of it (2f), as a particle against a static body in LiquidFun's body contacts; equal
+// masses take f each, LiquidFun's particle rule exactly. (Shares are computed with the
+// contacts, see finishTileContacts.)
 template <class Lanes, bool kWalls>
 inline void addImpulses(typename Lanes::F impulse, typename Lanes::F normalX, typename Lanes::F normalY,
                         const ContactBuffer& contacts, std::size_t c, std::size_t lane, BatchImpulses& batch,
@@ -67,16 +76,9 @@ inline void addImpulses(typename Lanes::F impulse, typename Lanes::F normalX, ty
     (void)lane, (void)batch;
     Lanes::applyPairImpulses(velocity, contacts.a.data() + c, contacts.b.data() + c, fxA, fyA, fxB, fyB);
   } else {
+    (void)velocity;
     Lanes::storeAligned(batch.fxA + lane, fxA), Lanes::storeAligned(batch.fyA + lane, fyA);
     Lanes::storeAligned(batch.fxB + lane, fxB), Lanes::storeAligned(batch.fyB + lane, fyB);
-    if (lane + Lanes::width == kSolveBatch) {  // The batch's last vector: apply in slot order.
-      const std::size_t base = c + Lanes::width - kSolveBatch;
-      for (std::size_t k = 0; k < kSolveBatch; ++k) {
-        const std::size_t a = contacts.a[base + k], b = contacts.b[base + k];
-        velocity[2 * a] += batch.fxA[k], velocity[2 * a + 1] += batch.fyA[k];
-        velocity[2 * b] -= batch.fxB[k], velocity[2 * b + 1] -= batch.fyB[k];
-      }
-    }
   }
 }
 
@@ -108,26 +110,34 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vel
     Lanes::storeAligned(magnitude + c,
                         scale * Lanes::loadAligned(w + c) * (Lanes::gather(pressure, a) + Lanes::gather(pressure, b)));
   }
-  for (std::size_t c = 0; c < n; c += W) {
-    addImpulses<Lanes, kWalls>(Lanes::loadAligned(magnitude + c), Lanes::loadAligned(nx + c), Lanes::loadAligned(ny + c),
-                               contacts, c, c % kSolveBatch, batch, velocity);
+  for (std::size_t base = 0; base < n; base += kSolveBatch) {
+    for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
+      const std::size_t c = base + lane;
+      addImpulses<Lanes, kWalls>(Lanes::loadAligned(magnitude + c), Lanes::loadAligned(nx + c),
+                                 Lanes::loadAligned(ny + c), contacts, c, lane, batch, velocity);
+    }
+    if constexpr (W < kSolveBatch) applyBatch(ia + base, ib + base, batch, velocity);
   }
 
   // Damping of approaching pairs (vn < 0), from the velocities as they are when the batch
   // starts: f = max(dampingStrength w, min(-vn / v_c, 0.5)) vn n, v_a += f, v_b -= f.
   const F linear = Lanes::splat(p.linearDamping), quadratic = Lanes::splat(-p.quadraticDamping);
   const F half = Lanes::splat(0.5f), zero = Lanes::splat(0.0f);
-  for (std::size_t c = 0; c < n; c += W) {
-    const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
-    const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
-    F vxA, vyA, vxB, vyB;
-    Lanes::gatherPairs(velocity, a, vxA, vyA);
-    Lanes::gatherPairs(velocity, b, vxB, vyB);
-    const F normalX = Lanes::loadAligned(nx + c), normalY = Lanes::loadAligned(ny + c);
-    const F vn = (vxB - vxA) * normalX + (vyB - vyA) * normalY;
-    const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
-    const F impulse = Lanes::select(vn < zero, damping * vn, zero);
-    addImpulses<Lanes, kWalls>(impulse, normalX, normalY, contacts, c, c % kSolveBatch, batch, velocity);
+  for (std::size_t base = 0; base < n; base += kSolveBatch) {
+    for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
+      const std::size_t c = base + lane;
+      const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
+      const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
+      F vxA, vyA, vxB, vyB;
+      Lanes::gatherPairs(velocity, a, vxA, vyA);
+      Lanes::gatherPairs(velocity, b, vxB, vyB);
+      const F normalX = Lanes::loadAligned(nx + c), normalY = Lanes::loadAligned(ny + c);
+      const F vn = (vxB - vxA) * normalX + (vyB - vyA) * normalY;
+      const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
+      const F impulse = Lanes::select(vn < zero, damping * vn, zero);
+      addImpulses<Lanes, kWalls>(impulse, normalX, normalY, contacts, c, lane, batch, velocity);
+    }
+    if constexpr (W < kSolveBatch) applyBatch(ia + base, ib + base, batch, velocity);
   }
 }
 
