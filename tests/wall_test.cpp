@@ -89,20 +89,26 @@ std::vector<double> bruteForceWeights(const ParticleSystem& system) {
   return weights;
 }
 
-// Walls never move, so after the first substep the search skips wall-wall pairs and their
-// weights come from the stored part: the weights must still be the full sums, and follow
-// a wall that the user moves.
-TEST(WallParticles, WallPairWeightsAreKeptWhenPairsAreSkipped) {
+// A slab of wall particles (with `flags`), packed at half a diameter, stepped 3 times.
+ParticleSystem steppedWallSlab(std::uint32_t flags) {
   ParticleSystemDef def;
   def.radius = 0.05f;
   ParticleSystem system(def);
   const Shape slab = Shape::box(0.5f, 0.2f, {0.0f, 0.0f});
   ParticleGroupDef walls;
-  walls.flags = kWallParticle;
+  walls.flags = flags;
   walls.stride = 0.05f;
   walls.shape = &slab;
   system.createGroup(walls);
   for (int step = 0; step < 3; ++step) system.step(1.0f / 60.0f, 3);
+  return system;
+}
+
+// Walls never move, so after the first substep the search skips wall-wall pairs and their
+// weights come from the stored part: the weights must still be the full sums, and follow
+// a wall that the user moves.
+TEST(WallParticles, WallPairWeightsAreKeptWhenPairsAreSkipped) {
+  ParticleSystem system = steppedWallSlab(kWallParticle);
   EXPECT_EQ(system.profile().contactCount, 0u) << "wall-wall pairs should be skipped";
   const std::vector<double> expected = bruteForceWeights(system);
   for (std::uint32_t i = 0; i < system.particleCount(); ++i) {
@@ -122,16 +128,7 @@ TEST(WallParticles, WallPairWeightsAreKeptWhenPairsAreSkipped) {
 // Colour mixing (like surface tension) acts on wall-wall contacts, so the search keeps
 // those pairs; their stored weights must then not be added a second time.
 TEST(WallParticles, WallPairWeightsCountOnceWhenPairsAreKept) {
-  ParticleSystemDef def;
-  def.radius = 0.05f;
-  ParticleSystem system(def);
-  const Shape slab = Shape::box(0.5f, 0.2f, {0.0f, 0.0f});
-  ParticleGroupDef walls;
-  walls.flags = kWallParticle | kColorMixingParticle;
-  walls.stride = 0.05f;
-  walls.shape = &slab;
-  system.createGroup(walls);
-  for (int step = 0; step < 3; ++step) system.step(1.0f / 60.0f, 3);
+  ParticleSystem system = steppedWallSlab(kWallParticle | kColorMixingParticle);
   EXPECT_GT(system.profile().contactCount, 0u) << "colour mixing keeps wall-wall pairs";
   const std::vector<double> expected = bruteForceWeights(system);
   for (std::uint32_t i = 0; i < system.particleCount(); ++i) {

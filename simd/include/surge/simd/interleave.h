@@ -78,21 +78,8 @@ void interleaveBlock(const T* in, std::size_t rows, std::size_t first, std::size
 /// must not overlap `in`.
 template <class T>
 void interleaveSegments(const T* in, std::size_t rows, T* out) {
-  static_assert(sizeof(T) == 4, "interleaveSegments moves 32-bit words");
-  std::size_t done = 0;
-#if SURGE_SIMD && defined(__AVX512F__)
-  for (; done + 16 <= rows; done += 16) {
-    __m512i r[16];
-    for (std::size_t s = 0; s < 16; ++s) r[s] = _mm512_loadu_si512(static_cast<const void*>(in + s * rows + done));
-    detail::transposeStage<1>(r);
-    detail::transposeStage<2>(r);
-    detail::transposeStage<4>(r);
-    detail::transposeStage<8>(r);
-    for (std::size_t k = 0; k < 16; ++k) _mm512_storeu_si512(static_cast<void*>(out + (done + k) * 16), r[k]);
-  }
-#endif
-  for (std::size_t i = done; i < rows; ++i)
-    for (std::size_t s = 0; s < kInterleaveSegments; ++s) out[i * kInterleaveSegments + s] = in[s * rows + i];
+  for (std::size_t first = 0; first < rows; first += 16)
+    interleaveBlock(in, rows, first, rows - first < 16 ? rows - first : 16, out + first * kInterleaveSegments);
 }
 
 }  // namespace surge::simd
