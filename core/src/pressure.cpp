@@ -100,7 +100,8 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vel
   // Pressure: impulses depend only on this substep's pressures. v_a -= f, v_b += f with
   // f = dt / (density D) * w * (h_a + h_b) * n, applied as v_a += (-f). All magnitudes are
   // computed first, then applied, so no gather waits behind the stores of the batch before
-  // (measured: pressure and damping together 8-14% faster on the 100k water box).
+  // (measured: pressure and damping together 4-14% faster on the 100k water box, in
+  // paired runs on a drifting VM).
   magnitudes.resize(n);
   float* magnitude = magnitudes.data();
   const F scale = Lanes::splat(-p.velocityPerPressure);
@@ -157,8 +158,8 @@ template <class Lanes>
 void solvePressureAndDamping(const ContactBuffer& contacts, const float* pressure, float* vx, float* vy,
                              const ContactSolveParams& p, bool wallShares) {
   std::size_t count = 0;
-  for (std::size_t c = 0; c < contacts.size(); ++c) count = std::max<std::size_t>(count, contacts.b[c] + 1);
-  for (std::size_t c = 0; c < contacts.size(); ++c) count = std::max<std::size_t>(count, contacts.a[c] + 1);
+  for (std::size_t c = 0; c < contacts.size(); ++c)
+    count = std::max<std::size_t>(count, std::size_t{std::max(contacts.a[c], contacts.b[c])} + 1);
   AlignedArray<float> pairs, scratch;
   pairs.resize(2 * count);
   packVelocityPairs(0, count, vx, vy, pairs.data());
