@@ -113,6 +113,57 @@ TEST(Contacts, CoincidentParticlesGiveFiniteNormals) {
   for (float x : system.positionX()) EXPECT_TRUE(std::isfinite(x));
 }
 
+// With wall flags the search tags wall indices and the finish pass turns the tags into
+// shares: they must be the shares computeWallShares finds from the flags themselves, the
+// indices must come out untagged, and skipping wall pairs must drop exactly those pairs.
+template <class Lanes>
+void checkWallSharesFromTags() {
+  ParticleSystem system = randomCloud(4000, 1.5f, 7);
+  system.step(1.0f / 60.0f, 1);
+  detail::SystemState& s = system.state();
+  const std::size_t n = system.particleCount();
+  std::vector<std::uint32_t> flags(n + 64, 0);
+  std::mt19937 rng(11);
+  for (std::size_t i = 0; i < n; ++i) flags[i] = rng() % 3 == 0 ? kWallParticle : kWaterParticle;
+  std::size_t wallPairs = 0, keptPairs = 0;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {
+    detail::ContactBuffer plain, tagged, skipped, scratch;
+    detail::ContactInputs in{s.particles.positionX.data(), s.particles.positionY.data(), 0.1f};
+    detail::findTileContacts<Lanes>(s.grid, s.keys, in, s.tiles[t], scratch, plain);
+    in.wallFlags = flags.data();
+    detail::findTileContacts<Lanes>(s.grid, s.keys, in, s.tiles[t], scratch, tagged);
+    in.skipWallPairs = true;
+    detail::findTileContacts<Lanes>(s.grid, s.keys, in, s.tiles[t], scratch, skipped);
+    ASSERT_EQ(plain.size(), tagged.size());
+    ASSERT_EQ(tagged.shareA.size(), tagged.size());
+    detail::ContactBuffer expected = tagged;
+    detail::computeWallShares(expected, flags.data());
+    for (std::size_t c = 0; c < tagged.size(); ++c) {
+      ASSERT_EQ(plain.a[c], tagged.a[c]);
+      ASSERT_EQ(plain.b[c], tagged.b[c]);
+      ASSERT_EQ(plain.weight[c], tagged.weight[c]);
+      ASSERT_EQ(tagged.shareA[c], expected.shareA[c]) << "contact " << c;
+      ASSERT_EQ(tagged.shareB[c], expected.shareB[c]) << "contact " << c;
+      const bool real = !detail::isPaddingContact(tagged.a[c], tagged.b[c]);
+      if (real && (flags[tagged.a[c]] & kWallParticle) && (flags[tagged.b[c]] & kWallParticle)) ++wallPairs;
+    }
+    keptPairs += tagged.realCount - skipped.realCount;
+    for (std::size_t c = 0; c < skipped.size(); ++c) {
+      ASSERT_LT(skipped.a[c], n);
+      ASSERT_LT(skipped.b[c], n);
+      const bool real = !detail::isPaddingContact(skipped.a[c], skipped.b[c]);
+      ASSERT_FALSE(real && (flags[skipped.a[c]] & kWallParticle) && (flags[skipped.b[c]] & kWallParticle));
+    }
+  }
+  EXPECT_GT(wallPairs, 100u);
+  EXPECT_EQ(keptPairs, wallPairs);
+}
+
+TEST(Contacts, WallTagsGiveTheSharesOfTheFlagsScalar) { checkWallSharesFromTags<simd::ScalarLanes>(); }
+#if SURGE_SIMD
+TEST(Contacts, WallTagsGiveTheSharesOfTheFlagsSimd) { checkWallSharesFromTags<simd::WideLanes>(); }
+#endif
+
 #if SURGE_SIMD
 TEST(Contacts, ScalarAndSimdKernelsGiveTheSameBits) {
   ParticleSystem system = randomCloud(5000, 2.0f, 42);

@@ -1,6 +1,7 @@
 #include "contacts.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "surge/particle_flags.h"
 #include "surge/simd/interleave.h"
@@ -32,44 +33,64 @@ void buildTilesTyped(const Key* keys, std::uint64_t rowStride, std::size_t count
   }
 }
 
-// Tests particle a against candidates [from, to) and emits contacts.
-// Appends contacts through raw pointers. Capacity is ensured per candidate range with one
-// vector width of slack, because compressed stores write whole vectors.
+// Appends contacts through raw pointers, kept here rather than read back from the buffer
+// after every store. Capacity is ensured per candidate range with one vector width of
+// slack, because compressed stores write whole vectors.
 struct ContactWriter {
   ContactBuffer& buffer;
   std::size_t count = 0;
+  std::int32_t* a = nullptr;
+  std::int32_t* b = nullptr;
+  float* dx = nullptr;
+  float* dy = nullptr;
+  explicit ContactWriter(ContactBuffer& out) : buffer(out) { point(); }
   void ensure(std::size_t extra) {
     if (count + extra <= buffer.a.capacity()) return;
     setSize(count);
-    buffer.reserve(count + extra);
+    buffer.a.reserve(count + extra), buffer.b.reserve(count + extra);
+    buffer.normalX.reserve(count + extra), buffer.normalY.reserve(count + extra);
+    point();
   }
-  void setSize(std::size_t n) {
-    buffer.a.resize(n), buffer.b.resize(n), buffer.weight.resize(n);
-    buffer.normalX.resize(n), buffer.normalY.resize(n);
+  void setSize(std::size_t n) { buffer.a.resize(n), buffer.b.resize(n), buffer.normalX.resize(n), buffer.normalY.resize(n); }
+  void point() {
+    a = reinterpret_cast<std::int32_t*>(buffer.a.data()), b = reinterpret_cast<std::int32_t*>(buffer.b.data());
+    dx = buffer.normalX.data(), dy = buffer.normalY.data();
   }
 };
 
-// Appends the lanes of `hit` as contacts (a, b, d^2, offset). a is the same in every lane, so
-// it is stored whole rather than compressed.
+// The top bit of a searched contact's index marks a wall particle (indices stay below
+// 2^31, see checkCapacity), so the finish pass finds the wall shares without gathering flags.
+inline constexpr std::int32_t kWallTag = std::numeric_limits<std::int32_t>::min();
+
+// Appends the lanes of `hit` as contacts (a, b, offset). a is the same in every lane, so
+// it is stored whole rather than compressed. d^2 is not stored: the finish pass recomputes
+// it from the offset, the same bits.
 template <class Lanes, class M>
 inline void appendHits(ContactWriter& out, M hit, typename Lanes::I a, typename Lanes::I b, typename Lanes::F dx,
-                       typename Lanes::F dy, typename Lanes::F d2) {
+                       typename Lanes::F dy) {
   const std::size_t n = out.count;
-  Lanes::storeUnaligned(reinterpret_cast<std::int32_t*>(out.buffer.a.data()) + n, a);
-  Lanes::compressStore(reinterpret_cast<std::int32_t*>(out.buffer.b.data()) + n, hit, b);
-  Lanes::compressStore(out.buffer.normalX.data() + n, hit, dx);
-  Lanes::compressStore(out.buffer.normalY.data() + n, hit, dy);
-  out.count = n + Lanes::compressStore(out.buffer.weight.data() + n, hit, d2);
+  Lanes::storeUnaligned(out.a + n, a);
+  Lanes::compressStore(out.b + n, hit, b);
+  Lanes::compressStore(out.dx + n, hit, dx);
+  out.count = n + Lanes::compressStore(out.dy + n, hit, dy);
 }
 
-// Emits a's contacts among candidates [from, to): b, and for now d^2 in `weight` and the
-// offset (dx, dy) in `normal`; finishTileContacts turns those into weight and unit normal
-// in a dense pass, so the sparse pass does no square root or division.
+// b with the wall tag where `flags` has the wall bit.
+template <class Lanes>
+inline typename Lanes::I tagWalls(typename Lanes::I b, typename Lanes::I flags) {
+  using I = typename Lanes::I;
+  return Lanes::select(Lanes::noBitsSet(flags, static_cast<std::int32_t>(kWallParticle)), b, b | I(kWallTag));
+}
+
+// Emits a's contacts among candidates [from, to): b and the offset (dx, dy), in `normal`;
+// finishTileContacts turns those into weight and unit normal in a dense pass, so the sparse
+// pass does no square root or division. With wall flags, indices carry the wall tag.
 template <class Lanes>
 inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, const ContactInputs& in,
                       float diameterSquared, ContactWriter& out) {
   const auto* flags = reinterpret_cast<const std::int32_t*>(in.wallFlags);
-  const bool skipWalls = in.skipWallPairs && (in.wallFlags[a] & kWallParticle) != 0;
+  const bool aIsWall = flags != nullptr && (in.wallFlags[a] & kWallParticle) != 0;
+  const bool skipWalls = in.skipWallPairs && aIsWall;
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
@@ -79,18 +100,21 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
   const F ay = Lanes::splat(in.y[a]);
   const F limit = Lanes::splat(diameterSquared);
   const I lane = Lanes::laneIndex();
-  const I first = Lanes::splatInt(static_cast<std::int32_t>(a));
+  const I first = Lanes::splatInt(static_cast<std::int32_t>(a) | (aIsWall ? kWallTag : 0));
   const I end = Lanes::splatInt(static_cast<std::int32_t>(to));
   for (std::uint32_t j0 = from; j0 < to; j0 += W) {
     const F dx = Lanes::loadUnaligned(in.x + j0) - ax;
     const F dy = Lanes::loadUnaligned(in.y + j0) - ay;
     const F d2 = dx * dx + dy * dy;
-    const I b = lane + Lanes::splatInt(static_cast<std::int32_t>(j0));
+    I b = lane + Lanes::splatInt(static_cast<std::int32_t>(j0));
     auto hit = (d2 < limit) & Lanes::lessThan(b, end);
-    if (skipWalls) {  // a is a wall: drop wall partners.
-      hit = hit & Lanes::noBitsSet(Lanes::loadUnaligned(flags + j0), static_cast<std::int32_t>(kWallParticle));
+    if (flags != nullptr) {
+      const I partnerFlags = Lanes::loadUnaligned(flags + j0);
+      // a is a wall: drop wall partners.
+      if (skipWalls) hit = hit & Lanes::noBitsSet(partnerFlags, static_cast<std::int32_t>(kWallParticle));
+      b = tagWalls<Lanes>(b, partnerFlags);
     }
-    appendHits<Lanes>(out, hit, first, b, dx, dy, d2);
+    appendHits<Lanes>(out, hit, first, b, dx, dy);
   }
 }
 
@@ -117,11 +141,13 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
   const F bx = Lanes::permuteTwo(Lanes::loadUnaligned(in.x + cellBegin), Lanes::loadUnaligned(in.x + lowerFrom), pick);
   const F by = Lanes::permuteTwo(Lanes::loadUnaligned(in.y + cellBegin), Lanes::loadUnaligned(in.y + lowerFrom), pick);
   auto movablePartner = isCandidate;
-  if (in.skipWallPairs) {
+  I taggedPartner = partner;
+  if (in.wallFlags != nullptr) {
     const auto* flags = reinterpret_cast<const std::int32_t*>(in.wallFlags);
     const I partnerFlags =
         Lanes::permuteTwo(Lanes::loadUnaligned(flags + cellBegin), Lanes::loadUnaligned(flags + lowerFrom), pick);
     movablePartner = isCandidate & Lanes::noBitsSet(partnerFlags, static_cast<std::int32_t>(kWallParticle));
+    taggedPartner = tagWalls<Lanes>(partner, partnerFlags);
   }
   const F limit = Lanes::splat(diameterSquared);
   for (std::uint32_t a = cellBegin; a < cellEnd; ++a) {
@@ -129,68 +155,72 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
     const F dy = by - Lanes::splat(in.y[a]);
     const F d2 = dx * dx + dy * dy;
     const I first = Lanes::splatInt(static_cast<std::int32_t>(a));
-    const bool aIsWall = in.skipWallPairs && (in.wallFlags[a] & kWallParticle) != 0;
-    const auto hit = (d2 < limit) & Lanes::lessThan(first, partner) & (aIsWall ? movablePartner : isCandidate);
-    appendHits<Lanes>(out, hit, first, partner, dx, dy, d2);
+    const bool aIsWall = in.wallFlags != nullptr && (in.wallFlags[a] & kWallParticle) != 0;
+    const auto hit = (d2 < limit) & Lanes::lessThan(first, partner) &
+                     (aIsWall && in.skipWallPairs ? movablePartner : isCandidate);
+    const I taggedFirst = Lanes::splatInt(static_cast<std::int32_t>(a) | (aIsWall ? kWallTag : 0));
+    appendHits<Lanes>(out, hit, taggedFirst, taggedPartner, dx, dy);
   }
 }
 
 // Weight, unit normal and wall shares of `count` contacts (a multiple of the width, with
-// room) from d^2 and offset, written to out[0 ..). Padding contacts (a == b) get zero
-// weight, normal and shares. Coincident particles get the normal +x instead of 0/0.
-// Element-wise arithmetic only, so any width gives the same bits.
+// room) from the offset, written to out[0 ..). With `walls`, the indices carry the wall
+// tag, which is stripped here. Padding contacts (a == b) get zero weight, normal and
+// shares. Coincident particles get the normal +x instead of 0/0. Element-wise arithmetic
+// only, so any width gives the same bits; d^2 is computed as the search computed it.
 template <class Lanes>
-inline void finishContacts(std::size_t count, const std::int32_t* inA, const std::int32_t* inB, const float* inD2,
-                           const float* inDx, const float* inDy, float inverseDiameter, const std::int32_t* flags,
-                           std::uint32_t* outA, std::uint32_t* outB, float* outW, float* outNx, float* outNy,
-                           float* outShareA, float* outShareB) {
+inline void finishContacts(std::size_t count, const std::int32_t* inA, const std::int32_t* inB, const float* inDx,
+                           const float* inDy, float inverseDiameter, bool walls, std::uint32_t* outA,
+                           std::uint32_t* outB, float* outW, float* outNx, float* outNy, float* outShareA,
+                           float* outShareB) {
   using F = typename Lanes::F;
+  using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
   const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), two = Lanes::splat(2.0f);
   const F invD = Lanes::splat(inverseDiameter);
+  const I index = Lanes::splatInt(std::numeric_limits<std::int32_t>::max());
   for (std::size_t k = 0; k < count; k += W) {
-    const auto a = Lanes::loadAligned(inA + k), b = Lanes::loadAligned(inB + k);
+    const I taggedA = Lanes::loadAligned(inA + k), taggedB = Lanes::loadAligned(inB + k);
+    const I a = taggedA & index, b = taggedB & index;
     const auto real = Lanes::lessThan(a, b);  // Padding has a == b.
-    const F d2 = Lanes::loadAligned(inD2 + k);
+    const F dx = Lanes::loadAligned(inDx + k), dy = Lanes::loadAligned(inDy + k);
+    const F d2 = dx * dx + dy * dy;
     const F d = Lanes::sqrt(d2);
     const auto separated = d2 > zero;
     const F inverse = one / Lanes::select(separated, d, one);
     Lanes::storeUnaligned(reinterpret_cast<std::int32_t*>(outA) + k, a);
     Lanes::storeUnaligned(reinterpret_cast<std::int32_t*>(outB) + k, b);
     Lanes::storeUnaligned(outW + k, Lanes::select(real, one - d * invD, zero));
-    Lanes::storeUnaligned(outNx + k,
-                          Lanes::select(real, Lanes::select(separated, Lanes::loadAligned(inDx + k) * inverse, one), zero));
-    Lanes::storeUnaligned(outNy + k,
-                          Lanes::select(real, Lanes::select(separated, Lanes::loadAligned(inDy + k) * inverse, zero), zero));
-    if (flags != nullptr) {
+    Lanes::storeUnaligned(outNx + k, Lanes::select(real, Lanes::select(separated, dx * inverse, one), zero));
+    Lanes::storeUnaligned(outNy + k, Lanes::select(real, Lanes::select(separated, dy * inverse, zero), zero));
+    if (walls) {
       // Shares by inverse mass: wall particles (inverse mass 0) take none of the exchange.
-      const auto movableA = Lanes::noBitsSet(Lanes::gather(flags, a), static_cast<std::int32_t>(kWallParticle));
-      const auto movableB = Lanes::noBitsSet(Lanes::gather(flags, b), static_cast<std::int32_t>(kWallParticle));
+      const auto movableA = Lanes::noBitsSet(taggedA, kWallTag);
+      const auto movableB = Lanes::noBitsSet(taggedB, kWallTag);
       Lanes::storeUnaligned(outShareA + k, Lanes::select(real & movableA, Lanes::select(movableB, one, two), zero));
       Lanes::storeUnaligned(outShareB + k, Lanes::select(real & movableB, Lanes::select(movableA, one, two), zero));
     }
   }
 }
 
-// Turns the search output (d^2 and offset per contact, in search order) into the batched
-// solve layout with weight w = 1 - d/D, unit normal and wall shares: pads it to whole rows
-// of kSolveBatch with padding contacts, then takes 16 rows at a time, interleaves their
-// kSolveBatch segments (slot i * 16 + s takes contact s * rows + i) into a small buffer
-// while in cache, and finishes them from there (the sparse search does no square root or
-// division, and each contact is read and written once here).
+// Turns the search output (tagged indices and offset per contact, in search order) into
+// the batched solve layout with weight w = 1 - d/D, unit normal and wall shares: pads it
+// to whole rows of kSolveBatch with padding contacts, then takes 16 rows at a time,
+// interleaves their kSolveBatch segments (slot i * 16 + s takes contact s * rows + i) into
+// a small buffer while in cache, and finishes them from there (the sparse search does no
+// square root or division, and each contact is read and written once here).
 template <class Lanes>
 void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex,
-                        const std::uint32_t* wallFlags) {
+                        bool walls) {
   static_assert(kSolveBatch == simd::kInterleaveSegments, "the solve layout is a 16-segment interleave");
   constexpr std::size_t kBlockRows = 16, kBlock = kBlockRows * kSolveBatch;
   const std::size_t n = c.size();
   const std::size_t rows = (n + kSolveBatch - 1) / kSolveBatch;
   const std::size_t slots = rows * kSolveBatch;
-  const bool walls = wallFlags != nullptr;
-  c.a.resize(slots), c.b.resize(slots), c.weight.resize(slots), c.normalX.resize(slots), c.normalY.resize(slots);
+  c.a.resize(slots), c.b.resize(slots), c.normalX.resize(slots), c.normalY.resize(slots);
   for (std::size_t k = n; k < slots; ++k) {
     c.a[k] = c.b[k] = paddingIndex;
-    c.weight[k] = c.normalX[k] = c.normalY[k] = 0.0f;
+    c.normalX[k] = c.normalY[k] = 0.0f;
   }
   out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
   out.normalX.resize(slots), out.normalY.resize(slots);
@@ -200,19 +230,17 @@ void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& 
     out.shareA.clear(), out.shareB.clear();
   }
   alignas(simd::kAlignment) std::int32_t blockA[kBlock], blockB[kBlock];
-  alignas(simd::kAlignment) float blockD2[kBlock], blockDx[kBlock], blockDy[kBlock];
+  alignas(simd::kAlignment) float blockDx[kBlock], blockDy[kBlock];
   const auto* inA = reinterpret_cast<const std::int32_t*>(c.a.data());
   const auto* inB = reinterpret_cast<const std::int32_t*>(c.b.data());
-  const auto* flags = reinterpret_cast<const std::int32_t*>(wallFlags);
   for (std::size_t first = 0; first < rows; first += kBlockRows) {
     const std::size_t count = std::min(kBlockRows, rows - first);
     simd::interleaveBlock(inA, rows, first, count, blockA);
     simd::interleaveBlock(inB, rows, first, count, blockB);
-    simd::interleaveBlock(c.weight.data(), rows, first, count, blockD2);
     simd::interleaveBlock(c.normalX.data(), rows, first, count, blockDx);
     simd::interleaveBlock(c.normalY.data(), rows, first, count, blockDy);
     const std::size_t at = first * kSolveBatch;
-    finishContacts<Lanes>(count * kSolveBatch, blockA, blockB, blockD2, blockDx, blockDy, inverseDiameter, flags,
+    finishContacts<Lanes>(count * kSolveBatch, blockA, blockB, blockDx, blockDy, inverseDiameter, walls,
                           out.a.data() + at, out.b.data() + at, out.weight.data() + at, out.normalX.data() + at,
                           out.normalY.data() + at, walls ? out.shareA.data() + at : nullptr,
                           walls ? out.shareB.data() + at : nullptr);
@@ -249,7 +277,7 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
   }
   writer.setSize(writer.count);
   if (writer.count == 0) return;
-  finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin, in.wallFlags);
+  finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin, in.wallFlags != nullptr);
   solveOut.realCount = writer.count;
 }
 

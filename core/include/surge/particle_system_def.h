@@ -16,7 +16,7 @@ struct ParticleSystemDef {
   float density = 1.0f;                      ///< Mass per area (unit: kg/m^2); > 0.
   Vec2 gravity{0.0f, -10.0f};                ///< World gravity (unit: m/s^2), finite.
   float gravityScale = 1.0f;                 ///< Multiplies gravity for the particles.
-  std::uint32_t maxCount = 0;                ///< Particle capacity; 0 means unlimited.
+  std::uint32_t maxCount = 0;                ///< Particle capacity; 0 means the most, 2^31 - 1.
   bool strictContactCheck = false;           ///< Body-contact option (used with the Box2D bridge).
   bool destroyByAge = true;                  ///< Particles with a lifetime are destroyed when it runs out.
   float lifetimeGranularity = 1.0f / 60.0f;  ///< Lifetime resolution (unit: second); > 0.
