@@ -37,8 +37,11 @@ class RadixSorter {
   static constexpr int kMaxDigitBits = 8;
   /// From this size on, one MSD pass splits the input into buckets that are then
   /// finished in cache; below it, LSD passes over the whole input are cheaper
-  /// on one thread.
-  static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 19;
+  /// on one thread. Measured in the particle step, where the scratch is cold
+  /// (100k water box, 117k keys, one thread): the bucket path 1.9-2.0 ms per step
+  /// against 2.6-2.8 for LSD passes. With everything in cache (radix_sort_bench)
+  /// LSD passes win up to ~2^19 keys; the step is what this is tuned for.
+  static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 15;
   /// The same threshold when the arena has more than one thread: each LSD pass
   /// makes every thread read what the others wrote, while a bucket stays with
   /// one thread, so buckets win much earlier. (Either way the result is the same.)
