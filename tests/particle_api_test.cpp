@@ -157,6 +157,49 @@ TEST(ParticleApi, HandlesMapToTheRightParticleAcrossReordering) {
   EXPECT_TRUE(reordered) << "the arrays were never reordered: the test proves nothing";
 }
 
+// Cold arrays whose elements are all the same are not moved by the reorder (a permutation
+// of equal values is the same array); one particle that differs, created last, must still
+// carry its own colour, user data and lifetime wherever the sort takes it.
+TEST(ParticleApi, OneDifferentColdValueFollowsItsParticleAcrossReordering) {
+  ParticleSystem system(defaultDef());
+  std::vector<ParticleHandle> handles;
+  std::uint32_t seed = 11;
+  auto next = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<float>(seed >> 8) / static_cast<float>(1u << 24);
+  };
+  constexpr int kCount = 3000;  // Several scan blocks, so the odd one is not in the first.
+  for (int k = 0; k < kCount; ++k) {
+    ParticleDef p;
+    p.position = {3.0f * next(), 3.0f * next()};
+    p.velocity = {next() - 0.5f, next() - 0.5f};
+    const bool odd = k == kCount - 1;
+    p.userData = odd ? 9u : 5u;
+    p.color = odd ? Color{200, 10, 10, 255} : Color{10, 10, 200, 255};
+    p.lifetime = odd ? 100.0f : 0.0f;
+    handles.push_back(system.createParticle(p));
+  }
+  const ParticleHandle odd = handles.back();
+  bool moved = false;
+  for (int step = 0; step < 20; ++step) {
+    system.step(kTimeStep, 3);
+    const std::uint32_t i = system.indexOf(odd);
+    moved |= i != kCount - 1;
+    ASSERT_EQ(system.userData()[i], 9u) << "step " << step;
+    ASSERT_EQ(system.colors()[i], (Color{200, 10, 10, 255})) << "step " << step;
+    ASSERT_GT(system.lifetime(odd), 90.0f) << "step " << step;
+    std::size_t oddOnes = 0;
+    for (std::size_t k = 0; k < system.particleCount(); ++k) oddOnes += system.userData()[k] != 5u;
+    ASSERT_EQ(oddOnes, 1u);
+  }
+  EXPECT_TRUE(moved) << "the sort never moved the odd particle: the test proves nothing";
+  for (std::size_t k = 0; k + 1 < handles.size(); ++k) {
+    const std::uint32_t i = system.indexOf(handles[k]);
+    ASSERT_EQ(system.userData()[i], 5u);
+    ASSERT_EQ(system.colors()[i], (Color{10, 10, 200, 255}));
+  }
+}
+
 // Handles follow the physical particle: free particles (no contacts, no gravity) in separate
 // columns moving up or down at different speeds change rows, so the cell sort permutes them
 // every substep, yet position(handle) stays on each particle's own straight line.

@@ -1,5 +1,10 @@
 #include "particle_store.h"
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <type_traits>
+
 #include "surge/parallel/parallel_for.h"
 
 namespace surge::detail {
@@ -18,6 +23,34 @@ void gatherArray(AlignedArray<T>& array, AlignedArray<T>& spare, std::span<const
     for (std::size_t i = begin; i < end; ++i) target[i] = source[order[i]];
   });
   array.swap(spare);
+}
+
+// Whether every element has the same bits. Blocks keep the inner loop branch-free and stop
+// soon after a difference.
+template <class T>
+bool allSameBits(const AlignedArray<T>& array) {
+  using Bits = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+  static_assert(sizeof(T) == sizeof(Bits));
+  const std::size_t n = array.size();
+  if (n == 0) return true;
+  const T* values = array.data();
+  const Bits first = std::bit_cast<Bits>(values[0]);
+  constexpr std::size_t kBlock = 1024;
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t end = std::min(n, begin + kBlock);
+    Bits differ = 0;
+    for (std::size_t i = begin; i < end; ++i) differ |= std::bit_cast<Bits>(values[i]) ^ first;
+    if (differ != 0) return false;
+  }
+  return true;
+}
+
+// A cold array whose elements are all the same (no user data, no lifetimes, one colour:
+// common) is its own permutation: reading it once is cheaper than moving it.
+template <class T>
+void gatherUnlessUniform(AlignedArray<T>& array, AlignedArray<T>& spare, std::span<const std::uint32_t> order) {
+  if (array.size() == order.size() && allSameBits(array)) return;
+  gatherArray(array, spare, order);
 }
 
 template <class T>
@@ -67,14 +100,14 @@ void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::
 }
 
 void gatherCold(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups) {
-  gatherArray(store.slot, spare.slot, order);
+  gatherArray(store.slot, spare.slot, order);  // Unique per particle.
   if (withGroups) {
-    gatherArray(store.group, spare.group, order);
-    gatherArray(store.depth, spare.depth, order);
+    gatherUnlessUniform(store.group, spare.group, order);
+    gatherUnlessUniform(store.depth, spare.depth, order);
   }
-  gatherArray(store.color, spare.color, order);
-  gatherArray(store.userData, spare.userData, order);
-  gatherArray(store.lifetime, spare.lifetime, order);
+  gatherUnlessUniform(store.color, spare.color, order);
+  gatherUnlessUniform(store.userData, spare.userData, order);
+  gatherUnlessUniform(store.lifetime, spare.lifetime, order);
 }
 
 }  // namespace surge::detail
