@@ -272,6 +272,32 @@ TEST(Determinism, GoldenHashAfter60Steps) {
   }
 }
 
+// A second golden over several tiles: the golden scene above fits in one tile, so it does
+// not pin the order in which tiles (even, then odd) add to the particles they share. The
+// water box is built from lattices only (no random-number distributions). Same rules as
+// kGoldenHash60Steps for changing it. Measured at 1dd2cb7 with gcc 12, Release: SIMD
+// (AVX-512) and scalar kernels agree, on 1 and 3 threads.
+constexpr std::uint64_t kGoldenHashTiled = 0x0ac5405da2e4c110ull;
+
+std::uint64_t tiledGoldenRun(std::int32_t threads, bool simd) {
+  ParticleSystem system = waterBox(threads, 6000);
+  system.state().useSimd = simd && system.state().useSimd;
+  for (int step = 0; step < 40; ++step) system.step(kTimeStep, 3);
+  EXPECT_GE(system.profile().tileCount, 3u);
+  return stateHash(system);
+}
+
+TEST(Determinism, GoldenHashOverSeveralTiles) {
+  const auto control = allowThreads(3);
+  for (std::int32_t threads : {1, 3}) {
+    for (bool simd : {true, false}) {
+      const std::uint64_t measured = tiledGoldenRun(threads, simd);
+      EXPECT_EQ(measured, kGoldenHashTiled) << "threads " << threads << (simd ? " simd" : " scalar") << ", measured 0x"
+                                            << std::hex << measured << "ull";
+    }
+  }
+}
+
 #if SURGE_SIMD
 // The scalar instantiation of every kernel (state().useSimd = false) gives the same bits as
 // the SIMD one, for the whole step, every step.
