@@ -23,10 +23,12 @@ void buildTilesTyped(const Key* keys, std::uint64_t rowStride, std::size_t count
   std::size_t begin = 0;
   while (begin < count) {
     std::size_t end = std::min(count, begin + target);
-    // Extend to the end of the row so a tile holds whole rows.
+    // Extend to the end of the row so a tile holds whole rows (keys[count] is a sentinel
+    // above every key, so the search stops there at the latest).
     if (end < count) {
       const std::uint64_t row = rowOf(keys, end - 1, rowStride);
-      while (end < count && rowOf(keys, end, rowStride) == row) ++end;
+      const auto lastKeyOfRow = static_cast<Key>((row + 1) * rowStride - 1);
+      end = std::min(count, simd::firstGreater(keys, end, lastKeyOfRow));
     }
     tiles.push_back({static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end)});
     begin = end;

@@ -1,6 +1,6 @@
 // The step: per-step bookkeeping, then the substep job graph (built once, re-run).
 //
-//   cellKeys -> sort -> reorderHot -> tiles -> contacts -> weights -> pressureField
+//   cellKeys -> sort -> reorderHot, tiles -> contacts -> weights -> pressureField
 //                  \                            -> pressureDamping -> wall -> integrate
 //                   -> composeColdOrder (concurrent with the rest; the cold arrays - slots,
 //                      groups, colours ... - are reordered once, after the last substep)
@@ -146,8 +146,10 @@ bool stageReorderCold(SystemState& s) {
   return true;
 }
 
+// Beside reorderHot: it needs only the sorted keys (and not s.particles.size(), since
+// reorderHot swaps those arrays meanwhile).
 bool stageTiles(SystemState& s) {
-  buildTiles(s.grid, s.keys, s.particles.size(), kTileTargetParticles, s.tiles);
+  buildTiles(s.grid, s.keys, s.keys.order.size(), kTileTargetParticles, s.tiles);
   if (s.tileContacts.size() < s.tiles.size()) s.tileContacts.resize(s.tiles.size());
   s.profile.tileCount = static_cast<std::uint32_t>(s.tiles.size());
   return true;
@@ -598,8 +600,9 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(sort, keys);
   g.depend(reorderHot, sort);
   g.depend(reorderCold, sort);
-  g.depend(tiles, reorderHot);
+  g.depend(tiles, sort);
   g.depend(contacts, tiles);
+  g.depend(contacts, reorderHot);
   g.depend(bodyContacts, reorderHot);
   g.depend(weights, contacts);
   g.depend(weights, bodyContacts);
