@@ -121,17 +121,23 @@ struct Populated {
   }
 };
 
+// Numbers in [0, 1) from a fixed linear congruential sequence (the same on every platform,
+// unlike the standard distributions).
+struct UnitRandom {
+  std::uint32_t seed;
+  float operator()() {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<float>(seed >> 8) / static_cast<float>(1u << 24);
+  }
+};
+
 // ---- Handles across reordering ---------------------------------------------------------
 
 TEST(ParticleApi, HandlesMapToTheRightParticleAcrossReordering) {
   ParticleSystem system(defaultDef());
   // A dense cloud under gravity: contacts, motion and re-sorting every substep.
   std::vector<ParticleHandle> handles;
-  std::uint32_t seed = 7;
-  auto next = [&seed] {
-    seed = seed * 1664525u + 1013904223u;
-    return static_cast<float>(seed >> 8) / static_cast<float>(1u << 24);
-  };
+  UnitRandom next{7u};
   for (int k = 0; k < 600; ++k) {
     ParticleDef p;
     p.position = {2.0f * next(), 2.0f * next()};
@@ -163,11 +169,7 @@ TEST(ParticleApi, HandlesMapToTheRightParticleAcrossReordering) {
 TEST(ParticleApi, OneDifferentColdValueFollowsItsParticleAcrossReordering) {
   ParticleSystem system(defaultDef());
   std::vector<ParticleHandle> handles;
-  std::uint32_t seed = 11;
-  auto next = [&seed] {
-    seed = seed * 1664525u + 1013904223u;
-    return static_cast<float>(seed >> 8) / static_cast<float>(1u << 24);
-  };
+  UnitRandom next{11u};
   constexpr int kCount = 3000;  // Several scan blocks, so the odd one is not in the first.
   for (int k = 0; k < kCount; ++k) {
     ParticleDef p;
@@ -336,11 +338,7 @@ TEST(ParticleApi, DestroyParticlesInShapeRemovesExactlyTheInsideAndKeepsSurvivor
 TEST(ParticleApi, DestroyParticlesInRotatedBoxAfterReordering) {
   ParticleSystem system(defaultDef());
   std::vector<ParticleHandle> handles;
-  std::uint32_t seed = 3;
-  auto next = [&seed] {
-    seed = seed * 1664525u + 1013904223u;
-    return static_cast<float>(seed >> 8) / static_cast<float>(1u << 24);
-  };
+  UnitRandom next{3u};
   for (int k = 0; k < 800; ++k) {
     ParticleDef p;
     p.position = {3.0f * next(), 3.0f * next()};
