@@ -25,7 +25,7 @@ void findContacts(benchmark::State& state) {
   surge::detail::SystemState& s = system.state();
   const surge::detail::ContactInputs inputs{s.particles.positionX.data(), s.particles.positionY.data(),
                                             2.0f * s.def.radius};
-  std::vector<surge::detail::ContactBuffer> scratch(static_cast<std::size_t>(threads));
+  std::vector<surge::detail::SearchHits> scratch(static_cast<std::size_t>(threads));
   std::size_t contacts = 0;
   for (auto _ : state) {
     s.executor.run([&] {

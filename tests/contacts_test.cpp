@@ -127,7 +127,8 @@ void checkWallSharesFromTags() {
   for (std::size_t i = 0; i < n; ++i) flags[i] = rng() % 3 == 0 ? kWallParticle : kWaterParticle;
   std::size_t wallPairs = 0, keptPairs = 0;
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {
-    detail::ContactBuffer plain, tagged, skipped, scratch;
+    detail::ContactBuffer plain, tagged, skipped;
+    detail::SearchHits scratch;
     detail::ContactInputs in{s.particles.positionX.data(), s.particles.positionY.data(), 0.1f};
     detail::findTileContacts<Lanes>(s.grid, s.keys, in, s.tiles[t], scratch, plain);
     in.wallFlags = flags.data();
@@ -173,7 +174,8 @@ TEST(Contacts, ScalarAndSimdKernelsGiveTheSameBits) {
   const detail::ContactInputs in{s.particles.positionX.data(), s.particles.positionY.data(), 0.1f};
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {
     std::vector<float> weightScalar(n + 1, 0.0f), weightWide(n + 1, 0.0f);
-    detail::ContactBuffer scalar, wide, scratch;
+    detail::ContactBuffer scalar, wide;
+    detail::SearchHits scratch;
     detail::findTileContacts<simd::ScalarLanes>(s.grid, s.keys, in, s.tiles[t], scratch, scalar);
     detail::findTileContacts<simd::WideLanes>(s.grid, s.keys, in, s.tiles[t], scratch, wide);
     detail::accumulateWeights(scalar, weightScalar.data());

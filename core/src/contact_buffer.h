@@ -24,9 +24,20 @@ struct ContactBuffer {
   void clear() { a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(), realCount = 0; }
   void reserve(std::size_t n) { a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n); }
   void reserveShares(std::size_t n) { shareA.reserve(n), shareB.reserve(n); }
-  void reserveExact(std::size_t n) {
-    a.reserveExact(n), b.reserveExact(n), weight.reserveExact(n), normalX.reserveExact(n), normalY.reserveExact(n);
-  }
+};
+
+/// One tile's contact search output before batching, in search order (by a, then b):
+/// indices, with the top bit set for a wall particle when the scene has walls, and the
+/// offset (dx, dy) = position of b - position of a. Scratch of the contact stage.
+struct SearchHits {
+  AlignedArray<std::uint32_t> a, b;
+  AlignedArray<float> dx, dy;
+
+  std::size_t size() const { return a.size(); }
+  void clear() { a.clear(), b.clear(), dx.clear(), dy.clear(); }
+  void resize(std::size_t n) { a.resize(n), b.resize(n), dx.resize(n), dy.resize(n); }
+  void reserve(std::size_t n) { a.reserve(n), b.reserve(n), dx.reserve(n), dy.reserve(n); }
+  void reserveExact(std::size_t n) { a.reserveExact(n), b.reserveExact(n), dx.reserveExact(n), dy.reserveExact(n); }
 };
 
 /// Contacts are solved in batches of kSolveBatch drawn from kSolveBatch segments of the

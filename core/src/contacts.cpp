@@ -39,24 +39,22 @@ void buildTilesTyped(const Key* keys, std::uint64_t rowStride, std::size_t count
 // after every store. Capacity is ensured per candidate range with one vector width of
 // slack, because compressed stores write whole vectors.
 struct ContactWriter {
-  ContactBuffer& buffer;
+  SearchHits& hits;
   std::size_t count = 0;
   std::int32_t* a = nullptr;
   std::int32_t* b = nullptr;
   float* dx = nullptr;
   float* dy = nullptr;
-  explicit ContactWriter(ContactBuffer& out) : buffer(out) { point(); }
+  explicit ContactWriter(SearchHits& out) : hits(out) { point(); }
   void ensure(std::size_t extra) {
-    if (count + extra <= buffer.a.capacity()) return;
-    setSize(count);
-    buffer.a.reserve(count + extra), buffer.b.reserve(count + extra);
-    buffer.normalX.reserve(count + extra), buffer.normalY.reserve(count + extra);
+    if (count + extra <= hits.a.capacity()) return;
+    hits.resize(count);
+    hits.reserve(count + extra);
     point();
   }
-  void setSize(std::size_t n) { buffer.a.resize(n), buffer.b.resize(n), buffer.normalX.resize(n), buffer.normalY.resize(n); }
   void point() {
-    a = reinterpret_cast<std::int32_t*>(buffer.a.data()), b = reinterpret_cast<std::int32_t*>(buffer.b.data());
-    dx = buffer.normalX.data(), dy = buffer.normalY.data();
+    a = reinterpret_cast<std::int32_t*>(hits.a.data()), b = reinterpret_cast<std::int32_t*>(hits.b.data());
+    dx = hits.dx.data(), dy = hits.dy.data();
   }
 };
 
@@ -84,7 +82,7 @@ inline typename Lanes::I tagWalls(typename Lanes::I b, typename Lanes::I flags) 
   return Lanes::select(Lanes::noBitsSet(flags, static_cast<std::int32_t>(kWallParticle)), b, b | I(kWallTag));
 }
 
-// Emits a's contacts among candidates [from, to): b and the offset (dx, dy), in `normal`;
+// Emits a's contacts among candidates [from, to): b and the offset (dx, dy);
 // finishTileContacts turns those into weight and unit normal in a dense pass, so the sparse
 // pass does no square root or division. With wall flags, indices carry the wall tag.
 template <class Lanes>
@@ -212,17 +210,17 @@ inline void finishContacts(std::size_t count, const std::int32_t* inA, const std
 // a small buffer while in cache, and finishes them from there (the sparse search does no
 // square root or division, and each contact is read and written once here).
 template <class Lanes>
-void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex,
+void finishTileContacts(SearchHits& c, float inverseDiameter, ContactBuffer& out, std::uint32_t paddingIndex,
                         bool walls) {
   static_assert(kSolveBatch == simd::kInterleaveSegments, "the solve layout is a 16-segment interleave");
   constexpr std::size_t kBlockRows = 16, kBlock = kBlockRows * kSolveBatch;
   const std::size_t n = c.size();
   const std::size_t rows = (n + kSolveBatch - 1) / kSolveBatch;
   const std::size_t slots = rows * kSolveBatch;
-  c.a.resize(slots), c.b.resize(slots), c.normalX.resize(slots), c.normalY.resize(slots);
+  c.resize(slots);
   for (std::size_t k = n; k < slots; ++k) {
     c.a[k] = c.b[k] = paddingIndex;
-    c.normalX[k] = c.normalY[k] = 0.0f;
+    c.dx[k] = c.dy[k] = 0.0f;
   }
   out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
   out.normalX.resize(slots), out.normalY.resize(slots);
@@ -239,8 +237,8 @@ void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& 
     const std::size_t count = std::min(kBlockRows, rows - first);
     simd::interleaveBlock(inA, rows, first, count, blockA);
     simd::interleaveBlock(inB, rows, first, count, blockB);
-    simd::interleaveBlock(c.normalX.data(), rows, first, count, blockDx);
-    simd::interleaveBlock(c.normalY.data(), rows, first, count, blockDy);
+    simd::interleaveBlock(c.dx.data(), rows, first, count, blockDx);
+    simd::interleaveBlock(c.dy.data(), rows, first, count, blockDy);
     const std::size_t at = first * kSolveBatch;
     finishContacts<Lanes>(count * kSolveBatch, blockA, blockB, blockDx, blockDy, inverseDiameter, walls,
                           out.a.data() + at, out.b.data() + at, out.weight.data() + at, out.normalX.data() + at,
@@ -251,7 +249,7 @@ void finishTileContacts(ContactBuffer& c, float inverseDiameter, ContactBuffer& 
 
 template <class Lanes, class Key>
 void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const ContactInputs& in, Tile tile,
-                           ContactBuffer& out, ContactBuffer& solveOut) {
+                           SearchHits& out, ContactBuffer& solveOut) {
   out.clear();
   solveOut.clear();
   if (tile.begin == tile.end) return;
@@ -277,7 +275,7 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
     }
     cellBegin = cellEnd;
   }
-  writer.setSize(writer.count);
+  out.resize(writer.count);
   if (writer.count == 0) return;
   finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin, in.wallFlags != nullptr);
   solveOut.realCount = writer.count;
@@ -296,7 +294,7 @@ void buildTiles(const CellGrid& grid, const CellKeys& keys, std::size_t count, s
 
 template <class Lanes>
 void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
-                      ContactBuffer& scratch, ContactBuffer& out) {
+                      SearchHits& scratch, ContactBuffer& out) {
   if (grid.narrowKeys) {
     findTileContactsTyped<Lanes>(keys.narrow.data(), grid.rowStride, in, tile, scratch, out);
   } else {
@@ -338,10 +336,10 @@ void accumulateWeights(const ContactBuffer& contacts, float* weight) {
 }
 
 template void findTileContacts<simd::ScalarLanes>(const CellGrid&, const CellKeys&, const ContactInputs&, Tile,
-                                                  ContactBuffer&, ContactBuffer&);
+                                                  SearchHits&, ContactBuffer&);
 #if SURGE_SIMD
 template void findTileContacts<simd::WideLanes>(const CellGrid&, const CellKeys&, const ContactInputs&, Tile,
-                                                ContactBuffer&, ContactBuffer&);
+                                                SearchHits&, ContactBuffer&);
 #endif
 
 }  // namespace surge::detail

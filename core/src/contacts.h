@@ -38,7 +38,7 @@ struct ContactInputs {
 /// the two buffers, so all tiles can run at once.
 template <class Lanes>
 void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
-                      ContactBuffer& scratch, ContactBuffer& out);
+                      SearchHits& scratch, ContactBuffer& out);
 
 /// Fills contacts.shareA / shareB from the particles' wall flags (what the contact stage
 /// does wide for scenes with wall particles): a wall particle takes no share, its partner

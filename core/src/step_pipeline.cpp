@@ -174,15 +174,15 @@ bool stageContacts(SystemState& s) {
   for (const Tile& tile : s.tiles)
     largestTileRoom = std::max<std::size_t>(largestTileRoom, kReservedContactsPerParticle * (tile.end - tile.begin));
   std::size_t scratchCapacity = s.threadScratch.front().a.capacity();
-  for (const ContactBuffer& scratch : s.threadScratch)
+  for (const SearchHits& scratch : s.threadScratch)
     scratchCapacity = std::max(scratchCapacity, scratch.a.capacity());
   if (largestTileRoom > scratchCapacity)  // Grow with headroom, as AlignedArray::reserve does.
     scratchCapacity = std::max(largestTileRoom + largestTileRoom / 4, scratchCapacity + scratchCapacity / 2);
-  for (ContactBuffer& scratch : s.threadScratch) scratch.reserveExact(scratchCapacity);
+  for (SearchHits& scratch : s.threadScratch) scratch.reserveExact(scratchCapacity);
   withLanes(s.useSimd, [&](auto lanes) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
       const int worker = tbb::this_task_arena::current_thread_index();
-      ContactBuffer& scratch = s.threadScratch[static_cast<std::size_t>(worker)];
+      SearchHits& scratch = s.threadScratch[static_cast<std::size_t>(worker)];
       // Room up front (a no-op once the buffer is that big), so buffers rarely grow
       // contact by contact as the flow changes.
       // Every tile gets the room of the largest (rows move between tiles as the flow

@@ -71,7 +71,7 @@ struct SystemState {
   std::vector<ContactBuffer> tileContacts;   // One per tile, batched solve layout; grows only.
   std::vector<AlignedArray<float>> solveScratch;  // Per worker: pressure impulses of a tile.
   AlignedArray<float> velocityPairs;              // (vx, vy) per particle during the contact solve.
-  std::vector<ContactBuffer> threadScratch;  // Contact search output before batching, one per worker.
+  std::vector<SearchHits> threadScratch;  // Contact search output before batching, one per worker.
   AlignedArray<float> pressure;
   AlignedArray<std::uint8_t> keep;  // Compaction mask.
 
