@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <random>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "surge/parallel/executor.h"
@@ -125,7 +127,20 @@ void checkWallSharesFromTags() {
   std::vector<std::uint32_t> flags(n + 64, 0);
   std::mt19937 rng(11);
   for (std::size_t i = 0; i < n; ++i) flags[i] = rng() % 3 == 0 ? kWallParticle : kWaterParticle;
-  std::size_t wallPairs = 0, keptPairs = 0;
+  std::size_t wallPairs = 0;
+  // Real contacts of a solve-layout buffer as (a, b, weight bits, shareA, shareB), sorted:
+  // the layout's slot order depends on the count, so lists are compared as sets.
+  using Row = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, float, float>;
+  auto rows = [](const detail::ContactBuffer& c, bool dropWallPairs, const std::vector<std::uint32_t>& flags) {
+    std::vector<Row> out;
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      if (detail::isPaddingContact(c.a[k], c.b[k])) continue;
+      if (dropWallPairs && (flags[c.a[k]] & kWallParticle) && (flags[c.b[k]] & kWallParticle)) continue;
+      out.emplace_back(c.a[k], c.b[k], std::bit_cast<std::uint32_t>(c.weight[k]), c.shareA[k], c.shareB[k]);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {
     detail::ContactBuffer plain, tagged, skipped;
     detail::SearchHits scratch;
@@ -148,16 +163,11 @@ void checkWallSharesFromTags() {
       const bool real = !detail::isPaddingContact(tagged.a[c], tagged.b[c]);
       if (real && (flags[tagged.a[c]] & kWallParticle) && (flags[tagged.b[c]] & kWallParticle)) ++wallPairs;
     }
-    keptPairs += tagged.realCount - skipped.realCount;
-    for (std::size_t c = 0; c < skipped.size(); ++c) {
-      ASSERT_LT(skipped.a[c], n);
-      ASSERT_LT(skipped.b[c], n);
-      const bool real = !detail::isPaddingContact(skipped.a[c], skipped.b[c]);
-      ASSERT_FALSE(real && (flags[skipped.a[c]] & kWallParticle) && (flags[skipped.b[c]] & kWallParticle));
-    }
+    // Skipping wall pairs drops exactly those, and the rest keep their weights and shares.
+    for (std::size_t c = 0; c < skipped.size(); ++c) ASSERT_LT(std::max(skipped.a[c], skipped.b[c]), n);
+    ASSERT_EQ(rows(skipped, false, flags), rows(tagged, true, flags)) << "tile " << t;
   }
   EXPECT_GT(wallPairs, 100u);
-  EXPECT_EQ(keptPairs, wallPairs);
 }
 
 TEST(Contacts, WallTagsGiveTheSharesOfTheFlagsScalar) { checkWallSharesFromTags<simd::ScalarLanes>(); }

@@ -275,8 +275,9 @@ TEST(Determinism, GoldenHashAfter60Steps) {
 // A second golden over several tiles: the golden scene above fits in one tile, so it does
 // not pin the order in which tiles (even, then odd) add to the particles they share. The
 // water box is built from lattices only (no random-number distributions). Same rules as
-// kGoldenHash60Steps for changing it. Measured at 1dd2cb7 with gcc 12, Release: SIMD
-// (AVX-512) and scalar kernels agree, on 1 and 3 threads.
+// kGoldenHash60Steps for changing it. First measured at 1dd2cb7 with gcc 12, Release: SIMD
+// (AVX-512) and scalar kernels agree, on 1 and 3 threads (the changes since 763a436 kept
+// the six bundled scenes' state hashes, so this is 763a436's arithmetic too).
 constexpr std::uint64_t kGoldenHashTiled = 0x0ac5405da2e4c110ull;
 
 std::uint64_t tiledGoldenRun(std::int32_t threads, bool simd) {

@@ -882,6 +882,7 @@ TEST(ParticleApi, InvalidSystemDefsAreRejected) {
   add("threadCount -1", [](ParticleSystemDef& d) { d.threadCount = -1; });
   add("threadCount 257", [](ParticleSystemDef& d) { d.threadCount = 257; });
   add("staticPressureIterations -1", [](ParticleSystemDef& d) { d.staticPressureIterations = -1; });
+  add("maxCount above kMaxParticleCount", [](ParticleSystemDef& d) { d.maxCount = kMaxParticleCount + 1; });
   float ParticleSystemDef::*strengths[] = {&ParticleSystemDef::pressureStrength,
                                            &ParticleSystemDef::dampingStrength,
                                            &ParticleSystemDef::elasticStrength,

@@ -183,8 +183,8 @@ TEST(RadixSorter, MatchesStableSortForAllShapesSizesAndWidths64) {
   }
 }
 
-TEST(RadixSorter, LargeInputsOnTheChunkedPath) {
-  Executor oneThread(1);  // below kBucketSortMinSize one thread uses LSD passes
+TEST(RadixSorter, InputsJustBelowTheBucketPathTakeTheChunkedPath) {
+  Executor oneThread(1);  // below kBucketSortMinSize the sort uses LSD passes (here two chunks)
   const std::size_t n = RadixSorter::kBucketSortMinSize - 1000;
   for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(oneThread, n, keyBits, Shape::Random);
   expectMatchesStableSort<std::uint32_t>(oneThread, n, 24, Shape::NearlySorted);
@@ -198,9 +198,8 @@ TEST(RadixSorter, LargeInputsOnTheBucketPath) {
     const std::size_t n = RadixSorter::kBucketSortMinSize + 4321;
     for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(oneThread, n, keyBits, shape);
     for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(oneThread, n, keyBits, shape);
-    const std::size_t m = RadixSorter::kParallelBucketSortMinSize + 4321;
-    for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(twoThreads, m, keyBits, shape);
-    for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(twoThreads, m, keyBits, shape);
+    for (int keyBits : {24, 32}) expectMatchesStableSort<std::uint32_t>(twoThreads, n, keyBits, shape);
+    for (int keyBits : {40, 64}) expectMatchesStableSort<std::uint64_t>(twoThreads, n, keyBits, shape);
   }
 }
 
@@ -236,7 +235,9 @@ Pairs<Key> skewedPairs(std::size_t n, int keyBits) {
 }
 
 TEST(RadixSorter, SkewedBucketsOnTheBucketPath) {
-  const std::size_t n = RadixSorter::kBucketSortMinSize + 777;
+  // Large enough that the huge bucket (60% of the keys) outgrows kBucketCacheBytes for
+  // both key widths and takes the chunked fallback.
+  const std::size_t n = std::max<std::size_t>(RadixSorter::kBucketSortMinSize, RadixSorter::kBucketCacheBytes) + 777;
   for (int threads : {1, 2}) {
     Executor executor(threads);
     RadixSorter sorter;
@@ -306,9 +307,9 @@ TEST(RadixSorter, MovedSorterKeepsWorking) {
 TEST(RadixSorter, IdenticalResultsForAnyThreadCount) {
   // Let the wide executors really get their threads on a small machine.
   tbb::global_control allowThreads(tbb::global_control::max_allowed_parallelism, 8);
-  // With one thread the first input takes the chunked LSD passes, with more the
-  // MSD pass plus buckets; the second input always takes the latter.
-  const Pairs<std::uint32_t> in = makePairs<std::uint32_t>(5 * RadixSorter::kChunkSize + 123, 24, Shape::Random);
+  // The first input is below the bucket path (chunked LSD passes over several chunks),
+  // the second takes the MSD pass plus buckets.
+  const Pairs<std::uint32_t> in = makePairs<std::uint32_t>(RadixSorter::kBucketSortMinSize - 123, 24, Shape::Random);
   const Pairs<std::uint64_t> in64 = makePairs<std::uint64_t>(RadixSorter::kBucketSortMinSize + 5, 40, Shape::Random);
   const Pairs<std::uint32_t> expected = reference(in, 24);
   const Pairs<std::uint64_t> expected64 = reference(in64, 40);

@@ -59,7 +59,8 @@ struct ContactWriter {
 };
 
 // The top bit of a searched contact's index marks a wall particle (indices stay below
-// 2^31, see checkCapacity), so the finish pass finds the wall shares without gathering flags.
+// kMaxParticleCount, so a vector's lanes past the last index do not reach that bit either),
+// so the finish pass finds the wall shares without gathering flags.
 inline constexpr std::int32_t kWallTag = std::numeric_limits<std::int32_t>::min();
 
 // Appends the lanes of `hit` as contacts (a, b, offset). a is the same in every lane, so

@@ -3,7 +3,6 @@
 
 #include "surge/particle_system.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -53,9 +52,7 @@ std::uint32_t findGroup(const SystemState& s, GroupHandle g) {
 }
 
 void checkCapacity(const SystemState& s, std::size_t extra) {
-  // Indices stay below 2^31 whatever maxCount says: the contact search tags the top bit.
-  constexpr std::size_t kIndexLimit = 0x7FFFFFFF;
-  const std::size_t limit = s.def.maxCount == 0 ? kIndexLimit : std::min<std::size_t>(s.def.maxCount, kIndexLimit);
+  const std::size_t limit = s.def.maxCount == 0 ? kMaxParticleCount : s.def.maxCount;
   if (s.particles.size() + extra > limit)
     fail(ErrorCode::kCapacityExceeded, "particle capacity exceeded: " + std::to_string(s.particles.size()) + " + " +
                                            std::to_string(extra) + " > " + std::to_string(limit));

@@ -12,8 +12,8 @@
 //     by the chunked LSD passes instead.
 //     Smaller inputs: chunked LSD passes over the whole array.
 //
-// Work is split by data (fixed chunks, digit buckets), never by thread count; only
-// the size threshold between the two strategies looks at the thread count.
+// Work is split by data (fixed chunks, digit buckets), never by thread count, and the
+// strategy is chosen by size alone.
 // Measured on a 2-core VM, 1M random 24-bit keys: 3 chunked LSD passes scale badly
 // across threads (each pass reads what the other thread wrote: 1 thread 3.7 ms,
 // 2 threads 4.4 ms), MSD + in-cache buckets scale (3.5 ms -> 2.6 ms).
@@ -428,10 +428,8 @@ void RadixSorter::sortPairs(std::span<Key> keys, std::span<std::uint32_t> values
     const PackedArray<Key> scratchA{static_cast<Pair*>(pairsA_.reserve(n * sizeof(Pair)))};
     const auto scratchB = [&] { return PackedArray<Key>{static_cast<Pair*>(pairsB_.reserve(n * sizeof(Pair)))}; };
 
-    // 3a. Small inputs and single passes: chunked LSD. The strategy may depend on
-    // the thread count; the result cannot (a stable sort has one result).
-    const bool parallel = tbb::this_task_arena::max_concurrency() > 1;
-    if (n < (parallel ? kParallelBucketSortMinSize : kBucketSortMinSize) || plan.count == 1) {
+    // 3a. Small inputs and single passes: chunked LSD.
+    if (n < kBucketSortMinSize || plan.count == 1) {
         chunkedPass(caller, scratchA, n, plan.passes[0], table);
         if (plan.count == 1) {
             copyAll(scratchA, caller, n);

@@ -21,8 +21,6 @@ constexpr double kAcross = 1.0 / kGolden;
 
 double fraction(double x) { return x - std::floor(x); }
 
-// The engine's own capacity when maxCount is 0 (core: checkCapacity).
-constexpr std::uint64_t kUnlimited = 0x7FFFFFFF;
 
 }  // namespace
 
@@ -65,7 +63,7 @@ std::uint32_t Emitter::emit(ParticleSystem& system, double now, double until) {
   const std::uint64_t accounted = emitted_ + dropped_;
   if (due <= accounted) return 0;
   const std::uint64_t wanted = due - accounted;
-  const std::uint64_t limit = system.def().maxCount == 0 ? kUnlimited : system.def().maxCount;
+  const std::uint64_t limit = system.def().maxCount == 0 ? kMaxParticleCount : system.def().maxCount;
   const std::uint64_t count = system.particleCount();
   const std::uint64_t room = count < limit ? limit - count : 0;
   const std::uint64_t n = std::min(wanted, room);

@@ -186,7 +186,7 @@ ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& 
   def.density = ps.getFloat("density", def.density);
   def.gravityScale = ps.getFloat("gravityScale", def.gravityScale);
   def.maxCount =
-      static_cast<std::uint32_t>(ps.getInteger("maxCount", def.maxCount, 0, std::numeric_limits<std::uint32_t>::max()));
+      static_cast<std::uint32_t>(ps.getInteger("maxCount", def.maxCount, 0, kMaxParticleCount));
   def.strictContactCheck = ps.getBool("strictContactCheck", def.strictContactCheck);
   def.destroyByAge = ps.getBool("destroyByAge", def.destroyByAge);
   def.lifetimeGranularity = ps.getFloat("lifetimeGranularity", def.lifetimeGranularity);

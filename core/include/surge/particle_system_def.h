@@ -9,6 +9,10 @@
 
 namespace surge {
 
+/// The most particles a system holds (2^31 - 64): particle indices keep their top bit and
+/// one vector width free, which the contact search uses.
+inline constexpr std::uint32_t kMaxParticleCount = 0x7FFFFFC0u;
+
 /// Everything a ParticleSystem is created from. Validated on creation: an invalid value is
 /// a surge::Error (kInvalidArgument) naming the field.
 struct ParticleSystemDef {
@@ -16,7 +20,7 @@ struct ParticleSystemDef {
   float density = 1.0f;                      ///< Mass per area (unit: kg/m^2); > 0.
   Vec2 gravity{0.0f, -10.0f};                ///< World gravity (unit: m/s^2), finite.
   float gravityScale = 1.0f;                 ///< Multiplies gravity for the particles.
-  std::uint32_t maxCount = 0;                ///< Particle capacity; 0 means the most, 2^31 - 1.
+  std::uint32_t maxCount = 0;                ///< Particle capacity, <= kMaxParticleCount; 0 means that.
   bool strictContactCheck = false;           ///< Body-contact option (used with the Box2D bridge).
   bool destroyByAge = true;                  ///< Particles with a lifetime are destroyed when it runs out.
   float lifetimeGranularity = 1.0f / 60.0f;  ///< Lifetime resolution (unit: second); > 0.

@@ -36,16 +36,14 @@ class RadixSorter {
   /// scatter costs more than the pass it saves.)
   static constexpr int kMaxDigitBits = 8;
   /// From this size on, one MSD pass splits the input into buckets that are then
-  /// finished in cache; below it, LSD passes over the whole input are cheaper
-  /// on one thread. Measured in the particle step, where the scratch is cold
-  /// (100k water box, 117k keys, one thread): the bucket path 1.9-2.0 ms per step
-  /// against 2.6-2.8 for LSD passes. With everything in cache (radix_sort_bench)
-  /// LSD passes win up to ~2^19 keys; the step is what this is tuned for.
+  /// finished in cache; below it, LSD passes over the whole input. With more than one
+  /// thread each LSD pass makes every thread read what the others wrote, while a bucket
+  /// stays with one thread. On one thread, measured in the particle step, where the
+  /// scratch is cold (100k water box, 117k keys): the bucket path 1.8-2.0 ms per step
+  /// against 2.6-2.9 for LSD passes; with everything in cache (radix_sort_bench) LSD
+  /// passes win up to ~2^19 keys, but the step is what this is tuned for. So the
+  /// strategy depends on the size only, never on the thread count.
   static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 15;
-  /// The same threshold when the arena has more than one thread: each LSD pass
-  /// makes every thread read what the others wrote, while a bucket stays with
-  /// one thread, so buckets win much earlier. (Either way the result is the same.)
-  static constexpr std::size_t kParallelBucketSortMinSize = std::size_t{1} << 15;
   /// Buckets whose working set (packed pairs, a packed buffer and the final
   /// place) exceeds this many bytes are finished by chunked passes instead.
   static constexpr std::size_t kBucketCacheBytes = std::size_t{512} << 10;
