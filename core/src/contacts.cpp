@@ -76,6 +76,14 @@ inline void appendHits(ContactWriter& out, M hit, typename Lanes::I a, typename 
   out.count = n + Lanes::compressStore(out.dy + n, hit, dy);
 }
 
+// Whether a is a wall particle, in a scene with wall flags.
+inline bool isWall(const ContactInputs& in, std::uint32_t a) {
+  return in.wallFlags != nullptr && (in.wallFlags[a] & kWallParticle) != 0;
+}
+
+// Index i as the search emits it: with the wall tag if i is a wall particle.
+inline std::int32_t taggedIndex(std::uint32_t i, bool wall) { return static_cast<std::int32_t>(i) | (wall ? kWallTag : 0); }
+
 // b with the wall tag where `flags` has the wall bit.
 template <class Lanes>
 inline typename Lanes::I tagWalls(typename Lanes::I b, typename Lanes::I flags) {
@@ -90,7 +98,7 @@ template <class Lanes>
 inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, const ContactInputs& in,
                       float diameterSquared, ContactWriter& out) {
   const auto* flags = reinterpret_cast<const std::int32_t*>(in.wallFlags);
-  const bool aIsWall = flags != nullptr && (in.wallFlags[a] & kWallParticle) != 0;
+  const bool aIsWall = isWall(in, a);
   const bool skipWalls = in.skipWallPairs && aIsWall;
   using F = typename Lanes::F;
   using I = typename Lanes::I;
@@ -101,7 +109,7 @@ inline void emitRange(std::uint32_t a, std::uint32_t from, std::uint32_t to, con
   const F ay = Lanes::splat(in.y[a]);
   const F limit = Lanes::splat(diameterSquared);
   const I lane = Lanes::laneIndex();
-  const I first = Lanes::splatInt(static_cast<std::int32_t>(a) | (aIsWall ? kWallTag : 0));
+  const I first = Lanes::splatInt(taggedIndex(a, aIsWall));
   const I end = Lanes::splatInt(static_cast<std::int32_t>(to));
   for (std::uint32_t j0 = from; j0 < to; j0 += W) {
     const F dx = Lanes::loadUnaligned(in.x + j0) - ax;
@@ -156,10 +164,10 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
     const F dy = by - Lanes::splat(in.y[a]);
     const F d2 = dx * dx + dy * dy;
     const I first = Lanes::splatInt(static_cast<std::int32_t>(a));
-    const bool aIsWall = in.wallFlags != nullptr && (in.wallFlags[a] & kWallParticle) != 0;
+    const bool aIsWall = isWall(in, a);
     const auto hit = (d2 < limit) & Lanes::lessThan(first, partner) &
                      (aIsWall && in.skipWallPairs ? movablePartner : isCandidate);
-    const I taggedFirst = Lanes::splatInt(static_cast<std::int32_t>(a) | (aIsWall ? kWallTag : 0));
+    const I taggedFirst = Lanes::splatInt(taggedIndex(a, aIsWall));
     appendHits<Lanes>(out, hit, taggedFirst, taggedPartner, dx, dy);
   }
 }
