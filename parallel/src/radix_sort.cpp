@@ -8,8 +8,9 @@
 //  3. Large inputs: one MSD pass on the top digit (fixed chunks: per-chunk
 //     histograms, serial prefix over (digit, chunk), parallel scatter into packed
 //     scratch), then each bucket is finished by LSD passes on the lower digits as
-//     its own task, while it sits in cache. Buckets too big for cache are finished
-//     by the chunked LSD passes instead.
+//     its own task, while it sits in cache: one read counts every lower digit, and
+//     the bucket's final place is prefetched for writing meanwhile. Buckets too big
+//     for cache are finished by the chunked LSD passes instead.
 //     Smaller inputs: chunked LSD passes over the whole array.
 //
 // Work is split by data (fixed chunks, digit buckets), never by thread count, and the
@@ -33,7 +34,8 @@
 namespace surge::parallel {
 namespace {
 
-constexpr std::size_t kScratchAlignment = 64;  // buffers start on a cache line
+constexpr std::size_t kCacheLineBytes = 64;
+constexpr std::size_t kScratchAlignment = kCacheLineBytes;  // buffers start on a cache line
 constexpr int kDigitBits = RadixSorter::kMaxDigitBits;
 constexpr std::size_t kMaxRadix = std::size_t{1} << kDigitBits;
 constexpr std::size_t kChunk = RadixSorter::kChunkSize;
@@ -212,6 +214,32 @@ void countDigits(const In& in, std::size_t n, DigitPass pass, std::uint32_t* cou
     for (std::size_t d = 0; d < radix; ++d) counts[d] = lanes[0][d] + lanes[1][d] + lanes[2][d] + lanes[3][d];
 }
 
+/// Counts the digits of every pass over in[0, n) in one read: counts[p][0, radix of p).
+/// Two interleaved histograms per pass, for the same reason as in countDigits.
+template <class In>
+void countAllDigits(const In& in, std::size_t n, const DigitPass* passes, int passCount,
+                    std::uint32_t (*counts)[kMaxRadix]) {
+    constexpr int kLanes = 2;
+    std::uint32_t lanes[kMaxPasses][kLanes][kMaxRadix];
+    for (int p = 0; p < passCount; ++p) {
+        for (auto& lane : lanes[p]) std::fill_n(lane, passes[p].radix(), 0u);
+    }
+    std::size_t i = 0;
+    for (; i + kLanes <= n; i += kLanes) {
+        for (int lane = 0; lane < kLanes; ++lane) {
+            const auto key = in.key(i + lane);
+            for (int p = 0; p < passCount; ++p) ++lanes[p][lane][passes[p].digit(key)];
+        }
+    }
+    for (; i < n; ++i) {
+        const auto key = in.key(i);
+        for (int p = 0; p < passCount; ++p) ++lanes[p][0][passes[p].digit(key)];
+    }
+    for (int p = 0; p < passCount; ++p) {
+        for (std::size_t d = 0; d < passes[p].radix(); ++d) counts[p][d] = lanes[p][0][d] + lanes[p][1][d];
+    }
+}
+
 /// Turns counts into exclusive prefix sums in place; returns the total.
 std::uint32_t exclusivePrefix(std::uint32_t* counts, std::size_t radix) {
     std::uint32_t running = 0;
@@ -314,11 +342,21 @@ void sortBucketInCache(PackedArray<Key> packed, PackedArray<Key> local, const Sp
         insertionSort(destination, n, mask);
         return;
     }
+    // The last scatter writes into the caller's arrays, cold in a large sort: their
+    // lines are requested now and arrive while the digits are counted.
+    const auto* keyBytes = reinterpret_cast<const char*>(destination.keys);
+    const auto* valueBytes = reinterpret_cast<const char*>(destination.values);
+    for (std::size_t offset = 0; offset < n * sizeof(Key); offset += kCacheLineBytes) {
+        __builtin_prefetch(keyBytes + offset, 1);
+    }
+    for (std::size_t offset = 0; offset < n * sizeof(std::uint32_t); offset += kCacheLineBytes) {
+        __builtin_prefetch(valueBytes + offset, 1);
+    }
     std::uint32_t cursors[kMaxPasses][kMaxRadix];
+    countAllDigits(packed, n, passes, passCount, cursors);
     int active[kMaxPasses];
     int activeCount = 0;
     for (int p = 0; p < passCount; ++p) {
-        countDigits(packed, n, passes[p], cursors[p]);
         const std::size_t radix = passes[p].radix();
         // A digit shared by the whole bucket shows up as one count equal to n.
         if (std::find(cursors[p], cursors[p] + radix, static_cast<std::uint32_t>(n)) != cursors[p] + radix) continue;
