@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "surge/parallel/parallel_for.h"
+#include "surge/simd/gather.h"
 
 namespace surge::detail {
 namespace {
@@ -20,7 +21,7 @@ void gatherArray(AlignedArray<T>& array, AlignedArray<T>& spare, std::span<const
   const T* source = array.data();
   T* target = spare.data();
   parallel::forEachChunk(n, kGatherChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t i = begin; i < end; ++i) target[i] = source[order[i]];
+    simd::gatherByIndex(source, order.data() + begin, target + begin, end - begin);
   });
   array.swap(spare);
 }

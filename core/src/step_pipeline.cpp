@@ -23,6 +23,7 @@
 #include "stage_table.h"
 #include "static_pressure.h"
 #include "surge/parallel/parallel_for.h"
+#include "surge/simd/gather.h"
 #include "system_state.h"
 
 namespace surge::detail {
@@ -125,7 +126,7 @@ bool stageComposeColdOrder(SystemState& s) {
   const std::uint32_t* previous = s.coldOrder.data();
   std::uint32_t* composed = s.coldOrderSpare.data();
   parallel::forEachChunk(n, kParticleChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t i = begin; i < end; ++i) composed[i] = previous[order[i]];
+    simd::gatherByIndex(previous, order + begin, composed + begin, end - begin);
   });
   s.coldOrder.swap(s.coldOrderSpare);
   return true;

@@ -1,0 +1,43 @@
+#pragma once
+/// @file gather.h
+/// Gather by index: dst[i] = src[index[i]]. After a stable sort of nearly sorted keys the
+/// index array is mostly short runs of consecutive values, and one block in six of 16 is
+/// a whole run (measured on the 100k water box); such a block is one vector copy. Other
+/// blocks take plain loads: on this CPU (Zen 4) the hardware gather is slower than them
+/// (a throwaway benchmark of six 117k-element gathers by the step's real order, two
+/// threads: plain loads 164-202 us, hardware gathers 208-229 us, vector copy of whole
+/// runs with plain loads elsewhere 136-149 us).
+
+#include <cstddef>
+#include <cstdint>
+
+#if SURGE_SIMD && defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace surge::simd {
+
+/// dst[i] = src[index[i]] for i in [0, n); every index must be a valid position of src,
+/// and dst must not overlap src.
+template <class T>
+inline void gatherByIndex(const T* src, const std::uint32_t* index, T* dst, std::size_t n) {
+  std::size_t i = 0;
+#if SURGE_SIMD && defined(__AVX512F__)
+  if constexpr (sizeof(T) == 4) {
+    const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    for (; i + 16 <= n; i += 16) {
+      const __m512i block = _mm512_loadu_si512(index + i);
+      const __m512i run = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(index[i])), lanes);
+      if (_mm512_cmpneq_epi32_mask(block, run) == 0) {
+        // All 16 sources are consecutive, so they are valid positions too.
+        _mm512_storeu_si512(dst + i, _mm512_loadu_si512(src + index[i]));
+      } else {
+        for (std::size_t k = i; k < i + 16; ++k) dst[k] = src[index[k]];
+      }
+    }
+  }
+#endif
+  for (; i < n; ++i) dst[i] = src[index[i]];
+}
+
+}  // namespace surge::simd
