@@ -9,12 +9,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <vector>
 
+#include "surge/parallel/executor.h"
+#include "surge/parallel/parallel_for.h"
 #include "surge/particle_system.h"
 #include "water_box.h"
 
@@ -177,6 +180,40 @@ TEST(Allocation, SceneAtRestStepsAllocateNothing) {
   batch.positions = lattice;
   system.createParticles(batch);
   expectNoAllocationsInSteadyState(system, 3, 5);
+}
+
+// The step's reductions (cell bounds, sortedness, the flags' OR) over more than a million
+// particles: more than 64 chunks of 16k, whose results reduceChunks used to keep on the heap, once
+// per call. A scene that size is too slow for every test build, so reduceChunks is called
+// directly, with the step's chunk size and result types.
+TEST(Allocation, ReductionsOverManyChunksAllocateNothing) {
+  struct Box {  // like the cell grid's bounds: trivial, 16 bytes
+    float minX, minY, maxX, maxY;
+  };
+  constexpr std::size_t kChunk = 16384;
+  const std::size_t n = 200 * kChunk;  // 3.3M particles
+  const auto flagsOr = [] {
+    return parallel::reduceChunks(
+        n, kChunk, std::uint32_t{0}, [](std::size_t begin, std::size_t) { return static_cast<std::uint32_t>(begin); },
+        [](std::uint32_t a, std::uint32_t b) { return a | b; });
+  };
+  const auto bounds = [] {
+    return parallel::reduceChunks(
+        n, kChunk, Box{0, 0, 0, 0},
+        [](std::size_t begin, std::size_t end) {
+          return Box{static_cast<float>(begin), 0, static_cast<float>(end), 0};
+        },
+        [](Box a, Box b) { return Box{std::min(a.minX, b.minX), 0, std::max(a.maxX, b.maxX), 0}; });
+  };
+  parallel::Executor executor(2);
+  executor.run([&] { flagsOr(), bounds(); });  // TBB's first tasks may allocate
+  std::uint32_t anyBits = 0;
+  Box box{};
+  const std::uint64_t count = countAllocations([&] { executor.run([&] { anyBits = flagsOr(), box = bounds(); }); });
+  EXPECT_EQ(count, 0u) << count << " operator new calls in two reductions over " << n / kChunk << " chunks";
+  if (count != 0) printRecords(count);
+  EXPECT_EQ(box.maxX, static_cast<float>(n));  // every chunk was folded in
+  EXPECT_NE(anyBits, 0u);
 }
 
 // A water box still flowing after 20 steps. Before 27a02c4 it also allocated when a tile's

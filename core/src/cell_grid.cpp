@@ -13,11 +13,14 @@ namespace {
 
 constexpr std::size_t kChunk = 16384;
 
+// No member initialisers: a trivial type keeps many chunk results on reduceChunks' stack.
 struct Bounds {
-  float minX = std::numeric_limits<float>::infinity();
-  float minY = std::numeric_limits<float>::infinity();
-  float maxX = -std::numeric_limits<float>::infinity();
-  float maxY = -std::numeric_limits<float>::infinity();
+  float minX, minY, maxX, maxY;
+
+  static Bounds empty() {
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    return {inf, inf, -inf, -inf};
+  }
 };
 
 float clampCell(float c) { return std::min(std::max(c, -kMaxCellCoordinate), kMaxCellCoordinate); }
@@ -30,9 +33,9 @@ CellGrid computeCellGrid(std::span<const float> x, std::span<const float> y, flo
   if (x.empty()) return grid;
   // min/max are exact, so the result is the same for any chunking; chunks keep it parallel.
   const Bounds bounds = parallel::reduceChunks(
-      x.size(), kChunk, Bounds{},
+      x.size(), kChunk, Bounds::empty(),
       [&](std::size_t begin, std::size_t end) {
-        Bounds b;
+        Bounds b = Bounds::empty();
         for (std::size_t i = begin; i < end; ++i) {
           b.minX = std::min(b.minX, x[i]), b.maxX = std::max(b.maxX, x[i]);
           b.minY = std::min(b.minY, y[i]), b.maxY = std::max(b.maxY, y[i]);

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -70,6 +71,9 @@ void forEachTask(std::size_t taskCount, F&& f) {
   forEachChunk(taskCount, 1, [&](std::size_t task, std::size_t, std::size_t) { f(task); });
 }
 
+/// Stack bytes that reduceChunks keeps for its per-chunk results of trivial types.
+inline constexpr std::size_t kInlineReductionBytes = 16384;
+
 /// Deterministic reduction over [0, n): `map(begin, end)` produces one T per chunk
 /// (chunks as in forEachChunk), and the per-chunk results are folded serially in
 /// chunk order, starting from `identity`, with `combine(accumulated, chunkResult)`.
@@ -78,10 +82,13 @@ void forEachTask(std::size_t taskCount, F&& f) {
 /// @throws std::invalid_argument if chunkSize is 0.
 template <class T, class Map, class Combine>
 T reduceChunks(std::size_t n, std::size_t chunkSize, T identity, Map map, Combine combine) {
-  // Up to kInlinePartials chunk results live on the stack, so a reduction inside a
-  // simulation step allocates nothing; an array of T (never std::vector<bool>, whose
-  // packed bits would make concurrent writes to neighbouring chunks a data race).
-  constexpr std::size_t kInlinePartials = 64;
+  // Chunk results live on the stack while they fit, so a reduction inside a simulation
+  // step allocates nothing: up to kInlineReductionBytes of them when T needs no
+  // initialising (the step's reductions, 4 to 16 bytes per chunk of 16k particles: 16M
+  // particles or more), else 64. An array of T (never std::vector<bool>, whose packed bits would
+  // make concurrent writes to neighbouring chunks a data race).
+  constexpr std::size_t kInlinePartials =
+      std::is_trivially_default_constructible_v<T> ? std::max<std::size_t>(64, kInlineReductionBytes / sizeof(T)) : 64;
   const std::size_t chunks = chunkCount(n, chunkSize);
   std::array<T, kInlinePartials> inlinePartials;
   std::unique_ptr<T[]> heapPartials;
