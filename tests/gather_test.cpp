@@ -13,14 +13,22 @@ namespace {
 
 using surge::simd::gatherByIndex;
 
-// Orders like the step's: the identity with some elements moved a short way (runs of
-// consecutive indices, some exactly 16 long and 16-aligned, some one short of it), or a
-// random permutation.
-std::vector<std::uint32_t> makeOrder(std::size_t n, bool nearlyIdentity, std::uint32_t seed) {
+enum class Order { kIdentity, kShifted, kNearlyIdentity, kRandom };
+
+// Orders like the step's: the identity; runs that start off a multiple of 16 (every index
+// shifted by 5, the first five moved to the end); the identity with elements moved a short
+// way (for n >= 40: runs of many lengths); or a random permutation. The vector path runs
+// only in AVX-512 builds with SURGE_SIMD; elsewhere this checks the plain loop.
+std::vector<std::uint32_t> makeOrder(std::size_t n, Order kind, std::uint32_t seed) {
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   std::mt19937 rng(seed);
-  if (!nearlyIdentity) {
+  if (kind == Order::kIdentity) return order;
+  if (kind == Order::kShifted) {
+    std::rotate(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(5, n)), order.end());
+    return order;
+  }
+  if (kind == Order::kRandom) {
     std::shuffle(order.begin(), order.end(), rng);
     return order;
   }
@@ -32,22 +40,22 @@ std::vector<std::uint32_t> makeOrder(std::size_t n, bool nearlyIdentity, std::ui
 }
 
 template <class T>
-void expectMatchesPlainGather(std::size_t n, bool nearlyIdentity) {
-  std::vector<T> src(n + 16);
+void expectMatchesPlainGather(std::size_t n, Order kind) {
+  std::vector<T> src(n);  // exactly n, so AddressSanitizer sees a read past the end
   for (std::size_t i = 0; i < src.size(); ++i) src[i] = static_cast<T>(3 * i + 1);
-  const std::vector<std::uint32_t> order = makeOrder(n, nearlyIdentity, static_cast<std::uint32_t>(n));
-  std::vector<T> fast(n + 16, T{0}), plain(n + 16, T{0});
+  const std::vector<std::uint32_t> order = makeOrder(n, kind, static_cast<std::uint32_t>(n));
+  std::vector<T> fast(n + 16, T{0}), plain(n + 16, T{0});  // room to see a write past n
   gatherByIndex(src.data(), order.data(), fast.data(), n);
   for (std::size_t i = 0; i < n; ++i) plain[i] = src[order[i]];
-  EXPECT_EQ(fast, plain) << n << " elements, " << (nearlyIdentity ? "nearly identity" : "random");
+  EXPECT_EQ(fast, plain) << n << " elements, order kind " << static_cast<int>(kind);
 }
 
 TEST(GatherByIndex, MatchesPlainGatherForEveryShape) {
   for (std::size_t n : {0u, 1u, 15u, 16u, 17u, 31u, 32u, 33u, 100u, 1000u, 4099u}) {
-    for (bool nearlyIdentity : {true, false}) {
-      expectMatchesPlainGather<float>(n, nearlyIdentity);
-      expectMatchesPlainGather<std::uint32_t>(n, nearlyIdentity);
-      expectMatchesPlainGather<std::uint64_t>(n, nearlyIdentity);
+    for (Order kind : {Order::kIdentity, Order::kShifted, Order::kNearlyIdentity, Order::kRandom}) {
+      expectMatchesPlainGather<float>(n, kind);
+      expectMatchesPlainGather<std::uint32_t>(n, kind);
+      expectMatchesPlainGather<std::uint64_t>(n, kind);
     }
   }
 }

@@ -190,12 +190,14 @@ void insertionSort(SplitArrays<Key> data, std::size_t n, Key mask) {
     }
 }
 
+/// Below this many keys one histogram per digit: clearing and summing extra ones would
+/// cost more than they save.
+constexpr std::size_t kFewKeys = 2048;
+
 /// Counts the digits of in[0, n) into counts[0, radix).
 template <class In>
 void countDigits(const In& in, std::size_t n, DigitPass pass, std::uint32_t* counts) {
     const std::size_t radix = pass.radix();
-    // Few keys: clearing and summing extra histograms would cost more than they save.
-    constexpr std::size_t kFewKeys = 2048;
     if (n < kFewKeys) {
         std::fill_n(counts, radix, 0u);
         for (std::size_t i = 0; i < n; ++i) ++counts[pass.digit(in.key(i))];
@@ -215,10 +217,20 @@ void countDigits(const In& in, std::size_t n, DigitPass pass, std::uint32_t* cou
 }
 
 /// Counts the digits of every pass over in[0, n) in one read: counts[p][0, radix of p).
-/// Two interleaved histograms per pass, for the same reason as in countDigits.
+/// From kFewKeys keys on, two interleaved histograms per pass, for the same reason as in
+/// countDigits (each key already makes one increment per pass; four were slower in the
+/// step's sort: 1.40 against 1.33 ms per step on 2 threads, five rounds).
 template <class In>
 void countAllDigits(const In& in, std::size_t n, const DigitPass* passes, int passCount,
                     std::uint32_t (*counts)[kMaxRadix]) {
+    if (n < kFewKeys) {
+        for (int p = 0; p < passCount; ++p) std::fill_n(counts[p], passes[p].radix(), 0u);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto key = in.key(i);
+            for (int p = 0; p < passCount; ++p) ++counts[p][passes[p].digit(key)];
+        }
+        return;
+    }
     constexpr int kLanes = 2;
     std::uint32_t lanes[kMaxPasses][kLanes][kMaxRadix];
     for (int p = 0; p < passCount; ++p) {

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #if SURGE_SIMD && defined(__AVX512F__)
 #include <immintrin.h>
@@ -18,12 +19,15 @@
 namespace surge::simd {
 
 /// dst[i] = src[index[i]] for i in [0, n); every index must be a valid position of src,
-/// and dst must not overlap src.
+/// src must hold fewer than 2^32 - 16 elements (the run test adds in 32 bits; Surge's
+/// arrays stay below 2^31), and dst must overlap neither src nor index. Only AVX-512
+/// builds with SURGE_SIMD copy runs as vectors, and only for 4-byte trivially copyable T;
+/// the result is the same either way.
 template <class T>
 inline void gatherByIndex(const T* src, const std::uint32_t* index, T* dst, std::size_t n) {
   std::size_t i = 0;
 #if SURGE_SIMD && defined(__AVX512F__)
-  if constexpr (sizeof(T) == 4) {
+  if constexpr (sizeof(T) == 4 && std::is_trivially_copyable_v<T>) {
     const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     for (; i + 16 <= n; i += 16) {
       const __m512i block = _mm512_loadu_si512(index + i);
