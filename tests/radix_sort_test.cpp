@@ -203,6 +203,18 @@ TEST(RadixSorter, LargeInputsOnTheBucketPath) {
   }
 }
 
+// From kColdBucketsMinSize keys the buckets count all digits in one read (and prefetch
+// their destination). Buckets of fewer than 2048 keys count with one histogram per pass,
+// larger ones with two: 20 and 16 key bits give both sizes.
+TEST(RadixSorter, LargeSortsOnTheColdBucketPath) {
+  Executor twoThreads(2);
+  const std::size_t n = RadixSorter::kColdBucketsMinSize + 777;
+  for (Shape shape : {Shape::Random, Shape::NearlySorted, Shape::FewDistinct}) {
+    for (int keyBits : {16, 20, 32}) expectMatchesStableSort<std::uint32_t>(twoThreads, n, keyBits, shape);
+    expectMatchesStableSort<std::uint64_t>(twoThreads, n, 48, shape);
+  }
+}
+
 /// Keys whose top-byte buckets exercise every way a bucket can be finished: one
 /// too big for cache, tiny ones, ones whose lower bits are all equal or equal in
 /// just one digit, and ordinary ones.

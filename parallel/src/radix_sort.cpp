@@ -8,9 +8,10 @@
 //  3. Large inputs: one MSD pass on the top digit (fixed chunks: per-chunk
 //     histograms, serial prefix over (digit, chunk), parallel scatter into packed
 //     scratch), then each bucket is finished by LSD passes on the lower digits as
-//     its own task, while it sits in cache: one read counts every lower digit, and
-//     the bucket's final place is prefetched for writing meanwhile. Buckets too big
-//     for cache are finished by the chunked LSD passes instead.
+//     its own task, while it sits in cache (in sorts from kColdBucketsMinSize keys,
+//     one read counts every lower digit, and the bucket's final place is prefetched
+//     for writing meanwhile). Buckets too big for cache are finished by the chunked
+//     LSD passes instead.
 //     Smaller inputs: chunked LSD passes over the whole array.
 //
 // Work is split by data (fixed chunks, digit buckets), never by thread count, and the
@@ -348,24 +349,28 @@ void chunkedPassesToSplit(PackedArray<Key> source, PackedArray<Key> other, const
 /// caller's arrays.
 template <class Key>
 void sortBucketInCache(PackedArray<Key> packed, PackedArray<Key> local, const SplitArrays<Key>& destination,
-                       std::size_t n, const DigitPass* passes, int passCount, Key mask) {
+                       std::size_t n, const DigitPass* passes, int passCount, Key mask, bool coldDestination) {
     if (n <= RadixSorter::kInsertionSortLimit) {
         copyRange(packed, destination, n);
         insertionSort(destination, n, mask);
         return;
     }
-    // The last scatter writes into the caller's arrays, cold in a large sort: their
-    // lines are requested now and arrive while the digits are counted.
-    const auto* keyBytes = reinterpret_cast<const char*>(destination.keys);
-    const auto* valueBytes = reinterpret_cast<const char*>(destination.values);
-    for (std::size_t offset = 0; offset < n * sizeof(Key); offset += kCacheLineBytes) {
-        __builtin_prefetch(keyBytes + offset, 1);
-    }
-    for (std::size_t offset = 0; offset < n * sizeof(std::uint32_t); offset += kCacheLineBytes) {
-        __builtin_prefetch(valueBytes + offset, 1);
-    }
     std::uint32_t cursors[kMaxPasses][kMaxRadix];
-    countAllDigits(packed, n, passes, passCount, cursors);
+    if (coldDestination) {
+        // The last scatter writes into the caller's arrays, cold in a large sort: their
+        // lines are requested now and arrive while the digits are counted in one read.
+        const auto* keyBytes = reinterpret_cast<const char*>(destination.keys);
+        const auto* valueBytes = reinterpret_cast<const char*>(destination.values);
+        for (std::size_t offset = 0; offset < n * sizeof(Key); offset += kCacheLineBytes) {
+            __builtin_prefetch(keyBytes + offset, 1);
+        }
+        for (std::size_t offset = 0; offset < n * sizeof(std::uint32_t); offset += kCacheLineBytes) {
+            __builtin_prefetch(valueBytes + offset, 1);
+        }
+        countAllDigits(packed, n, passes, passCount, cursors);
+    } else {
+        for (int p = 0; p < passCount; ++p) countDigits(packed, n, passes[p], cursors[p]);
+    }
     int active[kMaxPasses];
     int activeCount = 0;
     for (int p = 0; p < passCount; ++p) {
@@ -505,7 +510,7 @@ void RadixSorter::sortPairs(std::span<Key> keys, std::span<std::uint32_t> values
         const auto slot = static_cast<std::size_t>(tbb::this_task_arena::current_thread_index());
         const PackedArray<Key> local{static_cast<Pair*>(bucketBuffers_[slot].reserve(cacheLimit * sizeof(Pair)))};
         sortBucketInCache(scratchA.at(bucketStarts[b]), local, caller.at(bucketStarts[b]), bucketSize(b),
-                          plan.passes, plan.count - 1, mask);
+                          plan.passes, plan.count - 1, mask, n >= kColdBucketsMinSize);
     });
     // Skewed keys can leave buckets too big for cache; they get the chunked LSD
     // passes, one bucket at a time, each in parallel.

@@ -44,6 +44,13 @@ class RadixSorter {
   /// passes win up to ~2^19 keys, but the step is what this is tuned for. So the
   /// strategy depends on the size only, never on the thread count.
   static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 15;
+  /// From this size on (4 MB of 32-bit pairs, twice this machine's L2 per core) the
+  /// caller's arrays are cold when a bucket is written back, so each bucket prefetches
+  /// its final place for writing and counts all its lower digits in one read (1M random
+  /// keys: 5-7% faster on one thread, 0-3% on two). In the step's sort (117k keys) that
+  /// showed no gain (2.23 against 2.12 ms per step on one thread, six rounds, within the
+  /// noise), so smaller sorts count digit by digit as before.
+  static constexpr std::size_t kColdBucketsMinSize = std::size_t{1} << 19;
   /// Buckets whose working set (packed pairs, a packed buffer and the final
   /// place) exceeds this many bytes are finished by chunked passes instead.
   static constexpr std::size_t kBucketCacheBytes = std::size_t{512} << 10;
