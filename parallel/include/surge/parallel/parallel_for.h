@@ -85,8 +85,8 @@ T reduceChunks(std::size_t n, std::size_t chunkSize, T identity, Map map, Combin
   // Chunk results live on the stack while they fit, so a reduction inside a simulation
   // step allocates nothing: up to kInlineReductionBytes of them when T needs no
   // initialising (the step's reductions, 4 to 16 bytes per chunk of 16k particles: 16M
-  // particles or more), else 64. An array of T (never std::vector<bool>, whose packed bits would
-  // make concurrent writes to neighbouring chunks a data race).
+  // particles or more), else 64. An array of T (never std::vector<bool>, whose packed
+  // bits would make concurrent writes to neighbouring chunks a data race).
   constexpr std::size_t kInlinePartials =
       std::is_trivially_default_constructible_v<T> ? std::max<std::size_t>(64, kInlineReductionBytes / sizeof(T)) : 64;
   const std::size_t chunks = chunkCount(n, chunkSize);
