@@ -24,6 +24,7 @@ void validate(const ParticleSystemDef& def) {
   // Cell keys divide positions by the diameter; keep 1/D finite.
   require(def.radius >= 1e-18f && def.radius <= 1e18f, "radius", "must be within [1e-18, 1e18] m");
   require(std::isfinite(def.density) && def.density > 0.0f, "density", "must be finite and > 0");
+  static_assert(kMaxParticleCount == 2147483584u, "the maxCount message below names the limit");
   require(def.maxCount <= kMaxParticleCount, "maxCount", "must be <= 2147483584 (2^31 - 64)");
   require(isFinite(def.gravity), "gravity", "must be finite");
   require(std::isfinite(def.gravityScale), "gravityScale", "must be finite");

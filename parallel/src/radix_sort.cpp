@@ -219,8 +219,9 @@ void countDigits(const In& in, std::size_t n, DigitPass pass, std::uint32_t* cou
 
 /// Counts the digits of every pass over in[0, n) in one read: counts[p][0, radix of p).
 /// From kFewKeys keys on, two interleaved histograms per pass, for the same reason as in
-/// countDigits (each key already makes one increment per pass; four were slower in the
-/// step's sort: 1.40 against 1.33 ms per step on 2 threads, five rounds).
+/// countDigits (each key already makes one increment per pass; four were slower when the
+/// step's sort still used this count: 1.40 against 1.33 ms per step on 2 threads, five
+/// rounds; not measured again on the large sorts that use it now).
 template <class In>
 void countAllDigits(const In& in, std::size_t n, const DigitPass* passes, int passCount,
                     std::uint32_t (*counts)[kMaxRadix]) {

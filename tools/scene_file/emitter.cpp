@@ -21,7 +21,6 @@ constexpr double kAcross = 1.0 / kGolden;
 
 double fraction(double x) { return x - std::floor(x); }
 
-
 }  // namespace
 
 Vec2 emissionPoint(const EmitterDef& def, std::uint64_t n) {
