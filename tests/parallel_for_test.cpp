@@ -13,6 +13,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdint>
+#include <cstring>
 #include <mutex>
 #include <random>
 #include <stdexcept>
@@ -161,6 +162,75 @@ TEST(ForEachTask, TasksRunConcurrently) {
     });
   });
   EXPECT_EQ(met.load(), 2);
+}
+
+// --- Stack reuse after a loop (a ThreadSanitizer check) ------------------------------
+// The worker that finishes a tbb::parallel_for last reads TBB's wait object in the
+// caller's stack after Surge's join release; tsanAcquireWaitFrames (tsan_sync.h) gives
+// TSan that edge. This test stages the case where TSan has lost the worker's history, so
+// it cannot blame TBB: without that acquire, the TSan build reports a race here and the
+// run fails. In other builds it checks that the staging ran as planned.
+
+using Clock = std::chrono::steady_clock;
+
+/// Spins on a relaxed load, which gives TSan no happens-before edge (on purpose).
+bool waitRelaxed(const std::atomic<int>& flag, std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (flag.load(std::memory_order_relaxed) == 0) {
+    if (Clock::now() > deadline) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+/// Runs a two-task loop from a frame 64 KB deep, so TBB's wait object lies inside the
+/// region scribbleStack writes later. The task on the worker finishes last, so the worker
+/// is the one that reads the wait object. True if the two tasks ran on two threads.
+[[gnu::noinline]] bool loopFinishedByTheWorker(std::thread::id caller) {
+  volatile char depth[64 * 1024];
+  depth[0] = 0;
+  Rendezvous rendezvous(2);
+  std::atomic<int> met{0};
+  forEachTask(2, [&](std::size_t) {
+    if (rendezvous.arriveAndWait(std::chrono::seconds(10))) met.fetch_add(1);
+    if (std::this_thread::get_id() != caller) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  });
+  return met.load() == 2 && depth[0] == 0;
+}
+
+/// Writes 128 KB of the calling thread's stack.
+[[gnu::noinline]] char scribbleStack() {
+  char bytes[128 * 1024];
+  std::memset(bytes, 7, sizeof(bytes));
+  asm volatile("" : : "r"(bytes) : "memory");  // keeps the writes
+  return bytes[1000];
+}
+
+TEST(ForEachChunk, CallerMayReuseItsStackAfterAWorkerFinishedTheLoop) {
+  Executor executor(2);
+  const auto caller = std::this_thread::get_id();
+  bool twoThreads = false, scribbled = false, flooded = false;
+  executor.run([&] {
+    twoThreads = loopFinishedByTheWorker(caller);
+    // One task floods the worker's access history (TSan keeps at most 4M accesses per
+    // thread); then the caller writes its stack while the worker is still in its task.
+    std::atomic<int> historyFlooded{0}, stackWritten{0};
+    std::vector<int> flood(std::size_t{8} << 20);
+    forEachTask(2, [&](std::size_t) {
+      if (std::this_thread::get_id() == caller) {
+        if (waitRelaxed(historyFlooded, std::chrono::seconds(20))) scribbled = scribbleStack() == 7;
+        stackWritten.store(1, std::memory_order_relaxed);
+      } else {
+        for (std::size_t i = 0; i < flood.size(); ++i) flood[i] = static_cast<int>(i);
+        flooded = flood.back() == static_cast<int>(flood.size() - 1);
+        historyFlooded.store(1, std::memory_order_relaxed);
+        waitRelaxed(stackWritten, std::chrono::seconds(20));
+      }
+    });
+  });
+  if (!twoThreads) GTEST_SKIP() << "the loop did not get two threads";
+  EXPECT_TRUE(flooded);
+  EXPECT_TRUE(scribbled);
 }
 
 TEST(ReduceChunks, FloatSumIsBitwiseIdenticalForAnyThreadCount) {

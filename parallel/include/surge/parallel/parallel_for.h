@@ -31,6 +31,22 @@ inline std::size_t chunkCount(std::size_t n, std::size_t chunkSize) {
   return n / chunkSize + (n % chunkSize != 0 ? 1 : 0);
 }
 
+namespace detail {
+
+/// Runs `task(c)` for c in [0, chunks) as TBB tasks, one chunk each. Kept out of line so
+/// that TBB's wait object lives in this frame or below it (see tsanAcquireWaitFrames).
+template <class Task>
+[[gnu::noinline]] void runChunkTasks(std::size_t chunks, const Task& task) {
+  // simple_partitioner with grain 1 hands out single chunks, so a chunk is the
+  // unit of both work and load balancing.
+  tbb::parallel_for(std::size_t{0}, chunks, task, tbb::simple_partitioner());
+#if defined(SURGE_TSAN)
+  tsanAcquireWaitFrames(__builtin_frame_address(0));
+#endif
+}
+
+}  // namespace detail
+
 /// Calls `f(begin, end, chunkIndex)` once for every chunk
 /// c = [c*chunkSize, min(n, (c+1)*chunkSize)), possibly concurrently and in any
 /// order. Zero or one chunk runs inline on the calling thread, without tasks.
@@ -44,22 +60,17 @@ void forEachChunk(std::size_t n, std::size_t chunkSize, F&& f) {
     f(std::size_t{0}, n, std::size_t{0});
     return;
   }
-  // simple_partitioner with grain 1 hands out single chunks, so a chunk is the
-  // unit of both work and load balancing.
   // Fork/join edges for ThreadSanitizer (tsan_sync.h); no code in other builds.
   char forkToken = 0, joinToken = 0;
   tsanRelease(&forkToken);
   // The index form hands each task its chunk by value, so Surge's code never reads the
   // range objects TBB passes between threads.
-  tbb::parallel_for(
-      std::size_t{0}, chunks,
-      [&](std::size_t c) {
-        tsanAcquire(&forkToken);
-        const std::size_t begin = c * chunkSize;
-        f(begin, std::min(n, begin + chunkSize), c);
-        tsanRelease(&joinToken);
-      },
-      tbb::simple_partitioner());
+  detail::runChunkTasks(chunks, [&](std::size_t c) {
+    tsanAcquire(&forkToken);
+    const std::size_t begin = c * chunkSize;
+    f(begin, std::min(n, begin + chunkSize), c);
+    tsanRelease(&joinToken);
+  });
   tsanAcquire(&joinToken);
 }
 
