@@ -184,8 +184,8 @@ bool waitRelaxed(const std::atomic<int>& flag, std::chrono::milliseconds timeout
 }
 
 /// Runs a two-task loop from a frame 64 KB deep, so TBB's wait object lies inside the
-/// region scribbleStack writes later. The task on the worker finishes last, so the worker
-/// is the one that reads the wait object. True if the two tasks ran on two threads.
+/// region scribbleStack writes later. The task on the worker sleeps after the two meet, so
+/// the worker finishes last and reads the wait object. True if the tasks met.
 [[gnu::noinline]] bool loopFinishedByTheWorker(std::thread::id caller) {
   volatile char depth[64 * 1024];
   depth[0] = 0;
@@ -193,7 +193,7 @@ bool waitRelaxed(const std::atomic<int>& flag, std::chrono::milliseconds timeout
   std::atomic<int> met{0};
   forEachTask(2, [&](std::size_t) {
     if (rendezvous.arriveAndWait(std::chrono::seconds(10))) met.fetch_add(1);
-    if (std::this_thread::get_id() != caller) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (std::this_thread::get_id() != caller) std::this_thread::sleep_for(std::chrono::milliseconds(200));
   });
   return met.load() == 2 && depth[0] == 0;
 }
@@ -208,28 +208,32 @@ bool waitRelaxed(const std::atomic<int>& flag, std::chrono::milliseconds timeout
 
 TEST(ForEachChunk, CallerMayReuseItsStackAfterAWorkerFinishedTheLoop) {
   Executor executor(2);
-  const auto caller = std::this_thread::get_id();
-  bool twoThreads = false, scribbled = false, flooded = false;
+  bool twoThreads = false, workerFlooded = false, floodWritten = false, scribbled = false;
   executor.run([&] {
+    const auto caller = std::this_thread::get_id();
     twoThreads = loopFinishedByTheWorker(caller);
-    // One task floods the worker's access history (TSan keeps at most 4M accesses per
-    // thread); then the caller writes its stack while the worker is still in its task.
+    if (!twoThreads) return;
+    // One task floods the worker's access history (TSan's default keeps the last 128K
+    // accesses per thread); then the caller writes its stack while the worker is still in
+    // its task, so nothing has synchronised the two since the first loop.
     std::atomic<int> historyFlooded{0}, stackWritten{0};
     std::vector<int> flood(std::size_t{8} << 20);
     forEachTask(2, [&](std::size_t) {
       if (std::this_thread::get_id() == caller) {
-        if (waitRelaxed(historyFlooded, std::chrono::seconds(20))) scribbled = scribbleStack() == 7;
+        if (stackWritten.load(std::memory_order_relaxed) != 0) return;  // both tasks came here
+        workerFlooded = waitRelaxed(historyFlooded, std::chrono::seconds(20));
+        if (workerFlooded) scribbled = scribbleStack() == 7;
         stackWritten.store(1, std::memory_order_relaxed);
       } else {
         for (std::size_t i = 0; i < flood.size(); ++i) flood[i] = static_cast<int>(i);
-        flooded = flood.back() == static_cast<int>(flood.size() - 1);
         historyFlooded.store(1, std::memory_order_relaxed);
         waitRelaxed(stackWritten, std::chrono::seconds(20));
       }
     });
+    floodWritten = flood.back() == static_cast<int>(flood.size() - 1);
   });
-  if (!twoThreads) GTEST_SKIP() << "the loop did not get two threads";
-  EXPECT_TRUE(flooded);
+  if (!twoThreads || !workerFlooded) GTEST_SKIP() << "the loops did not get two threads";
+  EXPECT_TRUE(floodWritten);
   EXPECT_TRUE(scribbled);
 }
 

@@ -95,7 +95,11 @@ void JobGraph::run(Executor& executor) {
     try {
       flow_->graph.wait_for_all();  // rethrows a job's exception once all tasks ended
       for (std::size_t j = 0; j < jobs_.size(); ++j) tsanAcquire(&flow_->done[j]);
+      // A job's last touch of the graph is TBB's release of its wait count, after the
+      // job's own token; wait_for_all acquires it inside the uninstrumented library.
+      tsanAcquireRange(&flow_->graph, sizeof(flow_->graph));
     } catch (...) {
+      tsanAcquireRange(&flow_->graph, sizeof(flow_->graph));
       // Jobs downstream of the failure were skipped, leaving continue_nodes
       // with partial predecessor counts; reset() zeroes them for the next run.
       flow_->graph.reset();

@@ -33,16 +33,17 @@ inline std::size_t chunkCount(std::size_t n, std::size_t chunkSize) {
 
 namespace detail {
 
-/// Runs `task(c)` for c in [0, chunks) as TBB tasks, one chunk each. Kept out of line so
-/// that TBB's wait object lives in this frame or below it (see tsanAcquireWaitFrames).
+/// Runs `task(c)` for c in [0, chunks) as TBB tasks, one chunk each. Out of line, so that
+/// TBB's wait object lies below `callerLocal` (see tsanAcquireWaitFrames).
 template <class Task>
-[[gnu::noinline]] void runChunkTasks(std::size_t chunks, const Task& task) {
+[[gnu::noinline]] void runChunkTasks(std::size_t chunks, const Task& task, const void* callerLocal) {
+  struct AcquireWaitFrames {
+    const void* callerLocal;
+    ~AcquireWaitFrames() { tsanAcquireWaitFrames(callerLocal); }  // also when a chunk threw
+  } acquireOnExit{callerLocal};
   // simple_partitioner with grain 1 hands out single chunks, so a chunk is the
   // unit of both work and load balancing.
   tbb::parallel_for(std::size_t{0}, chunks, task, tbb::simple_partitioner());
-#if defined(SURGE_TSAN)
-  tsanAcquireWaitFrames(__builtin_frame_address(0));
-#endif
 }
 
 }  // namespace detail
@@ -63,15 +64,18 @@ void forEachChunk(std::size_t n, std::size_t chunkSize, F&& f) {
   // Fork/join edges for ThreadSanitizer (tsan_sync.h); no code in other builds.
   char forkToken = 0, joinToken = 0;
   tsanRelease(&forkToken);
+  const TsanAcquireOnExit join(&joinToken);
   // The index form hands each task its chunk by value, so Surge's code never reads the
   // range objects TBB passes between threads.
-  detail::runChunkTasks(chunks, [&](std::size_t c) {
-    tsanAcquire(&forkToken);
-    const std::size_t begin = c * chunkSize;
-    f(begin, std::min(n, begin + chunkSize), c);
-    tsanRelease(&joinToken);
-  });
-  tsanAcquire(&joinToken);
+  detail::runChunkTasks(
+      chunks,
+      [&](std::size_t c) {
+        tsanAcquire(&forkToken);
+        const std::size_t begin = c * chunkSize;
+        f(begin, std::min(n, begin + chunkSize), c);
+        tsanRelease(&joinToken);
+      },
+      &joinToken);
 }
 
 /// Calls `f(task)` for every task in [0, taskCount); each call is a separate TBB

@@ -42,31 +42,50 @@ inline void tsanAcquire([[maybe_unused]] void* token) {
 #endif
 }
 
-/// Stack bytes that tsanAcquireWaitFrames covers below a frame's top. TBB's frames down to
-/// its wait object take a few hundred bytes; this leaves ample room.
-inline constexpr std::size_t kTsanWaitFrameBytes = 4096;
-
-/// Call at the end of the function that ran a tbb::parallel_for, with that function's
-/// frame address (`__builtin_frame_address(0)`), after the loop returned.
-///
-/// TBB waits for the loop on an object in that frame or below it. The worker that
-/// finishes last still reads that object after Surge's task wrapper has released (in
-/// TBB's header code, which is instrumented), then releases it with an atomic; the
-/// caller's matching acquire happens inside the uninstrumented library. Without that
-/// edge, TSan sees the worker's read racing with whatever the caller's thread later
-/// writes at that address. It can blame TBB (and the suppressions drop the report) only
-/// while it still has the worker's stack; in CI a report came through once that history
-/// was lost. Acquiring every 8-byte slot from the frame's top down restores the edge.
-/// The region holds only this frame and dead frames below it, and TSan ignores acquires
-/// of addresses that hold no synchronisation object. Stacks grow down on every platform
-/// TSan supports.
-inline void tsanAcquireWaitFrames([[maybe_unused]] const void* frameTop) {
+/// This thread sees everything done before any release of a synchronisation object in
+/// [begin, begin + bytes): every 8-byte slot is acquired (TSan ignores slots holding none).
+inline void tsanAcquireRange([[maybe_unused]] const void* begin, [[maybe_unused]] std::size_t bytes) {
 #if defined(SURGE_TSAN)
-  const std::uintptr_t top = reinterpret_cast<std::uintptr_t>(frameTop) & ~std::uintptr_t{7};
-  for (std::uintptr_t slot = top - kTsanWaitFrameBytes; slot < top; slot += 8) {
-    __tsan_acquire(reinterpret_cast<void*>(slot));
-  }
+  const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(begin) & ~std::uintptr_t{7};
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(begin) + bytes;
+  for (std::uintptr_t slot = first; slot < end; slot += 8) __tsan_acquire(reinterpret_cast<void*>(slot));
 #endif
 }
+
+/// Stack bytes below a caller's local that tsanAcquireWaitFrames covers. The frames of the
+/// out-of-line loop function and TBB's inlined code down to its wait object are far smaller.
+inline constexpr std::size_t kTsanWaitFrameBytes = 4096;
+
+/// Call when a tbb::parallel_for returns (or throws), with the address of a local of the
+/// function that called the out-of-line function running the loop.
+///
+/// tbb::parallel_for waits on a wait_node in its own frame, below that local (stacks grow
+/// down). The worker that finishes the loop last reads that node after Surge's task
+/// wrapper has released (TBB's header code, so instrumented), then releases the node's
+/// wait_context with an atomic; the caller's matching acquire happens inside the
+/// uninstrumented library. Without that edge, TSan sees the worker's read racing with
+/// whatever the caller's thread later writes at that address. It can blame TBB (and the
+/// suppressions drop the report) only while it still has the worker's stack; in CI a
+/// report came through once that history was lost.
+///
+/// Acquiring the whole region restores the edge. It can over-synchronise only through
+/// a synchronisation object in this thread's dead frames there that another thread
+/// released after this thread last synchronised with it; almost all of them belong to
+/// loops and tasks this thread has already waited for.
+inline void tsanAcquireWaitFrames(const void* callerLocal) {
+  tsanAcquireRange(static_cast<const char*>(callerLocal) - kTsanWaitFrameBytes, kTsanWaitFrameBytes);
+}
+
+/// Acquires `token` when it goes out of scope, also when an exception unwinds it.
+class TsanAcquireOnExit {
+ public:
+  explicit TsanAcquireOnExit(void* token) : token_(token) {}
+  ~TsanAcquireOnExit() { tsanAcquire(token_); }
+  TsanAcquireOnExit(const TsanAcquireOnExit&) = delete;
+  TsanAcquireOnExit& operator=(const TsanAcquireOnExit&) = delete;
+
+ private:
+  void* token_;
+};
 
 }  // namespace surge::parallel
