@@ -23,6 +23,7 @@
 #include "stage_table.h"
 #include "static_pressure.h"
 #include "surge/parallel/parallel_for.h"
+#include "surge/parallel/tsan_sync.h"
 #include "surge/simd/gather.h"
 #include "system_state.h"
 
@@ -184,6 +185,7 @@ bool stageContacts(SystemState& s) {
     parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
       const int worker = tbb::this_task_arena::current_thread_index();
       SearchHits& scratch = s.threadScratch[static_cast<std::size_t>(worker)];
+      const parallel::TsanSlotScratch slotScratch(&scratch);
       // Room up front (a no-op once the buffer is that big), so buffers rarely grow
       // contact by contact as the flow changes.
       // Every tile gets the room of the largest (rows move between tiles as the flow
@@ -514,6 +516,7 @@ bool stagePressureDamping(SystemState& s) {
   withLanes(s.useSimd, [&](auto lanes) {
     forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
       const auto worker = static_cast<std::size_t>(tbb::this_task_arena::current_thread_index());
+      const parallel::TsanSlotScratch slotScratch(&s.solveScratch[worker]);
       solvePressureAndDampingPairs<decltype(lanes)>(s.tileContacts[t], s.pressure.data(), pairs, params, wallShares,
                                                     s.solveScratch[worker]);
     });

@@ -31,6 +31,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "surge/parallel/parallel_for.h"
+#include "surge/parallel/tsan_sync.h"
 
 namespace surge::parallel {
 namespace {
@@ -509,6 +510,7 @@ void RadixSorter::sortPairs(std::span<Key> keys, std::span<std::uint32_t> values
     forEachTask(bucketCount, [&](std::size_t b) {
         if (bucketSize(b) > cacheLimit) return;  // done below
         const auto slot = static_cast<std::size_t>(tbb::this_task_arena::current_thread_index());
+        const TsanSlotScratch slotScratch(&bucketBuffers_[slot]);
         const PackedArray<Key> local{static_cast<Pair*>(bucketBuffers_[slot].reserve(cacheLimit * sizeof(Pair)))};
         sortBucketInCache(scratchA.at(bucketStarts[b]), local, caller.at(bucketStarts[b]), bucketSize(b),
                           plan.passes, plan.count - 1, mask, n >= kColdBucketsMinSize);

@@ -88,4 +88,21 @@ class TsanAcquireOnExit {
   void* token_;
 };
 
+/// Marks a task's use of scratch owned by the arena slot it runs in (picked by
+/// tbb::this_task_arena::current_thread_index()). TBB lets one thread at a time hold a
+/// slot, but a worker can leave the arena mid-loop and another take its slot; that
+/// hand-over happens inside the uninstrumented library. Acquiring the scratch's address
+/// when the task starts and releasing it when the task ends shows TSan the hand-over, so
+/// the next holder's use is ordered after the last one's.
+class TsanSlotScratch {
+ public:
+  explicit TsanSlotScratch(void* scratch) : scratch_(scratch) { tsanAcquire(scratch_); }
+  ~TsanSlotScratch() { tsanRelease(scratch_); }
+  TsanSlotScratch(const TsanSlotScratch&) = delete;
+  TsanSlotScratch& operator=(const TsanSlotScratch&) = delete;
+
+ private:
+  void* scratch_;
+};
+
 }  // namespace surge::parallel
