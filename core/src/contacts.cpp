@@ -1,11 +1,11 @@
 #include "contacts.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <limits>
 
 #include "surge/particle_flags.h"
 #include "surge/simd/interleave.h"
+#include "surge/simd/prefetch.h"
 #include "surge/simd/sorted_search.h"
 #include "surge/simd/wide.h"
 
@@ -173,16 +173,8 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
   }
 }
 
-// Asks for the cache line `elements` floats past `base` ahead of a store to it. The address
-// may lie past the array's end, where a prefetch does nothing; it is formed as an integer
-// so that is no out-of-range pointer arithmetic.
-inline void prefetchForWrite(const void* base, std::size_t elements) {
-  __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(base) + 4 * elements), 1);
-}
-
-inline constexpr std::size_t kFloatsPerLine = 64 / sizeof(float);
 // How far ahead the finish pass prefetches its output: 8 lines (measured: 4 and 16 gain less).
-inline constexpr std::size_t kWritePrefetch = 8 * kFloatsPerLine;
+inline constexpr std::size_t kWritePrefetch = 8 * simd::kPerCacheLine<float>;
 
 // Weight, unit normal and wall shares of `count` contacts (a multiple of the width, with
 // room) from the offset, written to out[0 ..). With `walls`, the indices carry the wall
@@ -201,15 +193,15 @@ inline void finishContacts(std::size_t count, const std::int32_t* inA, const std
   const F invD = Lanes::splat(inverseDiameter);
   const I index = Lanes::splatInt(std::numeric_limits<std::int32_t>::max());
   for (std::size_t k = 0; k < count; k += W) {
-    if (k % kFloatsPerLine == 0) {
+    if (k % simd::kPerCacheLine<float> == 0) {
       // The output was last touched a substep ago and has left this core's cache: without
       // the prefetch, each store that starts a line waits for it (measured: the contact
       // stage 7% slower on the 100k water box). Near a block's end this reaches into the
       // next block's output, which follows in the same arrays.
       const std::size_t ahead = k + kWritePrefetch;
-      prefetchForWrite(outA, ahead), prefetchForWrite(outB, ahead), prefetchForWrite(outW, ahead);
-      prefetchForWrite(outNx, ahead), prefetchForWrite(outNy, ahead);
-      if (walls) prefetchForWrite(outShareA, ahead), prefetchForWrite(outShareB, ahead);
+      simd::prefetchForWrite(outA, ahead), simd::prefetchForWrite(outB, ahead), simd::prefetchForWrite(outW, ahead);
+      simd::prefetchForWrite(outNx, ahead), simd::prefetchForWrite(outNy, ahead);
+      if (walls) simd::prefetchForWrite(outShareA, ahead), simd::prefetchForWrite(outShareB, ahead);
     }
     const I taggedA = Lanes::loadAligned(inA + k), taggedB = Lanes::loadAligned(inB + k);
     const I a = taggedA & index, b = taggedB & index;
