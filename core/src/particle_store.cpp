@@ -11,11 +11,8 @@
 namespace surge::detail {
 namespace {
 
-// Reorders in fixed chunks: a chunk writes only its own range of the target. 8192, not
-// 16384: the 100k water box's 117k particles then make 15 chunks rather than 8, which two
-// threads share more evenly (measured, 2 threads: reorder 1.08 -> 0.94 ms per step, lower
-// in six pairs of six; 4096 was slower again).
-constexpr std::size_t kGatherChunk = 8192;
+// Reorders in fixed chunks: a chunk writes only its own range of the target.
+constexpr std::size_t kGatherChunk = 16384;
 
 template <class T>
 void gatherArray(AlignedArray<T>& array, AlignedArray<T>& spare, std::span<const std::uint32_t> order) {
