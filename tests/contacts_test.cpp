@@ -116,7 +116,7 @@ TEST(Contacts, CoincidentParticlesGiveFiniteNormals) {
 }
 
 // With wall flags the search tags wall indices and the finish pass turns the tags into
-// shares: they must be the shares computeWallShares finds from the flags themselves, the
+// wall bits: they must be the bits computeWallBits finds from the flags themselves, the
 // indices must come out untagged, and skipping wall pairs must drop exactly those pairs.
 template <class Lanes>
 void checkWallSharesFromTags() {
@@ -136,7 +136,7 @@ void checkWallSharesFromTags() {
     for (std::size_t k = 0; k < c.size(); ++k) {
       if (detail::isPaddingContact(c.a[k], c.b[k])) continue;
       if (dropWallPairs && (flags[c.a[k]] & kWallParticle) && (flags[c.b[k]] & kWallParticle)) continue;
-      out.emplace_back(c.a[k], c.b[k], std::bit_cast<std::uint32_t>(c.weight[k]), c.shareA[k], c.shareB[k]);
+      out.emplace_back(c.a[k], c.b[k], std::bit_cast<std::uint32_t>(c.weight[k]), c.shareA(k), c.shareB(k));
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -151,15 +151,15 @@ void checkWallSharesFromTags() {
     in.skipWallPairs = true;
     detail::findTileContacts<Lanes>(s.grid, s.keys, in, s.tiles[t], scratch, skipped);
     ASSERT_EQ(plain.size(), tagged.size());
-    ASSERT_EQ(tagged.shareA.size(), tagged.size());
+    ASSERT_EQ(tagged.wallBits.size(), detail::ContactBuffer::batchCount(tagged.size()));
     detail::ContactBuffer expected = tagged;
-    detail::computeWallShares(expected, flags.data());
+    detail::computeWallBits(expected, flags.data());
     for (std::size_t c = 0; c < tagged.size(); ++c) {
       ASSERT_EQ(plain.a[c], tagged.a[c]);
       ASSERT_EQ(plain.b[c], tagged.b[c]);
       ASSERT_EQ(plain.weight[c], tagged.weight[c]);
-      ASSERT_EQ(tagged.shareA[c], expected.shareA[c]) << "contact " << c;
-      ASSERT_EQ(tagged.shareB[c], expected.shareB[c]) << "contact " << c;
+      ASSERT_EQ(tagged.aIsWall(c), expected.aIsWall(c)) << "contact " << c;
+      ASSERT_EQ(tagged.bIsWall(c), expected.bIsWall(c)) << "contact " << c;
       const bool real = !detail::isPaddingContact(tagged.a[c], tagged.b[c]);
       if (real && (flags[tagged.a[c]] & kWallParticle) && (flags[tagged.b[c]] & kWallParticle)) ++wallPairs;
     }

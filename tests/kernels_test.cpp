@@ -212,7 +212,7 @@ void checkWallShareByHand() {
   p.quadraticDamping = 0.1f;
   {  // Pressure at rest: f = 0.1 * 0.4 * (2 + 3) = 0.2 along n = +x, all of it on particle 0.
     ContactBuffer c = batchedLayout({{0, 1, 0.4f, 1.0f, 0.0f}}, 0);
-    computeWallShares(c, flags.data());
+    computeWallBits(c, flags.data());
     const std::vector<float> pressure{2.0f, 3.0f};
     std::vector<float> vx(2, 0.0f), vy(2, 0.0f);
     solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, true);
@@ -222,7 +222,7 @@ void checkWallShareByHand() {
   }
   {  // Damping of particle 0 running into the wall at 1 m/s: factor 0.3, v_0 = 1 - 2 * 0.3.
     ContactBuffer c = batchedLayout({{0, 1, 0.3f, 1.0f, 0.0f}}, 0);
-    computeWallShares(c, flags.data());
+    computeWallBits(c, flags.data());
     const std::vector<float> pressure{0.0f, 0.0f};
     std::vector<float> vx{1.0f, 0.0f}, vy(2, 0.0f);
     solvePressureAndDamping<Lanes>(c, pressure.data(), vx.data(), vy.data(), p, true);
@@ -353,7 +353,7 @@ TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
       for (const std::uint32_t* wallFlags : variants) {
         std::vector<float> vxS = vx, vyS = vy, vxW = vx, vyW = vy;
         ContactBuffer withShares = contacts;
-        if (wallFlags != nullptr) computeWallShares(withShares, wallFlags);
+        if (wallFlags != nullptr) computeWallBits(withShares, wallFlags);
         const bool shares = wallFlags != nullptr;
         solvePressureAndDamping<ScalarLanes>(withShares, pressure.data(), vxS.data(), vyS.data(), p, shares);
         solvePressureAndDamping<WideLanes>(withShares, pressure.data(), vxW.data(), vyW.data(), p, shares);

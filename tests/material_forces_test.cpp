@@ -23,7 +23,7 @@ constexpr float kTol = 1e-6f;
 struct RawContact {
   std::uint32_t a, b;
   float w, nx, ny;
-  float shareA = 1.0f, shareB = 1.0f;
+  bool wallA = false, wallB = false;  // Whether a, b are wall particles (their shares).
 };
 
 // Contacts in the given slot order (padding entries, a == b, may be listed explicitly).
@@ -32,22 +32,27 @@ ContactBuffer plainLayout(const std::vector<RawContact>& list) {
   for (const RawContact& r : list) {
     c.a.push_back(r.a), c.b.push_back(r.b), c.weight.push_back(r.w);
     c.normalX.push_back(r.nx), c.normalY.push_back(r.ny);
-    c.shareA.push_back(r.shareA), c.shareB.push_back(r.shareB);
     if (!isPaddingContact(r.a, r.b)) ++c.realCount;
+  }
+  c.wallBits.resize(ContactBuffer::batchCount(c.size()));
+  for (std::size_t k = 0; k < c.wallBits.size(); ++k) c.wallBits[k] = 0;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    if (list[k].wallA) c.wallBits[k / kSolveBatch] |= wallBit(k, false);
+    if (list[k].wallB) c.wallBits[k / kSolveBatch] |= wallBit(k, true);
   }
   return c;
 }
 
 // The solve layout (contact_buffer.h): kSolveBatch segments of consecutive contacts, slot
 // i * kSolveBatch + s holding contact i of segment s; unused slots are padding contacts
-// (a == b == pad, zero weight and normal, shares 0), which land between real contacts.
+// (a == b == pad, zero weight and normal, no wall bits), which land between real contacts.
 ContactBuffer batchedLayout(const std::vector<RawContact>& list, std::uint32_t pad) {
   const std::size_t rows = (list.size() + kSolveBatch - 1) / kSolveBatch;
   std::vector<RawContact> slots;
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t s = 0; s < kSolveBatch; ++s) {
       const std::size_t k = s * rows + i;
-      slots.push_back(k < list.size() ? list[k] : RawContact{pad, pad, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f});
+      slots.push_back(k < list.size() ? list[k] : RawContact{pad, pad, 0.0f, 0.0f, 0.0f});
     }
   return plainLayout(slots);
 }
@@ -367,8 +372,8 @@ TEST(MaterialForces, ListedContactsGiveTheSameBitsAsEveryContact) {
     list.push_back({a, b, unit(rng), unitX(t), unitY(t)});
   }
   ContactBuffer c = batchedLayout(list, 0);
-  c.shareA.resize(c.size()), c.shareB.resize(c.size());
-  for (std::size_t k = 0; k < c.size(); ++k) c.shareA[k] = unit(rng) < 0.2f ? 2.0f : 1.0f, c.shareB[k] = 1.0f;
+  for (std::size_t k = 0; k < c.size(); ++k)  // Some partners b are walls: a takes 2, b 0.
+    if (unit(rng) < 0.2f) c.wallBits[k / kSolveBatch] |= wallBit(k, true);
   MaterialContacts lists;
   listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), cloud.depth.data(), kAllMaterials, lists);
   for (const auto* l : {&lists.viscous, &lists.powder, &lists.repulsive, &lists.tensile, &lists.ejection}) {
@@ -397,9 +402,9 @@ TEST(MaterialForces, PaddingContributesNothing) {
     base.flags[i] = kAllMaterials;
   }
 
-  // A buffer of padding only, as the solve layout fills it (shares 0): nothing moves.
+  // A buffer of padding only, as the solve layout fills it: nothing moves.
   {
-    const ContactBuffer pad = plainLayout(std::vector<RawContact>(kSolveBatch, RawContact{5, 5, 0, 0, 0, 0, 0}));
+    const ContactBuffer pad = plainLayout(std::vector<RawContact>(kSolveBatch, RawContact{5, 5, 0, 0, 0}));
     ASSERT_EQ(pad.realCount, 0u);
     for (Kernel k : kAllKernels)
       for (bool shares : {false, true}) {
@@ -410,10 +415,10 @@ TEST(MaterialForces, PaddingContributesNothing) {
       }
   }
 
-  // a == b is skipped as such, even with weight, normal and uneven shares that would move
+  // a == b is skipped as such, even with weight, normal and a wall bit that would move
   // the particle if it were solved.
   {
-    const ContactBuffer self = plainLayout({{7, 7, 0.8f, 0.6f, 0.8f, 2.0f, 0.0f}});
+    const ContactBuffer self = plainLayout({{7, 7, 0.8f, 0.6f, 0.8f, false, true}});
     for (Kernel k : kAllKernels)
       for (bool shares : {false, true}) {
         Particles s = base;
@@ -447,8 +452,8 @@ TEST(MaterialForces, PaddingContributesNothing) {
   }
 }
 
-// Against a wall particle (shares 0 and 2) the partner takes twice the plain change and the
-// wall none, on either side of the contact; shares of 1 give the plain result.
+// Against a wall particle (wall bit set: shares 0 and 2) the partner takes twice the plain
+// change and the wall none, on either side of the contact; shares of 1 give the plain result.
 TEST(MaterialForces, WallSharesGivePartnerTwiceAndWallNothing) {
   const MaterialParams p = testParams();
   Particles base(6);
@@ -459,9 +464,9 @@ TEST(MaterialForces, WallSharesGivePartnerTwiceAndWallNothing) {
   base.flags = {kAllMaterials | kWallParticle, kAllMaterials, kAllMaterials,
                 kAllMaterials, kAllMaterials, kAllMaterials | kWallParticle};
   const std::vector<RawContact> list = {
-      {0, 1, 0.7f, unitX(0.5f), unitY(0.5f), 0.0f, 2.0f},  // Wall on side a.
-      {2, 3, 0.6f, unitX(2.5f), unitY(2.5f), 1.0f, 1.0f},  // Two particles.
-      {4, 5, 0.8f, unitX(4.0f), unitY(4.0f), 2.0f, 0.0f},  // Wall on side b.
+      {0, 1, 0.7f, unitX(0.5f), unitY(0.5f), true, false},   // Wall on side a.
+      {2, 3, 0.6f, unitX(2.5f), unitY(2.5f), false, false},  // Two particles.
+      {4, 5, 0.8f, unitX(4.0f), unitY(4.0f), false, true},   // Wall on side b.
   };
   const ContactBuffer c = plainLayout(list);
 

@@ -35,14 +35,14 @@ TEST(WallParticles, PartnerTakesTheWholePairImpulse) {
   params.quadraticDamping = 0.0f;
   std::vector<float> vx{0, 0, 0, 0}, vy{0, 0, 0, 0};
   const std::vector<std::uint32_t> waterAndWall{0, kWallParticle, 0};
-  detail::computeWallShares(c, waterAndWall.data());
+  detail::computeWallBits(c, waterAndWall.data());
   detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params, true);
   EXPECT_FLOAT_EQ(vx[0], -0.4f);  // Twice the equal-mass share.
   EXPECT_FLOAT_EQ(vx[1], 0.0f);   // The wall takes nothing.
   // Two water particles: f each, equal and opposite (LiquidFun's rule).
   std::fill(vx.begin(), vx.end(), 0.0f);
   const std::vector<std::uint32_t> water{0, 0, 0};
-  detail::computeWallShares(c, water.data());
+  detail::computeWallBits(c, water.data());
   detail::solvePressureAndDamping<simd::ScalarLanes>(c, pressure.data(), vx.data(), vy.data(), params, true);
   EXPECT_FLOAT_EQ(vx[0], -0.2f);
   EXPECT_FLOAT_EQ(vx[1], 0.2f);

@@ -176,20 +176,20 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
 // How far ahead the finish pass prefetches its output: 8 lines (measured: 4 and 16 gain less).
 inline constexpr std::size_t kWritePrefetch = 8 * simd::kPerCacheLine<float>;
 
-// Weight, unit normal and wall shares of `count` contacts (a multiple of the width, with
-// room) from the offset, written to out[0 ..). With `walls`, the indices carry the wall
-// tag, which is stripped here. Padding contacts (a == b) get zero weight, normal and
-// shares. Coincident particles get the normal +x instead of 0/0. Element-wise arithmetic
-// only, so any width gives the same bits; d^2 is computed as the search computed it.
+// Weight and unit normal of `count` contacts (a multiple of kSolveBatch, with room) from
+// the offset, written to out[0 ..); with `walls`, the wall bits of their batches to
+// outWallBits[0 ..), from the wall tag the indices carry, which is stripped here. Padding
+// contacts (a == b) get zero weight and normal. Coincident particles get the normal +x
+// instead of 0/0. Element-wise arithmetic only, so any width gives the same bits; d^2 is
+// computed as the search computed it.
 template <class Lanes>
 inline void finishContacts(std::size_t count, const std::int32_t* inA, const std::int32_t* inB, const float* inDx,
                            const float* inDy, float inverseDiameter, bool walls, std::uint32_t* outA,
-                           std::uint32_t* outB, float* outW, float* outNx, float* outNy, float* outShareA,
-                           float* outShareB) {
+                           std::uint32_t* outB, float* outW, float* outNx, float* outNy, std::uint32_t* outWallBits) {
   using F = typename Lanes::F;
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
-  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f), two = Lanes::splat(2.0f);
+  const F one = Lanes::splat(1.0f), zero = Lanes::splat(0.0f);
   const F invD = Lanes::splat(inverseDiameter);
   const I index = Lanes::splatInt(std::numeric_limits<std::int32_t>::max());
   for (std::size_t k = 0; k < count; k += W) {
@@ -201,7 +201,6 @@ inline void finishContacts(std::size_t count, const std::int32_t* inA, const std
       const std::size_t ahead = k + kWritePrefetch;
       simd::prefetchForWrite(outA, ahead), simd::prefetchForWrite(outB, ahead), simd::prefetchForWrite(outW, ahead);
       simd::prefetchForWrite(outNx, ahead), simd::prefetchForWrite(outNy, ahead);
-      if (walls) simd::prefetchForWrite(outShareA, ahead), simd::prefetchForWrite(outShareB, ahead);
     }
     const I taggedA = Lanes::loadAligned(inA + k), taggedB = Lanes::loadAligned(inB + k);
     const I a = taggedA & index, b = taggedB & index;
@@ -217,11 +216,13 @@ inline void finishContacts(std::size_t count, const std::int32_t* inA, const std
     Lanes::storeUnaligned(outNx + k, Lanes::select(real, Lanes::select(separated, dx * inverse, one), zero));
     Lanes::storeUnaligned(outNy + k, Lanes::select(real, Lanes::select(separated, dy * inverse, zero), zero));
     if (walls) {
-      // Shares by inverse mass: wall particles (inverse mass 0) take none of the exchange.
-      const auto movableA = Lanes::noBitsSet(taggedA, kWallTag);
-      const auto movableB = Lanes::noBitsSet(taggedB, kWallTag);
-      Lanes::storeUnaligned(outShareA + k, Lanes::select(real & movableA, Lanes::select(movableB, one, two), zero));
-      Lanes::storeUnaligned(outShareB + k, Lanes::select(real & movableB, Lanes::select(movableA, one, two), zero));
+      // The tag is the sign bit. A batch's word is built from its vectors in lane order.
+      const std::size_t slot = k % kSolveBatch;
+      const std::uint32_t wallA = Lanes::bits(Lanes::lessThan(taggedA, I(0)));
+      const std::uint32_t wallB = Lanes::bits(Lanes::lessThan(taggedB, I(0)));
+      const std::uint32_t word = (wallA << slot) | (wallB << (slot + kSolveBatch));
+      std::uint32_t& batchBits = outWallBits[k / kSolveBatch];
+      batchBits = slot == 0 ? word : batchBits | word;
     }
   }
 }
@@ -248,9 +249,9 @@ void finishTileContacts(SearchHits& c, float inverseDiameter, ContactBuffer& out
   out.a.resize(slots), out.b.resize(slots), out.weight.resize(slots);
   out.normalX.resize(slots), out.normalY.resize(slots);
   if (walls) {
-    out.shareA.resize(slots), out.shareB.resize(slots);
+    out.wallBits.resize(rows);
   } else {
-    out.shareA.clear(), out.shareB.clear();
+    out.wallBits.clear();
   }
   alignas(simd::kAlignment) std::int32_t blockA[kBlock], blockB[kBlock];
   alignas(simd::kAlignment) float blockDx[kBlock], blockDy[kBlock];
@@ -265,8 +266,7 @@ void finishTileContacts(SearchHits& c, float inverseDiameter, ContactBuffer& out
     const std::size_t at = first * kSolveBatch;
     finishContacts<Lanes>(count * kSolveBatch, blockA, blockB, blockDx, blockDy, inverseDiameter, walls,
                           out.a.data() + at, out.b.data() + at, out.weight.data() + at, out.normalX.data() + at,
-                          out.normalY.data() + at, walls ? out.shareA.data() + at : nullptr,
-                          walls ? out.shareB.data() + at : nullptr);
+                          out.normalY.data() + at, walls ? out.wallBits.data() + first : nullptr);
   }
 }
 
@@ -325,15 +325,14 @@ void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactI
   }
 }
 
-void computeWallShares(ContactBuffer& contacts, const std::uint32_t* flags) {
+void computeWallBits(ContactBuffer& contacts, const std::uint32_t* flags) {
   const std::size_t n = contacts.size();
-  contacts.shareA.resize(n), contacts.shareB.resize(n);
+  contacts.wallBits.resize(ContactBuffer::batchCount(n));
+  std::fill(contacts.wallBits.data(), contacts.wallBits.data() + contacts.wallBits.size(), 0u);
   for (std::size_t c = 0; c < n; ++c) {
-    const std::uint32_t a = contacts.a[c], b = contacts.b[c];
-    const bool movableA = !(flags[a] & kWallParticle), movableB = !(flags[b] & kWallParticle);
-    const bool padding = isPaddingContact(a, b);
-    contacts.shareA[c] = padding || !movableA ? 0.0f : (movableB ? 1.0f : 2.0f);
-    contacts.shareB[c] = padding || !movableB ? 0.0f : (movableA ? 1.0f : 2.0f);
+    if (isPaddingContact(contacts.a[c], contacts.b[c])) continue;  // As the finish pass: no bits.
+    if (flags[contacts.a[c]] & kWallParticle) contacts.wallBits[c / kSolveBatch] |= wallBit(c, false);
+    if (flags[contacts.b[c]] & kWallParticle) contacts.wallBits[c / kSolveBatch] |= wallBit(c, true);
   }
 }
 

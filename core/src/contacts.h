@@ -40,10 +40,9 @@ template <class Lanes>
 void findTileContacts(const CellGrid& grid, const CellKeys& keys, const ContactInputs& in, Tile tile,
                       SearchHits& scratch, ContactBuffer& out);
 
-/// Fills contacts.shareA / shareB from the particles' wall flags (what the contact stage
-/// does wide for scenes with wall particles): a wall particle takes no share, its partner
-/// the whole exchange (2), two movable particles 1 each; padding contacts 0.
-void computeWallShares(ContactBuffer& contacts, const std::uint32_t* flags);
+/// Fills contacts.wallBits from the particles' wall flags (what the contact stage does
+/// wide for scenes with wall particles), for any size of buffer.
+void computeWallBits(ContactBuffer& contacts, const std::uint32_t* flags);
 
 /// Adds the weight of each contact between two wall particles to both, in contact order
 /// (the wall-wall part of their weight, constant while walls do not change). Same parity

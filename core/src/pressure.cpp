@@ -45,6 +45,17 @@ struct BatchImpulses {
   alignas(simd::kAlignment) float fxB[kSolveBatch], fyB[kSolveBatch];
 };
 
+// Scales a batch's impulses by the shares of its wall bits (contact_buffer.h), as the
+// wide path does in registers (see addImpulses).
+inline void shareBatch(std::uint32_t wallBits, BatchImpulses& f) {
+  for (std::size_t k = 0; k < kSolveBatch; ++k) {
+    const float wallA = static_cast<float>((wallBits >> k) & 1u);
+    const float wallB = static_cast<float>((wallBits >> (k + kSolveBatch)) & 1u);
+    const float shareA = (1.0f - wallA) * (1.0f + wallB), shareB = (1.0f - wallB) * (1.0f + wallA);  // 0, 1 or 2.
+    f.fxA[k] *= shareA, f.fyA[k] *= shareA, f.fxB[k] *= shareB, f.fyB[k] *= shareB;
+  }
+}
+
 inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const BatchImpulses& f, float* velocity) {
   for (std::size_t k = 0; k < kSolveBatch; ++k) {
     const std::size_t a = ia[k], b = ib[k];
@@ -59,18 +70,25 @@ inline void applyBatch(const std::uint32_t* ia, const std::uint32_t* ib, const B
 // caller then calls applyBatch). With wall particles in the scene a pair's exchange is
 // shared by inverse mass: a wall particle (inverse mass 0) takes none and its partner all
 // of it (2f), as a particle against a static body in LiquidFun's body contacts; equal
-// masses take f each, LiquidFun's particle rule exactly. (Shares are computed with the
+// masses take f each, LiquidFun's particle rule exactly. (The wall bits are set with the
 // contacts, see finishTileContacts.)
 template <class Lanes, bool kWalls>
 inline void addImpulses(typename Lanes::F impulse, typename Lanes::F normalX, typename Lanes::F normalY,
-                        const ContactBuffer& contacts, std::size_t c, std::size_t lane, BatchImpulses& batch,
-                        float* velocity) {
+                        const ContactBuffer& contacts, std::uint32_t batchWallBits, std::size_t c, std::size_t lane,
+                        BatchImpulses& batch, float* velocity) {
   using F = typename Lanes::F;
   const F fx = impulse * normalX, fy = impulse * normalY;
   F fxA = fx, fyA = fy, fxB = fx, fyB = fy;
-  if constexpr (kWalls) {
-    const F shareA = Lanes::loadAligned(contacts.shareA.data() + c);
-    const F shareB = Lanes::loadAligned(contacts.shareB.data() + c);
+  // Most batches hold no wall particle: their shares are all 1, which changes no bit.
+  // Narrower lanes leave the shares to shareBatch, which keeps this lane loop branch-free.
+  if (Lanes::width == kSolveBatch && kWalls && batchWallBits != 0) {
+    // Shares from the batch's wall bits (contact_buffer.h). Padding has zero weight and
+    // normal, so its impulse is zero whatever share it gets.
+    const std::uint32_t bits = batchWallBits >> lane;
+    const auto wallA = Lanes::fromBits(bits), wallB = Lanes::fromBits(bits >> kSolveBatch);
+    const F one = Lanes::splat(1.0f), two = Lanes::splat(2.0f), zero = Lanes::splat(0.0f);
+    const F shareA = Lanes::select(wallA, zero, Lanes::select(wallB, two, one));
+    const F shareB = Lanes::select(wallB, zero, Lanes::select(wallA, two, one));
     fxA = shareA * fx, fyA = shareA * fy, fxB = shareB * fx, fyB = shareB * fy;
   }
   if constexpr (Lanes::width == kSolveBatch) {
@@ -117,10 +135,6 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vel
       const std::size_t ahead = c + kReadPrefetch;
       simd::prefetchForRead(ia, ahead), simd::prefetchForRead(ib, ahead), simd::prefetchForRead(w, ahead);
       simd::prefetchForRead(nx, ahead), simd::prefetchForRead(ny, ahead);
-      if constexpr (kWalls) {
-        simd::prefetchForRead(contacts.shareA.data(), ahead);
-        simd::prefetchForRead(contacts.shareB.data(), ahead);
-      }
     }
     const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
     const I b = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ib + c));
@@ -128,12 +142,16 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vel
                         scale * Lanes::loadAligned(w + c) * (Lanes::gather(pressure, a) + Lanes::gather(pressure, b)));
   }
   for (std::size_t base = 0; base < n; base += kSolveBatch) {
+    const std::uint32_t wallBits = kWalls ? contacts.wallBits[base / kSolveBatch] : 0;
     for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
       const std::size_t c = base + lane;
       addImpulses<Lanes, kWalls>(Lanes::loadAligned(magnitude + c), Lanes::loadAligned(nx + c),
-                                 Lanes::loadAligned(ny + c), contacts, c, lane, batch, velocity);
+                                 Lanes::loadAligned(ny + c), contacts, wallBits, c, lane, batch, velocity);
     }
-    if constexpr (W < kSolveBatch) applyBatch(ia + base, ib + base, batch, velocity);
+    if constexpr (W < kSolveBatch) {
+      if (kWalls && wallBits != 0) shareBatch(wallBits, batch);
+      applyBatch(ia + base, ib + base, batch, velocity);
+    }
   }
 
   // Damping of approaching pairs (vn < 0), from the velocities as they are when the batch
@@ -141,6 +159,7 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vel
   const F linear = Lanes::splat(p.linearDamping), quadratic = Lanes::splat(-p.quadraticDamping);
   const F half = Lanes::splat(0.5f), zero = Lanes::splat(0.0f);
   for (std::size_t base = 0; base < n; base += kSolveBatch) {
+    const std::uint32_t wallBits = kWalls ? contacts.wallBits[base / kSolveBatch] : 0;
     for (std::size_t lane = 0; lane < kSolveBatch; lane += W) {
       const std::size_t c = base + lane;
       const I a = Lanes::loadAligned(reinterpret_cast<const std::int32_t*>(ia + c));
@@ -152,9 +171,12 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vel
       const F vn = (vxB - vxA) * normalX + (vyB - vyA) * normalY;
       const F damping = Lanes::max(linear * Lanes::loadAligned(w + c), Lanes::min(quadratic * vn, half));
       const F impulse = Lanes::select(vn < zero, damping * vn, zero);
-      addImpulses<Lanes, kWalls>(impulse, normalX, normalY, contacts, c, lane, batch, velocity);
+      addImpulses<Lanes, kWalls>(impulse, normalX, normalY, contacts, wallBits, c, lane, batch, velocity);
     }
-    if constexpr (W < kSolveBatch) applyBatch(ia + base, ib + base, batch, velocity);
+    if constexpr (W < kSolveBatch) {
+      if (kWalls && wallBits != 0) shareBatch(wallBits, batch);
+      applyBatch(ia + base, ib + base, batch, velocity);
+    }
   }
 }
 

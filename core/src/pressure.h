@@ -40,8 +40,8 @@ void unpackVelocityPairs(std::size_t begin, std::size_t end, const float* pairs,
 
 /// Pressure then damping over one tile's contacts (batched solve layout), on velocities
 /// packed as pairs. With `wallShares` (scenes with wall particles) each side takes its
-/// share of the exchange from contacts.shareA / shareB (set by the contact stage, or
-/// computeWallShares). `scratch` holds the pressure impulses between computing and
+/// share of the exchange by the batch's wall bits (contacts.wallBits, set by the contact
+/// stage or computeWallBits). `scratch` holds the pressure impulses between computing and
 /// applying them; the step passes one per worker so it allocates nothing.
 template <class Lanes>
 void solvePressureAndDampingPairs(const ContactBuffer& contacts, const float* pressure, float* velocityPairs,

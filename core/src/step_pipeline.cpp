@@ -191,7 +191,7 @@ bool stageContacts(SystemState& s) {
       // Every tile gets the room of the largest (rows move between tiles as the flow
       // changes, so sizing each by its own particles would keep reallocating).
       s.tileContacts[t].reserve(largestTileRoom);
-      if (wallFlags != nullptr) s.tileContacts[t].reserveShares(largestTileRoom);
+      if (wallFlags != nullptr) s.tileContacts[t].reserveWallBits(largestTileRoom);
       findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
     });
   });

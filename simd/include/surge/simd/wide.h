@@ -67,6 +67,8 @@ struct ScalarLanes {
   static M noBitsSet(I v, std::int32_t bits) { return (v & bits) == 0; }
   /// Bit k set when lane k is true.
   static std::uint32_t bits(M m) { return m ? 1u : 0u; }
+  /// The inverse of bits: lane k is true when bit k is set (higher bits are ignored).
+  static M fromBits(std::uint32_t laneBits) { return (laneBits & 1u) != 0; }
   /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. May
   /// write up to `width` elements (callers keep that much slack).
   static std::size_t compressStore(float* dst, M m, F v) {
@@ -161,6 +163,15 @@ struct WideLanes {
     std::uint32_t result = 0;
     for (std::size_t k = 0; k < width; ++k) result |= (m.get(k) ? 1u : 0u) << k;
     return result;
+#endif
+  }
+  /// The inverse of bits: lane k is true when bit k is set (higher bits are ignored).
+  static M fromBits(std::uint32_t laneBits) {
+#if defined(__AVX512F__)
+    return M(static_cast<__mmask16>(laneBits));
+#else
+    const I laneBit = I(1) << laneIndex();
+    return xsimd::bool_cast((I(static_cast<std::int32_t>(laneBits)) & laneBit) != I(0));
 #endif
   }
   /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. Writes a
