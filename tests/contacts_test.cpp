@@ -136,7 +136,7 @@ void checkWallSharesFromTags() {
     for (std::size_t k = 0; k < c.size(); ++k) {
       if (detail::isPaddingContact(c.a[k], c.b[k])) continue;
       if (dropWallPairs && (flags[c.a[k]] & kWallParticle) && (flags[c.b[k]] & kWallParticle)) continue;
-      out.emplace_back(c.a[k], c.b[k], std::bit_cast<std::uint32_t>(c.weight[k]), c.shareA(k), c.shareB(k));
+      out.emplace_back(c.a[k], c.b[k], std::bit_cast<std::uint32_t>(c.weight[k]), c.wallShares(k).a, c.wallShares(k).b);
     }
     std::sort(out.begin(), out.end());
     return out;

@@ -11,6 +11,8 @@
 
 namespace surge::detail {
 
+struct WallShares;
+
 struct ContactBuffer {
   AlignedArray<std::uint32_t> a, b;      // Particle indices, a < b.
   AlignedArray<float> weight;            // 1 - d / D.
@@ -31,11 +33,8 @@ struct ContactBuffer {
 
   bool aIsWall(std::size_t c) const;
   bool bIsWall(std::size_t c) const;
-  /// Side a's share of the pair's exchange by inverse mass: 1 between movable particles,
-  /// 2 against a wall particle (inverse mass 0), 0 for a wall itself; 0 for padding.
-  float shareA(std::size_t c) const;
-  /// Side b's share, as shareA.
-  float shareB(std::size_t c) const;
+  /// Each side's share of real contact c's exchange (wallSharesOf).
+  WallShares wallShares(std::size_t c) const;
 };
 
 /// One tile's contact search output before batching, in search order (by a, then b):
@@ -71,16 +70,25 @@ inline std::uint32_t wallBit(std::size_t c, bool wallB) {
   return 1u << (c % kSolveBatch + (wallB ? kSolveBatch : 0));
 }
 
+/// Each side's share of a pair's exchange by inverse mass: 1 and 1 between movable
+/// particles, 2 for the partner of a wall particle (inverse mass 0) and 0 for the wall.
+struct WallShares {
+  float a, b;
+};
+
+/// The shares of the slot whose wall bits are bit 0 (a) and bit kSolveBatch (b) of
+/// `bits`, looked up without a branch (material kernels visit contacts in no pattern a
+/// branch predictor could follow; a table is also quicker than int-to-float arithmetic).
+inline WallShares wallSharesOf(std::uint32_t bits) {
+  static constexpr WallShares kShares[4] = {{1.0f, 1.0f}, {0.0f, 2.0f}, {2.0f, 0.0f}, {0.0f, 0.0f}};
+  return kShares[(bits & 1u) | ((bits >> (kSolveBatch - 1)) & 2u)];
+}
+
 inline std::size_t ContactBuffer::batchCount(std::size_t n) { return (n + kSolveBatch - 1) / kSolveBatch; }
 inline bool ContactBuffer::aIsWall(std::size_t c) const { return (wallBits[c / kSolveBatch] & wallBit(c, false)) != 0; }
 inline bool ContactBuffer::bIsWall(std::size_t c) const { return (wallBits[c / kSolveBatch] & wallBit(c, true)) != 0; }
-inline float ContactBuffer::shareA(std::size_t c) const {
-  if (isPaddingContact(a[c], b[c]) || aIsWall(c)) return 0.0f;
-  return bIsWall(c) ? 2.0f : 1.0f;
-}
-inline float ContactBuffer::shareB(std::size_t c) const {
-  if (isPaddingContact(a[c], b[c]) || bIsWall(c)) return 0.0f;
-  return aIsWall(c) ? 2.0f : 1.0f;
+inline WallShares ContactBuffer::wallShares(std::size_t c) const {
+  return wallSharesOf(wallBits[c / kSolveBatch] >> (c % kSolveBatch));
 }
 
 /// A run of whole grid rows: particles [begin, end) in sorted order. Contacts found from a

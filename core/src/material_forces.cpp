@@ -32,8 +32,8 @@ void forEachContact(const ContactBuffer& contacts, ContactSelection selection, F
 // inverse mass (a wall none, its partner twice), as in pressure.cpp.
 void exchange(const ContactBuffer& contacts, std::size_t c, std::uint32_t a, std::uint32_t b, float fx, float fy,
               float* vx, float* vy, bool wallShares) {
-  const float shareA = wallShares ? contacts.shareA(c) : 1.0f;
-  const float shareB = wallShares ? contacts.shareB(c) : 1.0f;
+  const WallShares shares = wallShares ? contacts.wallShares(c) : WallShares{1.0f, 1.0f};
+  const float shareA = shares.a, shareB = shares.b;
   vx[a] -= shareA * fx, vy[a] -= shareA * fy;
   vx[b] += shareB * fx, vy[b] += shareB * fy;
 }

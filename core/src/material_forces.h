@@ -5,7 +5,7 @@
 // Each function works on ONE tile's ContactBuffer in the batched solve layout; padding
 // contacts (a == b) are skipped. Velocities change in place in contact-slot order
 // (Gauss-Seidel, as LiquidFun). With `wallShares` (the scene has wall particles) side a's
-// change is scaled by contacts.shareA(c) and side b's by shareB(c), as in pressure.cpp;
+// change is scaled by contacts.wallShares(c).a and side b's by its .b, as in pressure.cpp;
 // without, both by 1, so each pair's changes are equal and opposite. A contact's flags are
 // flags[a] | flags[b]; n is the unit normal from a to b and w the contact weight.
 

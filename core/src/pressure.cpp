@@ -49,10 +49,8 @@ struct BatchImpulses {
 // wide path does in registers (see addImpulses).
 inline void shareBatch(std::uint32_t wallBits, BatchImpulses& f) {
   for (std::size_t k = 0; k < kSolveBatch; ++k) {
-    const float wallA = static_cast<float>((wallBits >> k) & 1u);
-    const float wallB = static_cast<float>((wallBits >> (k + kSolveBatch)) & 1u);
-    const float shareA = (1.0f - wallA) * (1.0f + wallB), shareB = (1.0f - wallB) * (1.0f + wallA);  // 0, 1 or 2.
-    f.fxA[k] *= shareA, f.fyA[k] *= shareA, f.fxB[k] *= shareB, f.fyB[k] *= shareB;
+    const WallShares share = wallSharesOf(wallBits >> k);
+    f.fxA[k] *= share.a, f.fyA[k] *= share.a, f.fxB[k] *= share.b, f.fyB[k] *= share.b;
   }
 }
 
