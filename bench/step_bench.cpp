@@ -20,16 +20,18 @@ void waterStep(benchmark::State& state) {
   system.setSimdEnabled(simd);
   for (int k = 0; k < 60; ++k) system.step(1.0f / 60.0f, 3);
   std::array<double, surge::kStageCount> stageTotals{};
-  std::uint64_t contacts = 0;
+  std::uint64_t contacts = 0, incrementalSorts = 0;
   for (auto _ : state) {
     system.step(1.0f / 60.0f, 3);
     const surge::StepProfile& p = system.profile();
     for (std::size_t s = 0; s < surge::kStageCount; ++s) stageTotals[s] += p.stageMilliseconds[s];
     contacts += p.contactCount;
+    incrementalSorts += p.incrementalSorts;
   }
   const double steps = static_cast<double>(state.iterations());
   state.counters["particles"] = system.particleCount();
   state.counters["contacts"] = static_cast<double>(contacts) / steps;
+  state.counters["incremental_sorts"] = static_cast<double>(incrementalSorts) / steps;  // Of 3 per step.
   state.counters["particle_substeps_per_s"] =
       benchmark::Counter(3.0 * system.particleCount() * steps, benchmark::Counter::kIsRate);
   for (std::size_t s = 0; s < surge::kStageCount; ++s) {

@@ -283,8 +283,15 @@ constexpr std::uint64_t kGoldenHashTiled = 0x0ac5405da2e4c110ull;
 std::uint64_t tiledGoldenRun(std::int32_t threads, bool simd) {
   ParticleSystem system = waterBox(threads, 6000);
   system.state().useSimd = simd && system.state().useSimd;
-  for (int step = 0; step < 40; ++step) system.step(kTimeStep, 3);
+  std::uint32_t incrementalSorts = 0;
+  for (int step = 0; step < 40; ++step) {
+    system.step(kTimeStep, 3);
+    incrementalSorts += system.profile().incrementalSorts;
+  }
   EXPECT_GE(system.profile().tileCount, 3u);
+  // The hash was recorded when every substep ran the full radix sort: the incremental sort
+  // (resort.h) must give the same bits, so this run has to use it.
+  EXPECT_GE(incrementalSorts, 60u) << "of 120 substeps";
   return stateHash(system);
 }
 

@@ -14,6 +14,7 @@ namespace {
 
 using surge::simd::ScalarLanes;
 
+#if SURGE_SIMD
 std::vector<std::uint32_t> indicesWithRepeats(std::size_t count, std::uint32_t particles, std::mt19937& rng) {
   std::uniform_int_distribution<std::uint32_t> pick(0, particles - 1);
   std::vector<std::uint32_t> out(count);
@@ -23,7 +24,6 @@ std::vector<std::uint32_t> indicesWithRepeats(std::size_t count, std::uint32_t p
   return out;
 }
 
-#if SURGE_SIMD
 using surge::simd::WideLanes;
 constexpr std::size_t W = WideLanes::width;
 

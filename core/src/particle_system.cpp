@@ -127,6 +127,7 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
     remapTriads(s.triads, s.newIndexOfOld.span());
   }
   p.compact(keep);
+  s.lastSortKeysValid = false;  // Indices moved: the last sort's keys no longer match.
   for (std::size_t i = 0; i < p.size(); ++i) s.particleHandles.setIndex(p.slot[i], static_cast<std::uint32_t>(i));
   if (groupsTouched) {
     for (std::size_t g = 0; g < s.groups.size(); ++g) {

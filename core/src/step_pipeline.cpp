@@ -69,18 +69,46 @@ void forEachTileByParity(std::size_t tileCount, F&& f) {
   }
 }
 
+bool sameGrid(const CellGrid& a, const CellGrid& b) {
+  return a.inverseCellSize == b.inverseCellSize && a.minRow == b.minRow && a.minColumn == b.minColumn &&
+         a.rowStride == b.rowStride && a.keyBits == b.keyBits && a.narrowKeys == b.narrowKeys;
+}
+
 bool stageCellKeys(SystemState& s) {
   ParticleStore& p = s.particles;
+  const CellGrid lastGrid = s.grid;
   s.grid = computeCellGrid(p.positionX.span(), p.positionY.span(), s.substep.diameter);
+  // Keys compare only within one grid (the particles' bounding box sets it).
+  s.previousKeysUsable = s.lastSortKeysValid && s.grid.narrowKeys && sameGrid(lastGrid, s.grid) &&
+                         s.keys.narrow.size() == p.size() + 1;
+  if (s.previousKeysUsable) s.keys.narrow.swap(s.previousKeys);
   withLanes(s.useSimd, [&](auto lanes) {
     s.keysWereSorted = computeCellKeys<decltype(lanes)>(s.grid, p.positionX.span(), p.positionY.span(), s.keys);
   });
   return true;
 }
 
+// Sorting all keys when more than this fraction changed cell (1/4: measured on the 100k
+// water box, where about 5% change per substep).
+inline constexpr std::size_t kResortMaxMovedFraction = 4;
+
 bool stageSort(SystemState& s) {
+  // Either way the keys end up sorted with the particles in that order.
+  s.lastSortKeysValid = s.grid.narrowKeys;
   if (s.keysWereSorted) return false;
   const std::size_t n = s.particles.size();
+  if (s.previousKeysUsable) {
+    bool resorted = false;
+    withLanes(s.useSimd, [&](auto lanes) {
+      resorted = resortChangedKeys<decltype(lanes)>(s.keys.narrow, s.previousKeys.span(),
+                                                     std::span(s.keys.order.data(), n), s.grid.keyBits,
+                                                     kResortMaxMovedFraction, s.sorter, s.resortScratch);
+    });
+    if (resorted) {
+      ++s.profile.incrementalSorts;
+      return true;
+    }
+  }
   if (s.grid.narrowKeys) {
     s.sorter.sort(std::span(s.keys.narrow.data(), n), std::span(s.keys.order.data(), n), s.grid.keyBits);
   } else {

@@ -12,6 +12,7 @@
 #include "handle_table.h"
 #include "material_forces.h"
 #include "pairs_triads.h"
+#include "resort.h"
 #include "particle_store.h"
 #include "rigid_groups.h"
 #include "solid_groups.h"
@@ -61,6 +62,14 @@ struct SystemState {
   CellGrid grid;
   CellKeys keys;
   bool keysWereSorted = false;
+  // The last sort's keys, kept for the next substep's sort: where a particle's key is
+  // unchanged it needs no sorting (resort.h). Valid while the particles keep the order and
+  // indices that sort gave them; creating particles changes the count (checked), removing
+  // them resets it.
+  AlignedArray<std::uint32_t> previousKeys;
+  bool lastSortKeysValid = false;  // keys.narrow (after the sort) are the particles' keys.
+  bool previousKeysUsable = false;  // This substep: previousKeys hold them, in this grid.
+  ResortScratch resortScratch;
   AlignedArray<std::uint32_t> coldOrder, coldOrderSpare;  // Sort orders of this step, composed.
   bool coldPending = false;                               // Cold arrays lag the hot ones by coldOrder.
   // staticWeight is up to date with the wall particles (reset by every API change).

@@ -57,6 +57,9 @@ struct StepProfile {
   std::uint64_t contactCount = 0;  ///< Contacts in the last substep (see ParticleSystem::contacts).
   std::uint64_t bodyContactCount = 0;  ///< Particle-body contacts in the last substep.
   std::uint32_t tileCount = 0;     ///< Tiles in the last substep.
+  /// Substeps of this step whose sort only placed the particles that changed cell (the
+  /// others ran a full radix sort, or none when the keys were already in order).
+  std::uint32_t incrementalSorts = 0;
   std::uint32_t particleCount = 0;
 
   double milliseconds(Stage s) const { return stageMilliseconds[static_cast<std::size_t>(s)]; }

@@ -69,6 +69,10 @@ struct ScalarLanes {
   static std::uint32_t bits(M m) { return m ? 1u : 0u; }
   /// The inverse of bits: lane k is true when bit k is set (higher bits are ignored).
   static M fromBits(std::uint32_t laneBits) { return (laneBits & 1u) != 0; }
+  /// Writes lanes [0, count) of v to dst[0, count), nothing past them (count <= width).
+  static void storeFirst(std::int32_t* dst, std::size_t count, I v) {
+    if (count != 0) *dst = v;
+  }
   /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. May
   /// write up to `width` elements (callers keep that much slack).
   static std::size_t compressStore(float* dst, M m, F v) {
@@ -172,6 +176,16 @@ struct WideLanes {
 #else
     const I laneBit = I(1) << laneIndex();
     return xsimd::bool_cast((I(static_cast<std::int32_t>(laneBits)) & laneBit) != I(0));
+#endif
+  }
+  /// Writes lanes [0, count) of v to dst[0, count), nothing past them (count <= width).
+  static void storeFirst(std::int32_t* dst, std::size_t count, I v) {
+#if defined(__AVX512F__)
+    _mm512_mask_storeu_epi32(dst, static_cast<__mmask16>((1u << count) - 1u), v);
+#else
+    alignas(kAlignment) std::int32_t lanes[width];
+    v.store_aligned(lanes);
+    for (std::size_t k = 0; k < count; ++k) dst[k] = lanes[k];
 #endif
   }
   /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. Writes a
