@@ -88,8 +88,8 @@ bool stageCellKeys(SystemState& s) {
   return true;
 }
 
-// Sorting all keys when more than this fraction changed cell (1/4: measured on the 100k
-// water box, where about 5% change per substep).
+// Sorting all keys when more than 1/4 of them changed cell (not tuned: on the 100k water
+// box about 5% change per substep, on the 10k dam break about 25%).
 inline constexpr std::size_t kResortMaxMovedFraction = 4;
 
 bool stageSort(SystemState& s) {
