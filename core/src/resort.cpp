@@ -89,6 +89,16 @@ std::size_t copyRun(const std::int32_t* stayKey, const std::int32_t* stayIndex, 
                     std::int32_t*& outIndex) {
   using I = typename Lanes::I;
   constexpr std::size_t W = Lanes::width;
+  if constexpr (W == 1) {
+    // One key at a time, the plain loop is the fast one: runs are long, so its branch is
+    // predicted (measured: the vector form at width 1 made the scalar step's sort slower
+    // than the radix sort).
+    while (s < count && (all || pairBefore(static_cast<std::uint32_t>(stayKey[s]),
+                                           static_cast<std::uint32_t>(stayIndex[s]), key, position))) {
+      *outKey++ = stayKey[s], *outIndex++ = stayIndex[s], ++s;
+    }
+    return s;
+  }
   const I lane = Lanes::laneIndex();
   const I flip = Lanes::splatInt(kSignFlip);
   // k < key, and k < key + 1 (k <= key; key is below the sentinel 2^32 - 1, so no wrap).
