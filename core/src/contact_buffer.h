@@ -19,9 +19,9 @@ struct ContactBuffer {
   AlignedArray<float> normalX, normalY;  // Unit vector from a to b.
   // Solve layout only, and only in scenes with wall particles: one word per batch of
   // kSolveBatch slots, bit s set when slot s's a is a wall particle, bit kSolveBatch + s
-  // when its b is (see wallBit); padding has none. Two bits per contact instead of two float shares: the
-  // solve reads them once per batch (measured: pressureDamping ~10% faster on the 100k
-  // water box, whose walls make every scene pay for the shares).
+  // when its b is (see wallBit); padding has none. Two bits per contact instead of two
+  // float shares, read once per batch (measured on the 100k water box, whose walls made
+  // it pay for float shares: pressureDamping 3-5% faster; bench/README.md, run I).
   AlignedArray<std::uint32_t> wallBits;
   std::size_t realCount = 0;  // Solve layout: contacts other than padding.
 
