@@ -26,7 +26,9 @@ struct ContactBuffer {
   std::size_t realCount = 0;  // Solve layout: contacts other than padding.
 
   std::size_t size() const { return a.size(); }
-  void clear() { a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(), realCount = 0; }
+  void clear() {
+    a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(), wallBits.clear(), realCount = 0;
+  }
   void reserve(std::size_t n) { a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n); }
   void reserveWallBits(std::size_t n) { wallBits.reserve(batchCount(n)); }
   static std::size_t batchCount(std::size_t n);
