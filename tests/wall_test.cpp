@@ -125,6 +125,39 @@ TEST(WallParticles, WallPairWeightsAreKeptWhenPairsAreSkipped) {
   EXPECT_GT(after[index], expected[0] + 0.5);  // It now overlaps its new neighbours.
 }
 
+// A scene without walls does not reorder the stored wall-pair weights with the particles
+// (reorderHot skips them). Walls that turn into water, move and are re-sorted, and then
+// turn back into walls must get full weight sums again: the stored part is found again,
+// not read stale.
+TEST(WallParticles, WallPairWeightsAreFoundAgainWhenWallsReturn) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem system(def);
+  ParticleGroupDef walls;
+  const Shape block = Shape::box(0.4f, 0.2f, {0.0f, 0.0f});
+  walls.shape = &block;
+  walls.flags = kWallParticle;
+  system.createGroup(walls);
+  const auto setAllFlags = [&](std::uint32_t flags) {
+    for (std::uint32_t i = 0; i < system.particleCount(); ++i) system.setFlags(system.handleAt(i), flags);
+  };
+  for (int step = 0; step < 2; ++step) system.step(1.0f / 60.0f, 3);
+  setAllFlags(kWaterParticle);
+  for (int step = 0; step < 5; ++step) system.step(1.0f / 60.0f, 3);  // Falls, crossing rows at different times.
+  EXPECT_GT(system.profile().stageRuns[static_cast<std::size_t>(Stage::kReorder)], 0u)
+      << "the water should have been re-sorted";
+  setAllFlags(kWallParticle);
+  for (int step = 0; step < 2; ++step) system.step(1.0f / 60.0f, 3);
+  EXPECT_EQ(system.profile().contactCount, 0u) << "wall-wall pairs should be skipped";
+  const std::vector<double> expected = bruteForceWeights(system);
+  std::uint32_t touching = 0;
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i) {
+    touching += expected[i] > 0.5;
+    ASSERT_NEAR(system.weights()[i], expected[i], 1e-5) << "particle " << i;
+  }
+  EXPECT_GT(touching, system.particleCount() * 9 / 10);
+}
+
 // Colour mixing (like surface tension) acts on wall-wall contacts, so the search keeps
 // those pairs; their stored weights must then not be added a second time.
 TEST(WallParticles, WallPairWeightsCountOnceWhenPairsAreKept) {

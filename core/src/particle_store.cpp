@@ -84,19 +84,18 @@ std::size_t ParticleStore::compact(std::span<const std::uint8_t> keep) {
   return size();
 }
 
-void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups,
-               bool withStaticPressure) {
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, HotExtras extras) {
   gatherArray(store.positionX, spare.positionX, order);
   gatherArray(store.positionY, spare.positionY, order);
   gatherArray(store.velocityX, spare.velocityX, order);
   gatherArray(store.velocityY, spare.velocityY, order);
   gatherArray(store.flags, spare.flags, order);
-  gatherArray(store.staticWeight, spare.staticWeight, order);
-  if (withGroups) {
+  if (extras.staticWeight) gatherArray(store.staticWeight, spare.staticWeight, order);
+  if (extras.groups) {
     gatherArray(store.group, spare.group, order);
     gatherArray(store.depth, spare.depth, order);
   }
-  if (withStaticPressure) gatherArray(store.staticPressure, spare.staticPressure, order);
+  if (extras.staticPressure) gatherArray(store.staticPressure, spare.staticPressure, order);
   store.weight.resize(order.size());  // Recomputed from contacts: no need to move it.
 }
 

@@ -120,8 +120,13 @@ bool stageSort(SystemState& s) {
 bool stageReorderHot(SystemState& s) {
   if (s.keysWereSorted) return false;
   const std::size_t n = s.particles.size();
-  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), s.groupsInHot,
-            (s.features & kStaticPressureParticle) != 0);
+  HotExtras extras;
+  extras.groups = s.groupsInHot;
+  extras.staticPressure = (s.features & kStaticPressureParticle) != 0;
+  extras.staticWeight = (s.features & kWallParticle) != 0;
+  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), extras);
+  // Unmoved static weights no longer match their particles: found again when walls return.
+  if (!extras.staticWeight) s.staticWeightsValid = false;
   if (s.pairs.size() != 0 || s.triads.size() != 0) {
     // Pairs and triads hold particle indices: follow the particles.
     s.newIndexOfOld.resize(n);
