@@ -202,6 +202,38 @@ TEST(ParticleApi, OneDifferentColdValueFollowsItsParticleAcrossReordering) {
   }
 }
 
+// When all particles have the same flags, the reorder leaves the flags array as it is (a
+// permutation of equal values is the same array). Once one particle differs, its flags must
+// follow it wherever the sort takes it, from the next step on.
+TEST(ParticleApi, FlagsFollowTheirParticleOnceTheyStopBeingUniform) {
+  ParticleSystem system(defaultDef());
+  std::vector<ParticleHandle> handles;
+  UnitRandom next{13u};
+  for (int k = 0; k < 2000; ++k) {
+    ParticleDef p;
+    p.position = {3.0f * next(), 3.0f * next()};
+    p.velocity = {next() - 0.5f, next() - 0.5f};
+    p.flags = kViscousParticle;  // Uniform, but not zero.
+    handles.push_back(system.createParticle(p));
+  }
+  for (int step = 0; step < 5; ++step) system.step(kTimeStep, 3);
+  for (std::uint32_t flags : system.flags()) ASSERT_EQ(flags, kViscousParticle);
+  const ParticleHandle odd = handles[1000];
+  system.setFlags(odd, kViscousParticle | kTensileParticle);
+  const std::uint32_t first = system.indexOf(odd);
+  bool moved = false;
+  for (int step = 0; step < 20; ++step) {
+    system.step(kTimeStep, 3);
+    const std::uint32_t i = system.indexOf(odd);
+    moved |= i != first;
+    ASSERT_EQ(system.flags()[i], kViscousParticle | kTensileParticle) << "step " << step;
+    std::size_t oddOnes = 0;
+    for (std::uint32_t flags : system.flags()) oddOnes += flags != kViscousParticle;
+    ASSERT_EQ(oddOnes, 1u) << "step " << step;
+  }
+  EXPECT_TRUE(moved) << "the sort never moved the odd particle: the test proves nothing";
+}
+
 // Handles follow the physical particle: free particles (no contacts, no gravity) in separate
 // columns moving up or down at different speeds change rows, so the cell sort permutes them
 // every substep, yet position(handle) stays on each particle's own straight line.

@@ -84,18 +84,18 @@ std::size_t ParticleStore::compact(std::span<const std::uint8_t> keep) {
   return size();
 }
 
-void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, HotExtras extras) {
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, MovedHotArrays moved) {
   gatherArray(store.positionX, spare.positionX, order);
   gatherArray(store.positionY, spare.positionY, order);
   gatherArray(store.velocityX, spare.velocityX, order);
   gatherArray(store.velocityY, spare.velocityY, order);
-  gatherArray(store.flags, spare.flags, order);
-  if (extras.staticWeight) gatherArray(store.staticWeight, spare.staticWeight, order);
-  if (extras.groups) {
+  if (moved.flags) gatherArray(store.flags, spare.flags, order);
+  if (moved.staticWeight) gatherArray(store.staticWeight, spare.staticWeight, order);
+  if (moved.groups) {
     gatherArray(store.group, spare.group, order);
     gatherArray(store.depth, spare.depth, order);
   }
-  if (extras.staticPressure) gatherArray(store.staticPressure, spare.staticPressure, order);
+  if (moved.staticPressure) gatherArray(store.staticPressure, spare.staticPressure, order);
   store.weight.resize(order.size());  // Recomputed from contacts: no need to move it.
 }
 

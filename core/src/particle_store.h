@@ -47,16 +47,16 @@ struct ParticleStore {
   std::size_t compact(std::span<const std::uint8_t> keep);
 };
 
-/// Which arrays beside positions, velocities and flags a scene needs in every substep.
-struct HotExtras {
+/// Which arrays beside positions and velocities a reorder moves.
+struct MovedHotArrays {
+  bool flags = true;            ///< False when all particles' flags are equal: the array is its own permutation.
   bool groups = false;          ///< Group and depth (solid or rigid groups, repulsive particles).
   bool staticPressure = false;  ///< Static pressure (kStaticPressureParticle).
   bool staticWeight = false;    ///< Wall particles' weight from other walls (kWallParticle).
 };
 
-/// newArray[i] = array[order[i]] for the hot arrays (positions, velocities, flags) and the
-/// extras the scene needs.
-void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, HotExtras extras);
+/// newArray[i] = array[order[i]] for positions, velocities and the arrays `moved` names.
+void gatherHot(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, MovedHotArrays moved);
 /// Same for the cold arrays (slot, colour, user data, lifetime), and the group data if `withGroups`.
 void gatherCold(ParticleStore& store, ParticleStore& spare, std::span<const std::uint32_t> order, bool withGroups);
 

@@ -120,13 +120,14 @@ bool stageSort(SystemState& s) {
 bool stageReorderHot(SystemState& s) {
   if (s.keysWereSorted) return false;
   const std::size_t n = s.particles.size();
-  HotExtras extras;
-  extras.groups = s.groupsInHot;
-  extras.staticPressure = (s.features & kStaticPressureParticle) != 0;
-  extras.staticWeight = (s.features & kWallParticle) != 0;
-  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), extras);
+  MovedHotArrays moved;
+  moved.flags = !s.uniformFlags;
+  moved.groups = s.groupsInHot;
+  moved.staticPressure = (s.features & kStaticPressureParticle) != 0;
+  moved.staticWeight = (s.features & kWallParticle) != 0;
+  gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), moved);
   // Unmoved static weights no longer match their particles: found again when walls return.
-  if (!extras.staticWeight) s.staticWeightsValid = false;
+  if (!moved.staticWeight) s.staticWeightsValid = false;
   if (s.pairs.size() != 0 || s.triads.size() != 0) {
     // Pairs and triads hold particle indices: follow the particles.
     s.newIndexOfOld.resize(n);
@@ -667,17 +668,24 @@ void buildSubstepGraph(SystemState& s) {
   g.depend(integrate, rigid);
 }
 
-// Per-step: OR of all flags, plus pseudo-flags.
+// OR and AND of flags; no member initialisers, so many chunk results stay on reduceChunks' stack.
+struct FlagSums {
+  std::uint32_t any, all;
+};
+
+// Per-step: OR of all flags, plus pseudo-flags; and whether all particles' flags are equal.
 std::uint32_t collectFeatures(SystemState& s) {
   const std::uint32_t* flags = s.particles.flags.data();
-  std::uint32_t features = parallel::reduceChunks(
-      s.particles.size(), kParticleChunk, std::uint32_t{0},
+  const FlagSums sums = parallel::reduceChunks(
+      s.particles.size(), kParticleChunk, FlagSums{0u, ~0u},
       [&](std::size_t begin, std::size_t end) {
-        std::uint32_t f = 0;
-        for (std::size_t i = begin; i < end; ++i) f |= flags[i];
+        FlagSums f{0u, ~0u};
+        for (std::size_t i = begin; i < end; ++i) f.any |= flags[i], f.all &= flags[i];
         return f;
       },
-      [](std::uint32_t a, std::uint32_t b) { return a | b; });
+      [](FlagSums a, FlagSums b) { return FlagSums{a.any | b.any, a.all & b.all}; });
+  s.uniformFlags = s.particles.size() == 0 || sums.any == sums.all;
+  std::uint32_t features = sums.any;
   if (s.finiteLifetimeCount > 0 && s.def.destroyByAge) features |= kFeatureLifetime;
   if (s.coupling != nullptr) features |= kFeatureBodies;
   for (const GroupRecord& group : s.groups) {

@@ -111,6 +111,7 @@ struct SystemState {
   bool useSimd = simd::kSimdEnabled;  // Runtime switch to the scalar instantiation (tests).
   SubstepConstants substep;
   std::uint32_t features = 0;  // OR of particle flags + pseudo-flags, once per step.
+  bool uniformFlags = false;   // Every particle has the same flags (found with `features`).
   std::uint32_t substepIndex = 0;  // Of the substep running now, 0 first.
 
   // Rigid-body coupling (not owned); its bodies and this substep's contacts with them.
