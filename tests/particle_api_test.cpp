@@ -133,18 +133,28 @@ struct UnitRandom {
 
 // ---- Handles across reordering ---------------------------------------------------------
 
+// `count` particles at random in [0, size)^2 m, with velocities at random in [-0.5, 0.5)^2
+// m/s; `dress(k, def)` sets the rest of particle k's definition. Returns their handles.
+template <class Dress>
+std::vector<ParticleHandle> createRandomCloud(ParticleSystem& system, int count, float size, std::uint32_t seed,
+                                              Dress dress) {
+  std::vector<ParticleHandle> handles;
+  UnitRandom next{seed};
+  for (int k = 0; k < count; ++k) {
+    ParticleDef p;
+    p.position = {size * next(), size * next()};
+    p.velocity = {next() - 0.5f, next() - 0.5f};
+    dress(k, p);
+    handles.push_back(system.createParticle(p));
+  }
+  return handles;
+}
+
 TEST(ParticleApi, HandlesMapToTheRightParticleAcrossReordering) {
   ParticleSystem system(defaultDef());
   // A dense cloud under gravity: contacts, motion and re-sorting every substep.
-  std::vector<ParticleHandle> handles;
-  UnitRandom next{7u};
-  for (int k = 0; k < 600; ++k) {
-    ParticleDef p;
-    p.position = {2.0f * next(), 2.0f * next()};
-    p.velocity = {next() - 0.5f, next() - 0.5f};
-    p.userData = 1000u + static_cast<std::uintptr_t>(k);
-    handles.push_back(system.createParticle(p));
-  }
+  const std::vector<ParticleHandle> handles = createRandomCloud(
+      system, 600, 2.0f, 7u, [](int k, ParticleDef& p) { p.userData = 1000u + static_cast<std::uintptr_t>(k); });
   bool reordered = false;
   for (int step = 0; step < 20; ++step) {
     system.step(kTimeStep, 3);
@@ -168,19 +178,13 @@ TEST(ParticleApi, HandlesMapToTheRightParticleAcrossReordering) {
 // carry its own colour, user data and lifetime wherever the sort takes it.
 TEST(ParticleApi, OneDifferentColdValueFollowsItsParticleAcrossReordering) {
   ParticleSystem system(defaultDef());
-  std::vector<ParticleHandle> handles;
-  UnitRandom next{11u};
   constexpr int kCount = 3000;  // Several scan blocks, so the odd one is not in the first.
-  for (int k = 0; k < kCount; ++k) {
-    ParticleDef p;
-    p.position = {3.0f * next(), 3.0f * next()};
-    p.velocity = {next() - 0.5f, next() - 0.5f};
+  const std::vector<ParticleHandle> handles = createRandomCloud(system, kCount, 3.0f, 11u, [](int k, ParticleDef& p) {
     const bool odd = k == kCount - 1;
     p.userData = odd ? 9u : 5u;
     p.color = odd ? Color{200, 10, 10, 255} : Color{10, 10, 200, 255};
     p.lifetime = odd ? 100.0f : 0.0f;
-    handles.push_back(system.createParticle(p));
-  }
+  });
   const ParticleHandle odd = handles.back();
   bool moved = false;
   for (int step = 0; step < 20; ++step) {
@@ -207,15 +211,9 @@ TEST(ParticleApi, OneDifferentColdValueFollowsItsParticleAcrossReordering) {
 // follow it wherever the sort takes it, from the next step on.
 TEST(ParticleApi, FlagsFollowTheirParticleOnceTheyStopBeingUniform) {
   ParticleSystem system(defaultDef());
-  std::vector<ParticleHandle> handles;
-  UnitRandom next{13u};
-  for (int k = 0; k < 2000; ++k) {
-    ParticleDef p;
-    p.position = {3.0f * next(), 3.0f * next()};
-    p.velocity = {next() - 0.5f, next() - 0.5f};
-    p.flags = kViscousParticle;  // Uniform, but not zero.
-    handles.push_back(system.createParticle(p));
-  }
+  // Uniform flags, but not zero.
+  const std::vector<ParticleHandle> handles =
+      createRandomCloud(system, 2000, 3.0f, 13u, [](int, ParticleDef& p) { p.flags = kViscousParticle; });
   for (int step = 0; step < 5; ++step) system.step(kTimeStep, 3);
   for (std::uint32_t flags : system.flags()) ASSERT_EQ(flags, kViscousParticle);
   const ParticleHandle odd = handles[1000];

@@ -79,7 +79,8 @@ std::size_t ParticleStore::compact(std::span<const std::uint8_t> keep) {
   compactArray(positionX, keep), compactArray(positionY, keep);
   compactArray(velocityX, keep), compactArray(velocityY, keep);
   compactArray(flags, keep), compactArray(weight, keep), compactArray(staticWeight, keep), compactArray(slot, keep);
-  compactArray(group, keep), compactArray(depth, keep), compactArray(staticPressure, keep), compactArray(color, keep), compactArray(userData, keep);
+  compactArray(group, keep), compactArray(depth, keep), compactArray(staticPressure, keep);
+  compactArray(color, keep), compactArray(userData, keep);
   compactArray(lifetime, keep);
   return size();
 }
