@@ -125,8 +125,8 @@ TEST(WallParticles, WallPairWeightsAreKeptWhenPairsAreSkipped) {
   EXPECT_GT(after[index], expected[0] + 0.5);  // It now overlaps its new neighbours.
 }
 
-// A scene without walls does not reorder the stored wall-pair weights with the particles
-// (reorderHot skips them). Walls that turn into water, move and are re-sorted, and then
+// A step without walls does not reorder the stored wall-pair weights with the particles
+// (reorderHot skips them; the step marks them stale). Walls that turn into water, move and are re-sorted, and then
 // turn back into walls must get full weight sums again: the stored part is found again,
 // not read stale.
 TEST(WallParticles, WallPairWeightsAreFoundAgainWhenWallsReturn) {

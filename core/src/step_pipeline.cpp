@@ -89,7 +89,8 @@ bool stageCellKeys(SystemState& s) {
 }
 
 // Sorting all keys when more than 1/4 of them changed cell (not tuned: on the 100k water
-// box about 5% change per substep, on the 10k dam break about 25%).
+// box about 5% change per substep, on the 10k dam break about 25%, on the 100k dam break
+// about half once it flows).
 inline constexpr std::size_t kResortMaxMovedFraction = 4;
 
 bool stageSort(SystemState& s) {
@@ -126,8 +127,6 @@ bool stageReorderHot(SystemState& s) {
   moved.staticPressure = (s.features & kStaticPressureParticle) != 0;
   moved.staticWeight = (s.features & kWallParticle) != 0;
   gatherHot(s.particles, s.spare, std::span(s.keys.order.data(), n), moved);
-  // Unmoved static weights no longer match their particles: found again when walls return.
-  if (!moved.staticWeight) s.staticWeightsValid = false;
   if (s.pairs.size() != 0 || s.triads.size() != 0) {
     // Pairs and triads hold particle indices: follow the particles.
     s.newIndexOfOld.resize(n);
@@ -758,6 +757,7 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     if (s.profile.runs(Stage::kZombies) > 0) s.features = collectFeatures(s);
     s.groupsInHot = (s.features & kFeaturesReadingGroups) != 0;
     if (!(s.features & kStaticPressureParticle)) s.staticPressureValid = false;  // Not kept in order.
+    if (!(s.features & kWallParticle)) s.staticWeightsValid = false;             // Not kept in order either.
     if (s.features & (kFeatureSolidGroups | kFeatureRigidGroups)) collectGroupTables(s);
     s.substep.dt = timeStep / static_cast<float>(iterations);
     s.substep.diameter = 2.0f * s.def.radius;
