@@ -11,6 +11,7 @@
 #include "surge/parallel/executor.h"
 #include "surge/parallel/parallel_for.h"
 #include "system_state.h"
+#include "test_access.h"
 #include "water_box.h"
 
 namespace {
@@ -22,7 +23,7 @@ void findContacts(benchmark::State& state) {
   options.threads = threads;
   surge::ParticleSystem system = surge::scenes::makeWaterBox(options);
   for (int k = 0; k < 60; ++k) system.step(1.0f / 60.0f, 3);
-  surge::detail::SystemState& s = system.state();
+  surge::detail::SystemState& s = surge::detail::TestAccess::state(system);
   const surge::detail::ContactInputs inputs{s.particles.positionX.data(), s.particles.positionY.data(),
                                             2.0f * s.def.radius};
   std::vector<surge::detail::SearchHits> scratch(static_cast<std::size_t>(threads));

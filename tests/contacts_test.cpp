@@ -13,6 +13,7 @@
 #include "surge/parallel/executor.h"
 #include "surge/particle_system.h"
 #include "system_state.h"
+#include "test_access.h"
 
 namespace surge {
 namespace {
@@ -93,7 +94,7 @@ TEST(Contacts, NegativeAndFarCoordinates) {
   batch.positions = positions;
   system.createParticles(batch);
   system.step(1.0f / 60.0f, 1);
-  EXPECT_FALSE(system.state().grid.narrowKeys);
+  EXPECT_FALSE(detail::TestAccess::state(system).grid.narrowKeys);
   EXPECT_EQ(enginePairs(system), bruteForcePairs(system, 1.0f));
 }
 
@@ -122,7 +123,7 @@ template <class Lanes>
 void checkWallSharesFromTags() {
   ParticleSystem system = randomCloud(4000, 1.5f, 7);
   system.step(1.0f / 60.0f, 1);
-  detail::SystemState& s = system.state();
+  detail::SystemState& s = detail::TestAccess::state(system);
   const std::size_t n = system.particleCount();
   std::vector<std::uint32_t> flags(n + 64, 0);
   std::mt19937 rng(11);
@@ -179,7 +180,7 @@ TEST(Contacts, WallTagsGiveTheSharesOfTheFlagsSimd) { checkWallSharesFromTags<si
 TEST(Contacts, ScalarAndSimdKernelsGiveTheSameBits) {
   ParticleSystem system = randomCloud(5000, 2.0f, 42);
   system.step(1.0f / 60.0f, 1);
-  detail::SystemState& s = system.state();
+  detail::SystemState& s = detail::TestAccess::state(system);
   const std::size_t n = system.particleCount();
   const detail::ContactInputs in{s.particles.positionX.data(), s.particles.positionY.data(), 0.1f};
   for (std::size_t t = 0; t < s.tiles.size(); ++t) {

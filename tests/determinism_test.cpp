@@ -20,6 +20,7 @@
 
 #include "surge/particle_system.h"
 #include "system_state.h"
+#include "test_access.h"
 #include "state_hash.h"
 #include "water_box.h"
 
@@ -73,8 +74,8 @@ std::string compareStates(const ParticleSystem& a, const ParticleSystem& b) {
   check("velocityY", a.velocityY(), b.velocityY());
   check("weight", a.weights(), b.weights());
   check("flags", a.flags(), b.flags());
-  check("slot", std::span<const std::uint32_t>(a.state().particles.slot.span()),
-        std::span<const std::uint32_t>(b.state().particles.slot.span()));
+  check("slot", std::span<const std::uint32_t>(detail::TestAccess::state(a).particles.slot.span()),
+        std::span<const std::uint32_t>(detail::TestAccess::state(b).particles.slot.span()));
   return out.str();
 }
 
@@ -282,7 +283,7 @@ constexpr std::uint64_t kGoldenHashTiled = 0x0ac5405da2e4c110ull;
 
 std::uint64_t tiledGoldenRun(std::int32_t threads, bool simd) {
   ParticleSystem system = waterBox(threads, 6000);
-  system.state().useSimd = simd && system.state().useSimd;
+  system.setSimdEnabled(simd);
   std::uint32_t incrementalSorts = 0;
   for (int step = 0; step < 40; ++step) {
     system.step(kTimeStep, 3);
@@ -307,22 +308,22 @@ TEST(Determinism, GoldenHashOverSeveralTiles) {
 }
 
 #if SURGE_SIMD
-// The scalar instantiation of every kernel (state().useSimd = false) gives the same bits as
+// The scalar instantiation of every kernel (setSimdEnabled(false)) gives the same bits as
 // the SIMD one, for the whole step, every step.
 TEST(Determinism, ScalarKernelsMatchSimdKernelsEveryStep) {
   for (int scene = 0; scene < 2; ++scene) {
     std::vector<ParticleSystem> systems;
     systems.push_back(scene == 0 ? waterBox(1) : randomVelocityScene(1));
     systems.push_back(scene == 0 ? waterBox(1) : randomVelocityScene(1));
-    ASSERT_TRUE(systems[0].state().useSimd);
-    systems[1].state().useSimd = false;
+    ASSERT_TRUE(systems[0].simdEnabled());
+    systems[1].setSimdEnabled(false);
     stepSideBySide(systems, {"SIMD", "scalar"}, 30, 2);
   }
 }
 
 TEST(Determinism, GoldenHashWithScalarKernels) {
   ParticleSystem system = goldenScene(1);
-  system.state().useSimd = false;
+  system.setSimdEnabled(false);
   for (int step = 0; step < 60; ++step) system.step(kTimeStep, 3);
   const std::uint64_t measured = stateHash(system);
   EXPECT_EQ(measured, kGoldenHash60Steps) << "measured 0x" << std::hex << measured << "ull";

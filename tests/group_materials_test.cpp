@@ -14,6 +14,7 @@
 
 #include "surge/particle_system.h"
 #include "system_state.h"
+#include "test_access.h"
 #include "water_box.h"
 
 namespace surge {
@@ -165,7 +166,7 @@ TEST(GroupMaterials, SolidDepthIsZeroOnTheSurfaceAndGrowsInside) {
   const GroupHandle g = addBox(system, 0.5f, 0.5f, {0.0f, 0.0f}, 0, kSolidParticleGroup);
   system.step(kTimeStep, 1);
   EXPECT_EQ(system.profile().runs(Stage::kDepth), 1u);
-  const auto& p = system.state().particles;
+  const auto& p = detail::TestAccess::state(system).particles;
   float centreDepth = -1.0f, maxEdgeDepth = 0.0f;
   double centreDistance = 1e30;
   for (ParticleHandle h : system.groupParticles(g)) {

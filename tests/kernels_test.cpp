@@ -21,6 +21,7 @@
 #include "surge/particle_system.h"
 #include "surge/simd/wide.h"
 #include "system_state.h"
+#include "test_access.h"
 
 namespace surge::detail {
 namespace {
@@ -384,7 +385,7 @@ TEST(Kernels, PressureAndDampingScalarMatchesSimdOnSceneContacts) {
   batch.positions = positions;
   system.createParticles(batch);
   for (int step = 0; step < 3; ++step) system.step(1.0f / 60.0f, 3);
-  SystemState& s = system.state();
+  SystemState& s = TestAccess::state(system);
   const std::size_t n = system.particleCount();
   ASSERT_GE(s.tiles.size(), 1u);
   ContactSolveParams p;

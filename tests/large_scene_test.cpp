@@ -8,6 +8,7 @@
 
 #include "surge/particle_system.h"
 #include "system_state.h"
+#include "test_access.h"
 
 namespace surge {
 namespace {
@@ -57,7 +58,7 @@ TEST(LargeScene, TwentyKilometreSceneUsesWideKeys) {
   batch.positions = positions;
   system.createParticles(batch);
   system.step(1.0f / 60.0f, 1);
-  EXPECT_FALSE(system.state().grid.narrowKeys);
+  EXPECT_FALSE(detail::TestAccess::state(system).grid.narrowKeys);
   EXPECT_EQ(system.profile().contactCount, 100u);
 }
 

@@ -18,6 +18,7 @@
 #include "scene_file.h"
 #include "surge/error.h"
 #include "system_state.h"
+#include "test_access.h"
 
 namespace surge::scenes {
 namespace {
@@ -159,7 +160,7 @@ TEST(SceneFileBuild, EveryFieldReachesTheBuiltObjects) {
     EXPECT_EQ(p.lifetime(p.handleAt(i)), 0.0f);
   }
   EXPECT_EQ(inGroup, 36);
-  const auto& groups = p.state().groups;
+  const auto& groups = detail::TestAccess::state(p).groups;
   ASSERT_FALSE(groups.empty());
   EXPECT_EQ(groups[0].groupFlags, kSolidParticleGroup | kParticleGroupCanBeEmpty);
   EXPECT_FLOAT_EQ(groups[0].strength, 0.5f);

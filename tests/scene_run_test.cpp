@@ -22,6 +22,7 @@
 #include "state_hash.h"
 #include "surge/particle_flags.h"
 #include "system_state.h"
+#include "test_access.h"
 
 namespace surge {
 namespace {
@@ -94,7 +95,7 @@ TEST(BundledScenes, ShowcaseScenesHaveTheirMaterials) {
   // jellies: five elastic solid groups; boat: a rigid solid hull; powder_heap: powder only.
   const auto groupFlagsOf = [](const scenes::LoadedScene& s) {
     std::vector<std::uint32_t> flags;
-    for (const auto& g : s.particles->state().groups) flags.push_back(g.groupFlags);
+    for (const auto& g : detail::TestAccess::state(*s.particles).groups) flags.push_back(g.groupFlags);
     return flags;
   };
   const scenes::LoadedScene jellies = scenes::loadScene(kSceneDir / "jellies.json");
@@ -148,7 +149,7 @@ TEST(BundledScenes, MixedHasItsSixMaterialBoxesAndTheRigidBox) {
       {kWaterParticle, kRigidParticleGroup | kSolidParticleGroup, 71 * 35},
   };
   ASSERT_EQ(p.groupCount(), 7u);
-  const auto& groups = p.state().groups;
+  const auto& groups = detail::TestAccess::state(p).groups;
   ASSERT_EQ(groups.size(), 7u);
   std::vector<std::uint32_t> count(7, 0);
   std::vector<float> minX(7, 1e9f), maxX(7, -1e9f), minY(7, 1e9f), maxY(7, -1e9f);

@@ -514,7 +514,4 @@ bool ParticleSystem::simdEnabled() const { return state_->useSimd; }
 
 double ParticleSystem::time() const { return state_->time; }
 
-detail::SystemState& ParticleSystem::state() { return *state_; }
-const detail::SystemState& ParticleSystem::state() const { return *state_; }
-
 }  // namespace surge

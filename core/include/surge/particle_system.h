@@ -30,6 +30,7 @@ namespace surge {
 
 namespace detail {
 struct SystemState;
+struct TestAccess;  // Internals for tests and benchmarks (core/src/test_access.h).
 }
 
 /// A group's summary, computed on request.
@@ -170,11 +171,8 @@ class ParticleSystem {
   /// Total simulated time (unit: second).
   double time() const;
 
-  /// Internal state, for the Box2D bridge and tests.
-  detail::SystemState& state();
-  const detail::SystemState& state() const;
-
  private:
+  friend struct detail::TestAccess;
   std::unique_ptr<detail::SystemState> state_;
 };
 
