@@ -10,6 +10,18 @@
 
 namespace surge::detail {
 
+struct SystemState;
+
+/// Makes the SubstepParticles of a substep, whose constructor is private: a coupling is
+/// handed views of the system's state, it cannot make them. The caller fills the public fields.
+struct SubstepParticlesAccess {
+  static SubstepParticles make(const SystemState& state) {
+    SubstepParticles view;
+    view.state_ = &state;
+    return view;
+  }
+};
+
 /// weight[p] += w for every body contact.
 void addBodyContactWeights(const BodyContacts& contacts, float* weight);
 

@@ -238,7 +238,7 @@ bool stageContacts(SystemState& s) {
 SubstepParticles substepParticles(SystemState& s) {
   ParticleStore& p = s.particles;
   const std::size_t n = p.size();
-  SubstepParticles view(s);
+  SubstepParticles view = SubstepParticlesAccess::make(s);
   view.positionX = std::span<const float>(p.positionX.data(), n);
   view.positionY = std::span<const float>(p.positionY.data(), n);
   view.velocityX = std::span<float>(p.velocityX.data(), n);

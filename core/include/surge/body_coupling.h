@@ -24,6 +24,7 @@ namespace surge {
 
 namespace detail {
 struct SystemState;
+struct SubstepParticlesAccess;  // Core's constructor of SubstepParticles (core/src/body_solve.h).
 }
 
 /// Rigid bodies as the particle solver sees them during one step (SoA, indexed by the
@@ -82,10 +83,10 @@ class SubstepParticles {
   /// inside it (and some near it: check the positions). Appends to `out`.
   void rangesInBox(Vec2 lo, Vec2 hi, std::vector<IndexRange>& out) const;
 
-  explicit SubstepParticles(const detail::SystemState& state) : state_(&state) {}
-
  private:
-  const detail::SystemState* state_;
+  friend struct detail::SubstepParticlesAccess;
+  SubstepParticles() = default;
+  const detail::SystemState* state_ = nullptr;  // Its grid and sorted keys, for rangesInBox.
 };
 
 /// A rigid-body engine joined to a ParticleSystem (ParticleSystem::setBodyCoupling).
