@@ -78,14 +78,15 @@ class Bridge final : public BodyCoupling {
   b2World& world() { return world_; }
   /// Bodies of the last step, in the numbering CoupledBodies and BodyContacts use.
   const std::vector<b2Body*>& bodies() const { return bodies_; }
+  const BridgeOptions& options() const { return options_; }
 
-  // BodyCoupling (called by the particle step).
+ private:
+  // BodyCoupling: called by the particle step (through the base class) inside step().
   void beginStep(float timeStep, CoupledBodies& bodies) override;
   void findContacts(const SubstepParticles& particles, const CoupledBodies& bodies, BodyContacts& out) override;
   void collide(SubstepParticles& particles, CoupledBodies& bodies) override;
   void endStep(const CoupledBodies& bodies) override;
 
- private:
   // One child of a non-sensor fixture that may touch particles.
   struct Child {
     const b2Fixture* fixture = nullptr;
