@@ -172,18 +172,19 @@ namespace surge {
 namespace {
 
 // One particle at the hub of a fan of six thin static boxes: six fixtures touch it.
-// `strict` is ParticleSystemDef::strictContactCheck.
+// `strict` is BridgeOptions::strictContactCheck.
 struct Fan {
   b2World world{b2Vec2(0.0f, 0.0f)};
   ParticleSystem particles;
-  explicit Fan(bool strict)
-      : particles([strict] {
+  bool strict;
+  explicit Fan(bool strictContactCheck)
+      : particles([] {
           ParticleSystemDef def;
           def.radius = kRadius;
           def.gravity = {0.0f, 0.0f};
-          def.strictContactCheck = strict;
           return def;
-        }()) {
+        }()),
+        strict(strictContactCheck) {
     b2BodyDef groundDef;
     b2Body* ground = world.CreateBody(&groundDef);
     for (int k = 0; k < 6; ++k) {
@@ -203,6 +204,7 @@ struct Fan {
     int begins = 0;
     box2d::BridgeOptions options;
     options.onBeginContact = [&](const box2d::FixtureContactEvent&) { ++begins; };
+    options.strictContactCheck = strict;
     box2d::Bridge bridge(particles, world, options);
     bridge.step(1.0f / 60.0f, 8, 3, 1);
     return begins;

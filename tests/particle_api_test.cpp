@@ -52,8 +52,7 @@ struct Snapshot {
   bool operator==(const Snapshot& o) const {
     auto sameDef = [](const ParticleSystemDef& a, const ParticleSystemDef& b) {
       return a.radius == b.radius && a.density == b.density && a.gravity == b.gravity &&
-             a.gravityScale == b.gravityScale && a.maxCount == b.maxCount &&
-             a.strictContactCheck == b.strictContactCheck && a.destroyByAge == b.destroyByAge &&
+             a.gravityScale == b.gravityScale && a.maxCount == b.maxCount && a.destroyByAge == b.destroyByAge &&
              a.lifetimeGranularity == b.lifetimeGranularity && a.pressureStrength == b.pressureStrength &&
              a.dampingStrength == b.dampingStrength && a.elasticStrength == b.elasticStrength &&
              a.springStrength == b.springStrength && a.viscousStrength == b.viscousStrength &&

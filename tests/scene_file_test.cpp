@@ -122,7 +122,7 @@ TEST(SceneFileBuild, EveryFieldReachesTheBuiltObjects) {
   EXPECT_EQ(d.gravity.y, -9.0f);
   EXPECT_FLOAT_EQ(d.gravityScale, 0.9f);
   EXPECT_EQ(d.maxCount, 1000u);
-  EXPECT_TRUE(d.strictContactCheck);
+  EXPECT_TRUE(s.bridge->options().strictContactCheck);
   EXPECT_FALSE(d.destroyByAge);
   EXPECT_FLOAT_EQ(d.lifetimeGranularity, 0.05f);
   EXPECT_FLOAT_EQ(d.pressureStrength, 0.06f);
@@ -295,7 +295,7 @@ TEST(SceneFileBuild, AbsentFieldsTakeTheDocumentedDefaults) {
   EXPECT_EQ(d.gravity.y, -10.0f);
   EXPECT_EQ(d.gravityScale, defaults.gravityScale);
   EXPECT_EQ(d.maxCount, defaults.maxCount);
-  EXPECT_EQ(d.strictContactCheck, defaults.strictContactCheck);
+  EXPECT_EQ(s.bridge->options().strictContactCheck, box2d::BridgeOptions{}.strictContactCheck);
   EXPECT_EQ(d.destroyByAge, defaults.destroyByAge);
   EXPECT_EQ(d.lifetimeGranularity, defaults.lifetimeGranularity);
   EXPECT_EQ(d.pressureStrength, defaults.pressureStrength);

@@ -146,7 +146,7 @@ void expectSameScene(const LoadedScene& a, const LoadedScene& b) {
                 e.ejectionStrength, e.staticPressureStrength, e.staticPressureRelaxation, e.colorMixingStrength}));
   EXPECT_EQ(d.maxCount, e.maxCount);
   EXPECT_EQ(d.staticPressureIterations, e.staticPressureIterations);
-  EXPECT_EQ(d.strictContactCheck, e.strictContactCheck);
+  EXPECT_EQ(a.bridge->options().strictContactCheck, b.bridge->options().strictContactCheck);
   EXPECT_EQ(d.destroyByAge, e.destroyByAge);
 
   ASSERT_EQ(a.world->GetBodyCount(), b.world->GetBodyCount());
@@ -323,7 +323,7 @@ TEST(SceneResolve, AbsentFieldsAppearWithTheirDefaults) {
   EXPECT_EQ(f("density"), def.density);
   EXPECT_EQ(f("gravityScale"), def.gravityScale);
   EXPECT_EQ(ps["maxCount"], def.maxCount);
-  EXPECT_EQ(ps["strictContactCheck"], def.strictContactCheck);
+  EXPECT_EQ(ps["strictContactCheck"], box2d::BridgeOptions{}.strictContactCheck);
   EXPECT_EQ(ps["destroyByAge"], def.destroyByAge);
   EXPECT_EQ(f("lifetimeGranularity"), def.lifetimeGranularity);
   EXPECT_EQ(f("pressureStrength"), def.pressureStrength);

@@ -269,11 +269,9 @@ void Bridge::findContacts(const SubstepParticles& particles, const CoupledBodies
     out.append(childContacts_[c]);
     contactChild_.insert(contactChild_.end(), childContacts_[c].size(), static_cast<std::uint32_t>(c));
   }
-  // LiquidFun's strictContactCheck (ParticleSystemDef): a particle keeps only its 4 nearest
-  // body contacts whose surface point lies on the fixture, which drops the extra pushes where
-  // several fixtures meet. Surge's distances are exact, so the surface test rarely drops
-  // anything; the cap is what acts.
-  if (particles_.def().strictContactCheck) removeSpuriousContacts(particles, out);
+  // BridgeOptions::strictContactCheck. Surge's distances are exact, so the surface test
+  // rarely drops anything; the cap of 4 is what acts.
+  if (options_.strictContactCheck) removeSpuriousContacts(particles, out);
   if (listening_) {
     latestTouches_.clear();
     for (std::size_t k = 0; k < out.size(); ++k) {

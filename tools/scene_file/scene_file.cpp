@@ -158,7 +158,10 @@ const Json& section(const ObjectReader& top, std::string_view key) {
   return json == nullptr ? emptyObject() : *json;
 }
 
-ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& top) {
+// "strictContactCheck" sits in "particleSystem", where LiquidFun's b2ParticleSystemDef has it,
+// but it is an option of the bridge: it goes to `bridgeOptions`.
+ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& top,
+                                        box2d::BridgeOptions& bridgeOptions) {
   const ObjectReader ps(ctx, section(top, "particleSystem"), "particleSystem",
                         {"radius",
                          "density",
@@ -187,7 +190,7 @@ ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& 
   def.gravityScale = ps.getFloat("gravityScale", def.gravityScale);
   def.maxCount =
       static_cast<std::uint32_t>(ps.getInteger("maxCount", def.maxCount, 0, kMaxParticleCount));
-  def.strictContactCheck = ps.getBool("strictContactCheck", def.strictContactCheck);
+  bridgeOptions.strictContactCheck = ps.getBool("strictContactCheck", bridgeOptions.strictContactCheck);
   def.destroyByAge = ps.getBool("destroyByAge", def.destroyByAge);
   def.lifetimeGranularity = ps.getFloat("lifetimeGranularity", def.lifetimeGranularity);
   def.pressureStrength = ps.getFloat("pressureStrength", def.pressureStrength);
@@ -416,7 +419,8 @@ LoadedScene buildScene(std::string_view json, std::string_view sourceName,
   int threadCount = static_cast<int>(world.getInteger("threads", 1, 1, 256));
   if (threads > 0) threadCount = threads;
 
-  ParticleSystemDef def = readParticleSystemDef(ctx, top);
+  box2d::BridgeOptions bridgeOptions;
+  ParticleSystemDef def = readParticleSystemDef(ctx, top, bridgeOptions);
   def.gravity = gravity;
   def.threadCount = threadCount;
 
@@ -440,7 +444,7 @@ LoadedScene buildScene(std::string_view json, std::string_view sourceName,
 
   top.orderRecorded();  // "bodies" were read before "groups" (the world is built first).
   scene.parameters = ctx.expressions.values();
-  scene.bridge = std::make_unique<box2d::Bridge>(*scene.particles, *scene.world);
+  scene.bridge = std::make_unique<box2d::Bridge>(*scene.particles, *scene.world, bridgeOptions);
   return scene;
 }
 

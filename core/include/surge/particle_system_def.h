@@ -21,7 +21,6 @@ struct ParticleSystemDef {
   Vec2 gravity{0.0f, -10.0f};                ///< World gravity (unit: m/s^2), finite.
   float gravityScale = 1.0f;                 ///< Multiplies gravity for the particles.
   std::uint32_t maxCount = 0;                ///< Particle capacity, <= kMaxParticleCount; 0 means that.
-  bool strictContactCheck = false;           ///< Body-contact option (used with the Box2D bridge).
   bool destroyByAge = true;                  ///< Particles with a lifetime are destroyed when it runs out.
   float lifetimeGranularity = 1.0f / 60.0f;  ///< Lifetime resolution (unit: second); > 0.
 

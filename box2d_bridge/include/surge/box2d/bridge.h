@@ -56,6 +56,9 @@ struct BridgeOptions {
   /// world get no end event.
   std::function<void(const FixtureContactEvent&)> onBeginContact;
   std::function<void(const FixtureContactEvent&)> onEndContact;
+  /// LiquidFun's strictContactCheck: a particle keeps only its 4 nearest body contacts whose
+  /// surface point lies on the fixture, which drops the extra pushes where fixtures meet.
+  bool strictContactCheck = false;
 };
 
 class Bridge final : public BodyCoupling {
