@@ -32,10 +32,14 @@ target_link_libraries(surge_bench_compare PUBLIC nlohmann_json::nlohmann_json su
 find_package(PNG REQUIRED)
 add_library(surge_render STATIC
   render/annotations.cpp
+  render/color_ramp.cpp
+  render/frame_strip.cpp
   render/image.cpp
   render/particle_picture.cpp
   render/pixel_font.cpp
-  render/png_writer.cpp)
+  render/png_writer.cpp
+  render/snapshot.cpp
+  render/strip_view.cpp)
 target_include_directories(surge_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 # PNG::PNG is public so users (tests) can read the pictures back with libpng.
 target_link_libraries(surge_render PUBLIC surge::surge PNG::PNG)

@@ -1,5 +1,6 @@
 #include "demo_command.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -10,9 +11,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "particle_picture.h"
+#include "png_writer.h"
 #include "progress.h"
+#include "snapshot.h"
 #include "step_stats.h"
+#include "strip_view.h"
 #include "water_box.h"
 #include "water_box_metrics.h"
 
@@ -35,14 +38,45 @@ CLI::Validator finitePositive() {
       "POSITIVE");
 }
 
+/// Widest panel shape (width:height) of the picture: a longer box is shown by its right end,
+/// where the column collapses and the front runs, at a scale where both are readable.
+constexpr double kMaxPanelAspect = 12.0;
+/// Shape of the whole picture: one column of panels (x aligned from frame to frame, so the
+/// front's progress reads down the page) as long as the panels are wide.
+constexpr double kPictureAspect = 1.5;
+
+std::string pictureTitle(std::uint32_t water, const Aabb& box, const Aabb& shown) {
+  char text[160];
+  const double boxLength = double(box.upper.x) - box.lower.x, shownLength = double(shown.upper.x) - shown.lower.x;
+  if (shownLength < boxLength)
+    std::snprintf(text, sizeof text,
+                  "surge demo: %u water particles collapsing in a box %.0f m long (right %.0f m shown)", water,
+                  boxLength, shownLength);
+  else
+    std::snprintf(text, sizeof text, "surge demo: %u water particles collapsing in a box", water);
+  return text;
+}
+
 }  // namespace
+
+std::vector<int> demoFrameSteps(int steps, double dt) {
+  std::vector<int> at;
+  for (double seconds : {0.0, 0.25, 0.5, 1.0, 2.0}) {
+    const double k = std::round(seconds / dt);
+    if (k <= steps) at.push_back(static_cast<int>(k));
+  }
+  at.push_back(steps);
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  return at;
+}
 
 // Report: scene, particles {total, water}, threads, simd, steps, dt, iterations,
 // substeps_per_step, warmup_steps, ms_per_step {median, p10, p90} (wall time of step() over
 // the steps after the first 10 %), particle_substeps_per_s (all particles x substeps / median
 // step time), stages {name: {median_ms, runs}} from ParticleSystem::profile(), contacts (last
 // step), simulated_time_s, nan_count, max_speed (water, m/s), escaped (water), picture.
-nlohmann::ordered_json runDemo(const DemoOptions& o) {
+nlohmann::ordered_json runDemo(const DemoOptions& o, std::optional<render::FrameStrip>* pictureOut) {
   // Fail before the run, not after it, when the picture cannot go where asked.
   const std::filesystem::path pictureDir = std::filesystem::path(o.picture).parent_path();
   if (!o.picture.empty() && !pictureDir.empty() && !std::filesystem::is_directory(pictureDir))
@@ -51,6 +85,18 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
   scene.threads = o.threads;
   ParticleSystem system = scenes::makeWaterBox(scene);
   if (o.scalar) system.setSimdEnabled(false);
+
+  // Frames are copies taken between steps, outside the timed part: the run and its figures
+  // are the same with and without a picture.
+  const std::vector<int> frameSteps = o.picture.empty() ? std::vector<int>{} : demoFrameSteps(o.steps, o.dt);
+  std::vector<render::ParticleSnapshot> frames;
+  auto nextFrame = frameSteps.begin();
+  auto captureAt = [&](int stepsDone) {
+    if (nextFrame == frameSteps.end() || *nextFrame != stepsDone) return;
+    frames.push_back(render::takeSnapshot(system));
+    ++nextFrame;
+  };
+  captureAt(0);
 
   const int warmup = o.steps / 10;
   std::vector<double> stepMs;
@@ -67,6 +113,7 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
     char detail[64];
     std::snprintf(detail, sizeof detail, "%.2f ms/step", ms);
     progress.update(k + 1, detail);
+    captureAt(k + 1);
   }
   progress.finish();
 
@@ -83,8 +130,15 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
 
   nlohmann::ordered_json picture = nullptr;
   if (!o.picture.empty()) {
-    render::writeParticlePicture(o.picture, system);
+    render::StripOptions look;
+    const Aabb whole = render::stripView(frames, system.def().radius);
+    look.view = render::keepRightEnd(whole, kMaxPanelAspect);
+    look.targetAspect = kPictureAspect;
+    look.title = pictureTitle(metrics.water, whole, *look.view);
+    render::FrameStrip strip = render::drawFrameStrip(frames, system.def().radius, look);
+    render::writePng(o.picture, strip.image);
     picture = std::filesystem::absolute(o.picture).string();
+    if (pictureOut) *pictureOut = std::move(strip);
   }
   return {
       {"scene", "water_box"},
@@ -120,7 +174,8 @@ Command addDemoCommand(CLI::App& app) {
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   demo->add_option("--dt", options->dt, "Time step (s)")->check(finitePositive())->capture_default_str();
-  demo->add_option("--picture", options->picture, "PNG of the final state (empty: none)")->capture_default_str();
+  demo->add_option("--picture", options->picture, "PNG of frames of the run coloured by speed (empty: none)")
+      ->capture_default_str();
   demo->add_flag("--scalar", options->scalar, "Run the scalar kernels instead of SIMD");
   return {demo, [options] {
             std::cout << runDemo(*options).dump(2) << '\n';

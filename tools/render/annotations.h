@@ -1,6 +1,10 @@
 #pragma once
 /// @file annotations.h
-/// Labels drawn on particle pictures: a scale bar of a round length and the simulated time.
+/// Labels drawn on particle pictures: a scale bar of a round length, the simulated time and
+/// a colour scale.
+
+#include <string>
+#include <string_view>
 
 #include "image.h"
 
@@ -15,7 +19,21 @@ double roundLength(double maxMetres);
 /// `textScale` the font magnification. The bar is as tall as the text.
 void drawScaleBar(Image& image, int x, int y, double pixelsPerMetre, int maxPixels, Rgba ink, int textScale);
 
-/// Draws "t = <seconds> s" (two decimals) with its top-right corner at (right, y).
+/// "t = <seconds> s", two decimals.
+std::string timeText(double seconds);
+
+/// Draws timeText(seconds) with its top-right corner at (right, y).
 void drawTimeLabel(Image& image, int right, int y, double seconds, Rgba ink, int textScale);
+
+/// Height in pixels of drawColorBar's drawing for a bar `thickness` pixels thick.
+int colorBarHeight(int thickness, int textScale);
+
+/// Draws a colour scale for values from 0 to `maxValue` (> 0): `label` (e.g. "speed m/s"),
+/// then a bar `length` x `thickness` pixels filled with rampColor from 0 at its left to
+/// `maxValue` at its right, outlined in `ink`, with ticks and numbers below it every round
+/// step (roundLength of a quarter of the range). Its top-left corner is at (x, y); returns
+/// its width in pixels.
+int drawColorBar(Image& image, int x, int y, int length, int thickness, double maxValue, std::string_view label,
+                 Rgba ink, int textScale);
 
 }  // namespace surge::render

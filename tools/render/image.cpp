@@ -76,4 +76,17 @@ void Image::drawLine(double x0, double y0, double x1, double y1, double thicknes
   }
 }
 
+void Image::paste(const Image& source, int x, int y) {
+  const int y0 = std::max(0, -y), y1 = std::min(source.height(), height_ - y);
+  const int x0 = std::max(0, -x), x1 = std::min(source.width(), width_ - x);
+  if (x0 >= x1) return;
+  const auto rowBytes = static_cast<std::size_t>(x1 - x0) * 4;
+  for (int row = y0; row < y1; ++row) {
+    const std::size_t from = (static_cast<std::size_t>(row) * source.width() + x0) * 4;
+    const std::size_t to = (static_cast<std::size_t>(row + y) * width_ + (x0 + x)) * 4;
+    std::copy_n(source.bytes_.begin() + static_cast<std::ptrdiff_t>(from), rowBytes,
+                bytes_.begin() + static_cast<std::ptrdiff_t>(to));
+  }
+}
+
 }  // namespace surge::render

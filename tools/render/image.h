@@ -38,6 +38,8 @@ class Image {
   /// Draws a line `thickness` pixels wide from (x0, y0) to (x1, y1) (pixel units as above),
   /// clipped to the image; non-finite ends draw nothing.
   void drawLine(double x0, double y0, double x1, double y1, double thickness, Rgba c);
+  /// Copies `source` with its top-left pixel at (x, y), clipped to this image.
+  void paste(const Image& source, int x, int y);
 
  private:
   int width_;
