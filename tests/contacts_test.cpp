@@ -115,6 +115,12 @@ TEST(Contacts, CoincidentParticlesGiveFiniteNormals) {
   for (float x : system.positionX()) EXPECT_TRUE(std::isfinite(x));
 }
 
+// Whether slot c's a (sideB false) or b (sideB true) is marked a wall particle in the
+// buffer's wall bits.
+bool isWallSide(const detail::ContactBuffer& contacts, std::size_t c, bool sideB) {
+  return (contacts.wallBits[c / detail::kSolveBatch] & detail::wallBit(c, sideB)) != 0;
+}
+
 // With wall flags the search tags wall indices and the finish pass turns the tags into
 // wall bits: they must be the bits computeWallBits finds from the flags themselves, the
 // indices must come out untagged, and skipping wall pairs must drop exactly those pairs.
@@ -158,8 +164,8 @@ void checkWallSharesFromTags() {
       ASSERT_EQ(plain.a[c], tagged.a[c]);
       ASSERT_EQ(plain.b[c], tagged.b[c]);
       ASSERT_EQ(plain.weight[c], tagged.weight[c]);
-      ASSERT_EQ(tagged.aIsWall(c), expected.aIsWall(c)) << "contact " << c;
-      ASSERT_EQ(tagged.bIsWall(c), expected.bIsWall(c)) << "contact " << c;
+      ASSERT_EQ(isWallSide(tagged, c, false), isWallSide(expected, c, false)) << "contact " << c;
+      ASSERT_EQ(isWallSide(tagged, c, true), isWallSide(expected, c, true)) << "contact " << c;
       const bool real = !detail::isPaddingContact(tagged.a[c], tagged.b[c]);
       if (real && (flags[tagged.a[c]] & kWallParticle) && (flags[tagged.b[c]] & kWallParticle)) ++wallPairs;
     }

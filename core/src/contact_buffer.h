@@ -19,9 +19,9 @@ struct ContactBuffer {
   AlignedArray<float> normalX, normalY;  // Unit vector from a to b.
   // Solve layout only, and only in scenes with wall particles: one word per batch of
   // kSolveBatch slots, bit s set when slot s's a is a wall particle, bit kSolveBatch + s
-  // when its b is (see wallBit); padding has none. Two bits per contact instead of two
-  // float shares, read once per batch (measured on the 100k water box, whose walls made
-  // it pay for float shares: pressureDamping 3-5% faster; bench/README.md, run I).
+  // when its b is (see wallBit); padding has none. The solve needs each side's share of
+  // the exchange (wallShares): as bits, a pass reads one word per batch, a 32nd of the
+  // memory of two float shares per contact that every momentum-exchanging pass would stream.
   AlignedArray<std::uint32_t> wallBits;
   std::size_t realCount = 0;  // Solve layout: contacts other than padding.
 
@@ -33,8 +33,6 @@ struct ContactBuffer {
   void reserveWallBits(std::size_t n) { wallBits.reserve(batchCount(n)); }
   static std::size_t batchCount(std::size_t n);
 
-  bool aIsWall(std::size_t c) const;
-  bool bIsWall(std::size_t c) const;
   /// Each side's share of real contact c's exchange (wallSharesOf).
   WallShares wallShares(std::size_t c) const;
 };
@@ -59,7 +57,7 @@ struct SearchHits {
 /// batches run one after the other (Gauss-Seidel from batch to batch). Contacts of one
 /// batch lie far apart in the tile, so they rarely share a particle: this keeps
 /// LiquidFun's in-place damping (a plain sequential sweep is one long dependency chain
-/// through shared particles, ~4x slower) and lets the kernel run wide. The batch size is
+/// through shared particles) and lets the kernel run wide. The batch size is
 /// fixed, not the SIMD width, so scalar and SIMD builds compute the same thing.
 inline constexpr std::size_t kSolveBatch = 16;
 
@@ -87,8 +85,6 @@ inline WallShares wallSharesOf(std::uint32_t bits) {
 }
 
 inline std::size_t ContactBuffer::batchCount(std::size_t n) { return (n + kSolveBatch - 1) / kSolveBatch; }
-inline bool ContactBuffer::aIsWall(std::size_t c) const { return (wallBits[c / kSolveBatch] & wallBit(c, false)) != 0; }
-inline bool ContactBuffer::bIsWall(std::size_t c) const { return (wallBits[c / kSolveBatch] & wallBit(c, true)) != 0; }
 inline WallShares ContactBuffer::wallShares(std::size_t c) const {
   return wallSharesOf(wallBits[c / kSolveBatch] >> (c % kSolveBatch));
 }

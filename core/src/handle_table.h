@@ -43,7 +43,6 @@ class HandleTable {
   void setIndex(std::uint32_t slot, std::uint32_t index) { index_[slot] = index; }
   std::uint32_t* indexData() { return index_.data(); }
   std::size_t slotCount() const { return index_.size(); }
-  std::size_t freeCount() const { return free_.size(); }
   void reserve(std::size_t n) {
     index_.reserve(n);
     generation_.reserve(n);
