@@ -1,23 +1,33 @@
-// LiquidFun's `bodies` scene (../shared/anchors/liquidfun_scenes.md): 30,380 water particles
-// and 40 dynamic bodies in an edge container, coupled through the Box2D bridge; ms per
-// 1/60 s step (particles in 3 substeps, then b2World::Step), 1 and 2 threads, with the
-// body-coupling stages' share of the step from the profile. The first 60 steps (the bodies
-// falling in) are run before timing. LiquidFun takes 14.9 ms/step on one thread here.
+// LiquidFun's `bodies` scene, loaded from tools/scenes/bodies.json with N = 30000 (as
+// `surge run bodies.json --set N=30000 --threads T`): 30,380 water particles and 40 dynamic
+// bodies in an edge container, coupled through the Box2D bridge; ms per 1/60 s step
+// (particles in 3 substeps, then b2World::Step), 1 and 2 threads, with the body-coupling
+// stages' share of the step from the profile. The first 60 steps (the bodies falling in)
+// are run before timing; the label is the scene's state_hash after them, the one
+// `surge run ... --steps 60` prints, so the timed scene can be checked against the file.
 //   ./bench/bodies_bench --benchmark_format=json
 
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cinttypes>
+#include <cstdio>
 #include <string>
 
-#include "bodies_scene.h"
+#include "scene_file.h"
+#include "state_hash.h"
 
 namespace {
 
 void bodiesStep(benchmark::State& state) {
-  const auto threads = static_cast<std::int32_t>(state.range(0));
-  surge::scenes::BodiesScene scene = surge::scenes::makeBodiesScene(30000, threads);
+  const auto threads = static_cast<int>(state.range(0));
+  surge::scenes::LoadedScene scene =
+      surge::scenes::loadScene(std::string(SURGE_SCENE_DIR) + "/bodies.json", {{"N", 30000.0}}, threads);
   for (int k = 0; k < 60; ++k) scene.step();
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "state_hash 0x%016" PRIx64,
+                surge::scenes::sceneStateHash(*scene.particles, *scene.world));
+  state.SetLabel(hash);
   std::array<double, surge::kStageCount> stageTotals{};
   double particleMs = 0.0;
   std::uint64_t bodyContacts = 0;
