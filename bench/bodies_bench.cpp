@@ -18,13 +18,13 @@ void bodiesStep(benchmark::State& state) {
   const auto threads = static_cast<std::int32_t>(state.range(0));
   surge::scenes::BodiesScene scene = surge::scenes::makeBodiesScene(30000, threads);
   for (int k = 0; k < 60; ++k) scene.step();
-  std::array<double, surge::kStageCount> stageTotals{};
+  std::vector<double> stageTotals(surge::stageNames().size());
   double particleMs = 0.0;
   std::uint64_t bodyContacts = 0;
   for (auto _ : state) {
     scene.step();
     const surge::StepProfile& p = scene.particles->profile();
-    for (std::size_t s = 0; s < surge::kStageCount; ++s) stageTotals[s] += p.stageMilliseconds[s];
+    for (std::size_t s = 0; s < surge::stageNames().size(); ++s) stageTotals[s] += p.stages[s].milliseconds;
     particleMs += p.totalMilliseconds;
     bodyContacts += p.bodyContactCount;
   }
@@ -34,12 +34,10 @@ void bodiesStep(benchmark::State& state) {
   state.counters["body_contacts"] = static_cast<double>(bodyContacts) / steps;
   state.counters["ms_particle_step"] = particleMs / steps;
   double couplingMs = 0.0;
-  for (std::size_t s = 0; s < surge::kStageCount; ++s) {
-    const auto stage = static_cast<surge::Stage>(s);
-    if (stageTotals[s] > 0.0) state.counters["ms_" + std::string(surge::stageName(stage))] = stageTotals[s] / steps;
-    if (stage == surge::Stage::kBodyContacts || stage == surge::Stage::kBodyPressure ||
-        stage == surge::Stage::kBodyDamping || stage == surge::Stage::kBodyCollision)
-      couplingMs += stageTotals[s];
+  for (std::size_t s = 0; s < surge::stageNames().size(); ++s) {
+    const std::string_view stage = surge::stageNames()[s];
+    if (stageTotals[s] > 0.0) state.counters["ms_" + std::string(stage)] = stageTotals[s] / steps;
+    if (stage.starts_with("body")) couplingMs += stageTotals[s];
   }
   state.counters["ms_body_coupling"] = couplingMs / steps;
 }

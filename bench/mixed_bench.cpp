@@ -8,39 +8,42 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <string>
+#include <string_view>
 
 #include "scene_file.h"
 
 namespace {
 
-constexpr surge::Stage kMaterialStages[] = {
-    surge::Stage::kDepth,    surge::Stage::kMaterialContacts, surge::Stage::kViscous, surge::Stage::kRepulsive,
-    surge::Stage::kPowder,   surge::Stage::kTensile,          surge::Stage::kEjection, surge::Stage::kElastic,
-    surge::Stage::kSpring,   surge::Stage::kRigid};
+constexpr std::string_view kMaterialStages[] = {"depth",   "materialContacts", "viscous", "repulsive",
+                                               "powder",  "tensile",          "ejection", "elastic",
+                                               "spring",  "rigid"};
 
 void mixedStep(benchmark::State& state) {
   const auto threads = static_cast<int>(state.range(0));
   surge::scenes::LoadedScene scene = surge::scenes::loadScene(std::string(SURGE_SCENE_DIR) + "/mixed.json", {}, threads);
   for (int k = 0; k < 60; ++k) scene.step();
-  std::array<double, surge::kStageCount> stageTotals{};
+  std::vector<double> stageTotals(surge::stageNames().size());
   double particleMs = 0.0;
   for (auto _ : state) {
     scene.step();
     const surge::StepProfile& p = scene.particles->profile();
-    for (std::size_t s = 0; s < surge::kStageCount; ++s) stageTotals[s] += p.stageMilliseconds[s];
+    for (std::size_t s = 0; s < surge::stageNames().size(); ++s) stageTotals[s] += p.stages[s].milliseconds;
     particleMs += p.totalMilliseconds;
   }
   const double steps = static_cast<double>(state.iterations());
   state.counters["particles"] = scene.particles->particleCount();
   state.counters["ms_particle_step"] = particleMs / steps;
   double materialMs = 0.0;
-  for (std::size_t s = 0; s < surge::kStageCount; ++s) {
+  for (std::size_t s = 0; s < surge::stageNames().size(); ++s) {
     if (stageTotals[s] > 0.0)
-      state.counters["ms_" + std::string(surge::stageName(static_cast<surge::Stage>(s)))] = stageTotals[s] / steps;
+      state.counters["ms_" + std::string(surge::stageNames()[s])] = stageTotals[s] / steps;
   }
-  for (surge::Stage stage : kMaterialStages) materialMs += stageTotals[static_cast<std::size_t>(stage)];
+  for (std::size_t s = 0; s < surge::stageNames().size(); ++s)
+    if (std::ranges::find(kMaterialStages, surge::stageNames()[s]) != std::end(kMaterialStages))
+      materialMs += stageTotals[s];
   state.counters["ms_materials"] = materialMs / steps;
 }
 

@@ -19,12 +19,12 @@ void waterStep(benchmark::State& state) {
   surge::ParticleSystem system = surge::scenes::makeWaterBox(options);
   system.setSimdEnabled(simd);
   for (int k = 0; k < 60; ++k) system.step(1.0f / 60.0f, 3);
-  std::array<double, surge::kStageCount> stageTotals{};
+  std::vector<double> stageTotals(surge::stageNames().size());
   std::uint64_t contacts = 0, incrementalSorts = 0;
   for (auto _ : state) {
     system.step(1.0f / 60.0f, 3);
     const surge::StepProfile& p = system.profile();
-    for (std::size_t s = 0; s < surge::kStageCount; ++s) stageTotals[s] += p.stageMilliseconds[s];
+    for (std::size_t s = 0; s < surge::stageNames().size(); ++s) stageTotals[s] += p.stages[s].milliseconds;
     contacts += p.contactCount;
     incrementalSorts += p.incrementalSorts;
   }
@@ -34,9 +34,9 @@ void waterStep(benchmark::State& state) {
   state.counters["incremental_sorts"] = static_cast<double>(incrementalSorts) / steps;  // Of 3 per step.
   state.counters["particle_substeps_per_s"] =
       benchmark::Counter(3.0 * system.particleCount() * steps, benchmark::Counter::kIsRate);
-  for (std::size_t s = 0; s < surge::kStageCount; ++s) {
+  for (std::size_t s = 0; s < surge::stageNames().size(); ++s) {
     if (stageTotals[s] > 0.0) {
-      state.counters["ms_" + std::string(surge::stageName(static_cast<surge::Stage>(s)))] = stageTotals[s] / steps;
+      state.counters["ms_" + std::string(surge::stageNames()[s])] = stageTotals[s] / steps;
     }
   }
 }

@@ -10,5 +10,6 @@ target_link_libraries(surge_tests PRIVATE surge::surge surge_scenes surge_scene_
                                           GTest::gtest GTest::gtest_main)
 target_include_directories(surge_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/parallel/src)
 target_compile_definitions(surge_tests PRIVATE SURGE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                               SURGE_SCENE_DIR="${PROJECT_SOURCE_DIR}/tools/scenes")
+                                               SURGE_SCENE_DIR="${PROJECT_SOURCE_DIR}/tools/scenes"
+                                               SURGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(surge_tests DISCOVERY_TIMEOUT 60)

@@ -42,7 +42,7 @@ TEST(ColorMixing, TouchingBlocksMixAndKeepTheirTotalColour) {
     const auto before = channelSums(system);
     for (int k = 0; k < 30; ++k) system.step(1.0f / 60.0f, 3);
     EXPECT_EQ(channelSums(system), before);
-    EXPECT_EQ(system.profile().runs(Stage::kColorMixing), mixing ? 3u : 0u);
+    EXPECT_EQ(system.profile().runs("colorMixing"), mixing ? 3u : 0u);
     // Colours by handle: the red block's particles nearest the blue one turned bluish.
     std::uint32_t mixed = 0;
     for (ParticleHandle h : system.groupParticles(red)) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <set>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -57,42 +58,42 @@ float groupWidth(const ParticleSystem& system, GroupHandle group) {
   return hi - lo;
 }
 
-constexpr Stage kMaterialStages[] = {Stage::kDepth,       Stage::kViscous,        Stage::kRepulsive,
-                                     Stage::kPowder,      Stage::kTensile,        Stage::kEjection,
-                                     Stage::kColorMixing, Stage::kStaticPressure, Stage::kElastic,
-                                     Stage::kSpring,      Stage::kRigid};
+constexpr std::string_view kMaterialStages[] = {"depth",       "viscous",        "repulsive",
+                                     "powder",      "tensile",        "ejection",
+                                     "colorMixing", "staticPressure", "elastic",
+                                     "spring",      "rigid"};
 
 TEST(GroupMaterials, WaterSceneRunsNoMaterialStage) {
   scenes::WaterBoxOptions o;
   o.boxWidth = 1.0f, o.boxHeight = 1.0f, o.waterWidth = 0.5f, o.waterHeight = 0.5f;
   ParticleSystem system = scenes::makeWaterBox(o);
   system.step(kTimeStep, 3);
-  for (Stage stage : kMaterialStages) EXPECT_EQ(system.profile().runs(stage), 0u) << stageName(stage);
-  EXPECT_EQ(system.profile().runs(Stage::kMaterialContacts), 0u);
+  for (std::string_view stage : kMaterialStages) EXPECT_EQ(system.profile().runs(stage), 0u) << stage;
+  EXPECT_EQ(system.profile().runs("materialContacts"), 0u);
 }
 
 TEST(GroupMaterials, EachFlagRunsItsStageEverySubstep) {
   struct Case {
     std::uint32_t flags, groupFlags;
-    Stage stage;
+    std::string_view stage;
   };
   const Case cases[] = {
-      {kViscousParticle, 0, Stage::kViscous},     {kPowderParticle, 0, Stage::kPowder},
-      {kTensileParticle, 0, Stage::kTensile},     {kRepulsiveParticle, 0, Stage::kRepulsive},
-      {kSpringParticle, 0, Stage::kSpring},       {kElasticParticle, 0, Stage::kElastic},
-      {0, kSolidParticleGroup, Stage::kEjection}, {0, kRigidParticleGroup, Stage::kRigid},
-      {kColorMixingParticle, 0, Stage::kColorMixing}, {kStaticPressureParticle, 0, Stage::kStaticPressure},
+      {kViscousParticle, 0, "viscous"},     {kPowderParticle, 0, "powder"},
+      {kTensileParticle, 0, "tensile"},     {kRepulsiveParticle, 0, "repulsive"},
+      {kSpringParticle, 0, "spring"},       {kElasticParticle, 0, "elastic"},
+      {0, kSolidParticleGroup, "ejection"}, {0, kRigidParticleGroup, "rigid"},
+      {kColorMixingParticle, 0, "colorMixing"}, {kStaticPressureParticle, 0, "staticPressure"},
   };
   for (const Case& c : cases) {
     ParticleSystem system = emptySystem({0.0f, -10.0f});
     addBox(system, 0.3f, 0.3f, {0.0f, 0.0f}, c.flags, c.groupFlags);
     system.step(kTimeStep, 3);
-    EXPECT_EQ(system.profile().runs(c.stage), 3u) << stageName(c.stage);
+    EXPECT_EQ(system.profile().runs(c.stage), 3u) << c.stage;
     // And no other material stage, except depth once for a new solid group.
-    for (Stage other : kMaterialStages) {
+    for (std::string_view other : kMaterialStages) {
       if (other == c.stage) continue;
-      const std::uint32_t expected = (other == Stage::kDepth && (c.groupFlags & kSolidParticleGroup)) ? 1u : 0u;
-      EXPECT_EQ(system.profile().runs(other), expected) << stageName(c.stage) << " ran " << stageName(other);
+      const std::uint32_t expected = (other == "depth" && (c.groupFlags & kSolidParticleGroup)) ? 1u : 0u;
+      EXPECT_EQ(system.profile().runs(other), expected) << c.stage << " ran " << other;
     }
   }
 }
@@ -164,7 +165,7 @@ TEST(GroupMaterials, SolidDepthIsZeroOnTheSurfaceAndGrowsInside) {
   ParticleSystem system = emptySystem({0.0f, 0.0f});
   const GroupHandle g = addBox(system, 0.5f, 0.5f, {0.0f, 0.0f}, 0, kSolidParticleGroup);
   system.step(kTimeStep, 1);
-  EXPECT_EQ(system.profile().runs(Stage::kDepth), 1u);
+  EXPECT_EQ(system.profile().runs("depth"), 1u);
   const auto& p = system.state().particles;
   float centreDepth = -1.0f, maxEdgeDepth = 0.0f;
   double centreDistance = 1e30;
@@ -182,7 +183,7 @@ TEST(GroupMaterials, SolidDepthIsZeroOnTheSurfaceAndGrowsInside) {
   EXPECT_GT(centreDepth, 0.35f);
   // A second step does not recompute it.
   system.step(kTimeStep, 1);
-  EXPECT_EQ(system.profile().runs(Stage::kDepth), 0u);
+  EXPECT_EQ(system.profile().runs("depth"), 0u);
 }
 
 TEST(GroupMaterials, OverlappingSolidGroupsArePushedApartByEjection) {
@@ -383,9 +384,9 @@ TEST(Determinism, EveryMaterialBitIdenticalOnOneTwoAndThreeThreads) {
     ASSERT_TRUE(sameState(one, two)) << "step " << k;
     ASSERT_TRUE(sameState(one, three)) << "step " << k;
   }
-  for (Stage stage : kMaterialStages) {
-    if (stage != Stage::kDepth) {
-      EXPECT_EQ(one.profile().runs(stage), 3u) << stageName(stage);
+  for (std::string_view stage : kMaterialStages) {
+    if (stage != "depth") {
+      EXPECT_EQ(one.profile().runs(stage), 3u) << stage;
     }
   }
 }

@@ -144,7 +144,7 @@ TEST(WallParticles, WallPairWeightsAreFoundAgainWhenWallsReturn) {
   for (int step = 0; step < 2; ++step) system.step(1.0f / 60.0f, 3);
   setAllFlags(kWaterParticle);
   for (int step = 0; step < 5; ++step) system.step(1.0f / 60.0f, 3);  // Falls, crossing rows at different times.
-  EXPECT_GT(system.profile().stageRuns[static_cast<std::size_t>(Stage::kReorder)], 0u)
+  EXPECT_GT(system.profile().runs("reorderHot"), 0u)
       << "the water should have been re-sorted";
   setAllFlags(kWallParticle);
   for (int step = 0; step < 2; ++step) system.step(1.0f / 60.0f, 3);

@@ -51,6 +51,7 @@ struct SearchHits {
   void resize(std::size_t n) { a.resize(n), b.resize(n), dx.resize(n), dy.resize(n); }
   void reserve(std::size_t n) { a.reserve(n), b.reserve(n), dx.reserve(n), dy.reserve(n); }
   void reserveExact(std::size_t n) { a.reserveExact(n), b.reserveExact(n), dx.reserveExact(n), dy.reserveExact(n); }
+  std::size_t capacity() const { return a.capacity(); }
 };
 
 /// Contacts are solved in batches of kSolveBatch drawn from kSolveBatch segments of the

@@ -38,28 +38,22 @@ void exchange(const ContactBuffer& contacts, std::size_t c, std::uint32_t a, std
   vx[b] += shareB * fx, vy[b] += shareB * fy;
 }
 
-bool hasFlag(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b, std::uint32_t flag) {
-  return ((flags[a] | flags[b]) & flag) != 0;
-}
-
 // Contacts between particles closer than 0.75 D (LiquidFun's particle stride) only.
 constexpr float kPowderMinWeight = 1.0f - 0.75f;
 
-// The gates: which contacts each kernel acts on (shared by the kernels and the lists).
-bool viscousGate(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b) {
-  return hasFlag(flags, a, b, kViscousParticle);
+// The gates: which contacts each kernel acts on, from the contact's flags
+// (flags[a] | flags[b]) and what else the material reads. The kernels and
+// listMaterialContacts both decide with these.
+constexpr bool viscousGate(std::uint32_t either) { return (either & kViscousParticle) != 0; }
+constexpr bool powderGate(std::uint32_t either, float w) {
+  return (either & kPowderParticle) != 0 && w > kPowderMinWeight;
 }
-bool powderGate(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b, float w) {
-  return hasFlag(flags, a, b, kPowderParticle) && w > kPowderMinWeight;
+constexpr bool repulsiveGate(std::uint32_t either, bool otherGroup) {
+  return (either & kRepulsiveParticle) != 0 && otherGroup;
 }
-bool repulsiveGate(const std::uint32_t* flags, const std::int32_t* group, std::uint32_t a, std::uint32_t b) {
-  return hasFlag(flags, a, b, kRepulsiveParticle) && group[a] != group[b];
-}
-bool tensileGate(const std::uint32_t* flags, std::uint32_t a, std::uint32_t b) {
-  return hasFlag(flags, a, b, kTensileParticle);
-}
-// Zero depth on both sides pushes nothing, so the list leaves those out too.
-bool ejectionGate(const std::int32_t* group, std::uint32_t a, std::uint32_t b) { return group[a] != group[b]; }
+constexpr bool tensileGate(std::uint32_t either) { return (either & kTensileParticle) != 0; }
+// Zero depth on both sides pushes nothing, so those contacts are left out.
+constexpr bool ejectionGate(bool otherGroup, float depthSum) { return otherGroup && depthSum > 0.0f; }
 
 }  // namespace
 
@@ -82,23 +76,31 @@ void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* fl
   const bool wantsGroups = solids || (features & kRepulsiveParticle) != 0;
   forEachContact(contacts, ContactSelection{}, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
     const auto slot = static_cast<std::uint32_t>(c);
-    // The gates of the kernels, with each particle's flags read once.
+    // Each particle's flags read once; every list written unconditionally, kept by its gate.
     const std::uint32_t either = (flags[a] | flags[b]) & features;
     const bool otherGroup = wantsGroups && group[a] != group[b];
-    viscous[nv] = slot, nv += (either & kViscousParticle) != 0;
-    powder[np] = slot, np += (either & kPowderParticle) != 0 && contacts.weight[c] > kPowderMinWeight;
-    repulsive[nr] = slot, nr += (either & kRepulsiveParticle) != 0 && otherGroup;
-    tensile[nt] = slot, nt += (either & kTensileParticle) != 0;
-    ejection[ne] = slot, ne += solids && otherGroup && depth[a] + depth[b] > 0.0f;
+    viscous[nv] = slot;
+    nv += viscousGate(either);
+    powder[np] = slot;
+    np += powderGate(either, contacts.weight[c]);
+    repulsive[nr] = slot;
+    nr += repulsiveGate(either, otherGroup);
+    tensile[nt] = slot;
+    nt += tensileGate(either);
+    ejection[ne] = slot;
+    ne += solids && ejectionGate(otherGroup, depth[a] + depth[b]);
   });
-  out.viscous.resize(nv), out.powder.resize(np), out.repulsive.resize(nr), out.tensile.resize(nt);
+  out.viscous.resize(nv);
+  out.powder.resize(np);
+  out.repulsive.resize(nr);
+  out.tensile.resize(nt);
   out.ejection.resize(ne);
 }
 
 void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,
                   const MaterialParams& p, bool wallShares, ContactSelection selection) {
   forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (selection.all && !viscousGate(flags, a, b)) return;
+    if (selection.all && !viscousGate(flags[a] | flags[b])) return;
     // Reads the velocities as earlier contacts of this sweep left them (Gauss-Seidel).
     const float s = p.viscousStrength * contacts.weight[c];
     const float fx = s * (vx[b] - vx[a]), fy = s * (vy[b] - vy[a]);
@@ -110,7 +112,7 @@ void solvePowder(const ContactBuffer& contacts, const std::uint32_t* flags, floa
                  const MaterialParams& p, bool wallShares, ContactSelection selection) {
   forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
     const float w = contacts.weight[c];
-    if (selection.all && !powderGate(flags, a, b, w)) return;
+    if (selection.all && !powderGate(flags[a] | flags[b], w)) return;
     const float f = p.powderImpulse * (w - kPowderMinWeight);
     exchange(contacts, c, a, b, f * contacts.normalX[c], f * contacts.normalY[c], vx, vy, wallShares);
   });
@@ -119,7 +121,7 @@ void solvePowder(const ContactBuffer& contacts, const std::uint32_t* flags, floa
 void solveRepulsive(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group, float* vx,
                     float* vy, const MaterialParams& p, bool wallShares, ContactSelection selection) {
   forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (selection.all && !repulsiveGate(flags, group, a, b)) return;
+    if (selection.all && !repulsiveGate(flags[a] | flags[b], group[a] != group[b])) return;
     const float f = p.repulsiveImpulse * contacts.weight[c];
     exchange(contacts, c, a, b, f * contacts.normalX[c], f * contacts.normalY[c], vx, vy, wallShares);
   });
@@ -128,7 +130,7 @@ void solveRepulsive(const ContactBuffer& contacts, const std::uint32_t* flags, c
 void accumulateTension(const ContactBuffer& contacts, const std::uint32_t* flags, float* tensionX, float* tensionY,
                        ContactSelection selection) {
   forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (selection.all && !tensileGate(flags, a, b)) return;
+    if (selection.all && !tensileGate(flags[a] | flags[b])) return;
     // Largest at half overlap, zero at touching and at full overlap: points away from where
     // the neighbours are, so it is large at the surface and cancels inside.
     const float w = contacts.weight[c];
@@ -143,7 +145,7 @@ void solveTension(const ContactBuffer& contacts, const std::uint32_t* flags, con
                   const float* tensionX, const float* tensionY, float* vx, float* vy, const MaterialParams& p,
                   bool wallShares, ContactSelection selection) {
   forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (selection.all && !tensileGate(flags, a, b)) return;
+    if (selection.all && !tensileGate(flags[a] | flags[b])) return;
     const float nx = contacts.normalX[c], ny = contacts.normalY[c];
     // Pressure from the pair's weights beyond rest, plus the pull of the surface normals
     // (the tension sums) along the contact; capped like LiquidFun's max particle force.
@@ -159,7 +161,7 @@ void solveTension(const ContactBuffer& contacts, const std::uint32_t* flags, con
 void solveEjection(const ContactBuffer& contacts, const std::int32_t* group, const float* depth, float* vx, float* vy,
                    const MaterialParams& p, bool wallShares, ContactSelection selection) {
   forEachContact(contacts, selection, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    if (selection.all && !ejectionGate(group, a, b)) return;
+    if (selection.all && !ejectionGate(group[a] != group[b], depth[a] + depth[b])) return;
     // Particles deep inside their solid push hardest, so interpenetrated solids separate.
     const float f = p.ejectionPerDepth * (depth[a] + depth[b]) * contacts.weight[c];
     exchange(contacts, c, a, b, f * contacts.normalX[c], f * contacts.normalY[c], vx, vy, wallShares);

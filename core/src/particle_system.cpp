@@ -36,9 +36,6 @@ void checkNotStepping(const SystemState& s) {
   if (s.stepping) fail(ErrorCode::kInvalidState, "ParticleSystem: not allowed during a step");
 }
 
-// Any change of particles, positions, flags or radius may change the wall-wall weights.
-void wallsMayHaveChanged(SystemState& s) { s.staticWeightsValid = false; }
-
 std::uint32_t findParticle(const SystemState& s, ParticleHandle h) {
   const std::uint32_t index = s.particleHandles.find(h.slot, h.generation);
   if (index == kNoIndex) fail(ErrorCode::kInvalidHandle, "invalid or stale particle handle");
@@ -69,6 +66,7 @@ std::size_t appendParticles(SystemState& s, std::size_t n, std::uint32_t flags, 
                             float lifetime, std::int32_t group) {
   detail::ParticleStore& p = s.particles;
   s.particleHandles.reserve(s.particleHandles.slotCount() + n);
+  if (n > 0) detail::invalidateCaches(s, detail::Change::kParticlesAdded);
   const std::size_t first = p.grow(n);
   const float life = quantisedLifetime(s, lifetime);
   for (std::size_t k = 0; k < n; ++k) {
@@ -117,7 +115,7 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
     groupsTouched |= p.group[i] != kNoGroup;
   }
   if (removed == 0) return 0;
-  s.staticWeightsValid = false;
+  invalidateCaches(s, Change::kParticlesRemoved);
   if (s.pairs.size() != 0 || s.triads.size() != 0) {
     // Pairs and triads follow the survivors and lose the removed.
     s.newIndexOfOld.resize(keep.size());
@@ -127,7 +125,6 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
     remapTriads(s.triads, s.newIndexOfOld.span());
   }
   p.compact(keep);
-  s.lastSortKeysValid = false;  // Indices moved: the last sort's keys no longer match.
   for (std::size_t i = 0; i < p.size(); ++i) s.particleHandles.setIndex(p.slot[i], static_cast<std::uint32_t>(i));
   if (groupsTouched) {
     for (std::size_t g = 0; g < s.groups.size(); ++g) {
@@ -164,7 +161,6 @@ const ParticleSystemDef& ParticleSystem::def() const { return state_->def; }
 ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
   SystemState& s = *state_;
   checkNotStepping(s);
-  wallsMayHaveChanged(s);
   checkFlags(def.flags, "createParticle");
   if (!isFinite(def.position) || !isFinite(def.velocity))
     fail(ErrorCode::kInvalidArgument, "createParticle: position and velocity must be finite");
@@ -180,7 +176,6 @@ ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
 void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<ParticleHandle> handlesOut) {
   SystemState& s = *state_;
   checkNotStepping(s);
-  wallsMayHaveChanged(s);
   checkFlags(def.flags, "createParticles");
   checkLifetime(def.lifetime, "createParticles");
   const std::size_t n = def.positions.size();
@@ -207,7 +202,6 @@ void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<Part
 GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   SystemState& s = *state_;
   checkNotStepping(s);
-  wallsMayHaveChanged(s);
   checkFlags(def.flags, "createGroup");
   if ((def.groupFlags & ~kAllGroupFlags) != 0)
     fail(ErrorCode::kInvalidArgument, "createGroup: unknown group flag bits");
@@ -277,7 +271,6 @@ void ParticleSystem::destroyParticle(ParticleHandle handle) {
 std::uint32_t ParticleSystem::destroyParticlesInShape(const Shape& shape, const Transform& transform) {
   SystemState& s = *state_;
   checkNotStepping(s);
-  wallsMayHaveChanged(s);
   validateShape(shape);
   if (!isFinite(transform.position) || !std::isfinite(transform.angle))
     fail(ErrorCode::kInvalidArgument, "destroyParticlesInShape: transform must be finite");
@@ -293,7 +286,6 @@ std::uint32_t ParticleSystem::destroyParticlesInShape(const Shape& shape, const 
 void ParticleSystem::destroyGroup(GroupHandle group) {
   SystemState& s = *state_;
   checkNotStepping(s);
-  wallsMayHaveChanged(s);
   const std::int32_t slot = static_cast<std::int32_t>(findGroup(s, group));
   const std::size_t n = s.particles.size();
   s.keep.resize(n);
@@ -352,7 +344,7 @@ void ParticleSystem::setPosition(ParticleHandle handle, Vec2 position) {
   if (!isFinite(position)) fail(ErrorCode::kInvalidArgument, "setPosition: position must be finite");
   const std::uint32_t i = findParticle(*state_, handle);
   state_->particles.positionX[i] = position.x, state_->particles.positionY[i] = position.y;
-  wallsMayHaveChanged(*state_);
+  detail::invalidateCaches(*state_, detail::Change::kPositionsSet);
 }
 
 void ParticleSystem::setVelocity(ParticleHandle handle, Vec2 velocity) {
@@ -366,7 +358,7 @@ void ParticleSystem::setFlags(ParticleHandle handle, std::uint32_t flags) {
   checkNotStepping(*state_);
   checkFlags(flags, "setFlags");
   state_->particles.flags[findParticle(*state_, handle)] = flags;
-  wallsMayHaveChanged(*state_);
+  detail::invalidateCaches(*state_, detail::Change::kFlagsSet);
 }
 
 float ParticleSystem::lifetime(ParticleHandle handle) const {
@@ -477,14 +469,14 @@ std::int32_t ParticleSystem::threadCount() const { return state_->def.threadCoun
 namespace {
 
 // Applies a change to a copy of the def, validates it, and only then keeps it.
-template <class Change>
-void updateDef(SystemState& s, Change change) {
+template <class Edit>
+void updateDef(SystemState& s, Edit edit) {
   checkNotStepping(s);
   ParticleSystemDef def = s.def;
-  change(def);
+  edit(def);
   validate(def);
   s.def = def;
-  wallsMayHaveChanged(s);
+  detail::invalidateCaches(s, detail::Change::kSettingsSet);
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 
 #include "surge/error.h"
 #include "surge/particle_system_def.h"
-#include "surge/step_profile.h"
 
 namespace surge {
 namespace {
@@ -52,72 +51,6 @@ std::int32_t recommendedParticleIterations(Vec2 gravity, float radius, float tim
   const double iterations = std::ceil(std::sqrt(g / (0.01 * radius)) * timeStep);
   if (!(iterations >= 1.0)) return 1;  // Also NaN.
   return static_cast<std::int32_t>(std::min(iterations, 8.0));
-}
-
-std::string_view stageName(Stage stage) {
-  switch (stage) {
-    case Stage::kLifetimes:
-      return "lifetimes";
-    case Stage::kZombies:
-      return "zombies";
-    case Stage::kCellKeys:
-      return "cellKeys";
-    case Stage::kSort:
-      return "sort";
-    case Stage::kReorder:
-      return "reorder";
-    case Stage::kReorderCold:
-      return "reorderCold";
-    case Stage::kTiles:
-      return "tiles";
-    case Stage::kContacts:
-      return "contacts";
-    case Stage::kBodyContacts:
-      return "bodyContacts";
-    case Stage::kWeights:
-      return "weights";
-    case Stage::kDepth:
-      return "depth";
-    case Stage::kMaterialContacts:
-      return "materialContacts";
-    case Stage::kViscous:
-      return "viscous";
-    case Stage::kRepulsive:
-      return "repulsive";
-    case Stage::kPowder:
-      return "powder";
-    case Stage::kTensile:
-      return "tensile";
-    case Stage::kEjection:
-      return "ejection";
-    case Stage::kColorMixing:
-      return "colorMixing";
-    case Stage::kStaticPressure:
-      return "staticPressure";
-    case Stage::kPressureField:
-      return "pressureField";
-    case Stage::kBodyPressure:
-      return "bodyPressure";
-    case Stage::kPressureDamping:
-      return "pressureDamping";
-    case Stage::kBodyDamping:
-      return "bodyDamping";
-    case Stage::kElastic:
-      return "elastic";
-    case Stage::kSpring:
-      return "spring";
-    case Stage::kWall:
-      return "wall";
-    case Stage::kBodyCollision:
-      return "bodyCollision";
-    case Stage::kRigid:
-      return "rigid";
-    case Stage::kIntegrate:
-      return "integrate";
-    case Stage::kCount:
-      break;
-  }
-  return "unknown";
 }
 
 }  // namespace surge

@@ -1,6 +1,6 @@
 #pragma once
-// Everything a ParticleSystem owns. Private to the library (tests and the Box2D bridge
-// include it on purpose). Who writes which array in a step: docs/architecture.md.
+// Everything a ParticleSystem owns. Private to the library. Who writes which array in a
+// step: docs/architecture.md (its stage table comes from step/stage_table.cpp).
 
 #include <cstdint>
 #include <memory>
@@ -44,10 +44,74 @@ struct SubstepConstants {
   float criticalVelocity = 0.0f;  // D / dt.
   float criticalPressure = 0.0f;  // density * v_c^2.
   float particleMass = 0.0f;      // density * (0.75 D)^2.
+  float maxPressure = 0.0f;       // 0.25 * p_c: LiquidFun's cap on any particle's pressure.
+  float velocityPerPressure = 0.0f;  // dt / (density * D): a pressure's velocity change per unit weight.
+};
+
+/// The last sort's keys, kept so the next substep sorts only the keys that changed cell
+/// (resort.h). They describe the particles only while those keep the order and indices
+/// that sort gave them.
+struct SortCache {
+  AlignedArray<std::uint32_t> previousKeys;
+  ResortScratch scratch;
+  bool keysMatchParticles = false;  // keys.narrow (after the sort) are the particles' keys, in order.
+  bool usableThisSubstep = false;   // previousKeys hold those keys, in this substep's grid.
+  void invalidate() { keysMatchParticles = false; }
+};
+
+/// Nothing reads the cold arrays (slot, colour, user data, lifetime ...) during a step, so
+/// they are reordered once, after the last substep: each substep composes its sort order
+/// into `order`, and while `pending` the cold arrays lag the hot ones by it.
+struct ColdOrder {
+  AlignedArray<std::uint32_t> order, spare;
+  bool pending = false;
+};
+
+/// Wall particles' weight from other wall particles (ParticleStore::staticWeight). Walls
+/// do not move, so it is found once per change and the contact search then leaves
+/// wall-wall pairs out.
+struct WallPairWeights {
+  bool valid = false;               // staticWeight is up to date with the wall particles.
+  bool skippedThisSubstep = false;  // This substep's search left wall-wall pairs out.
+  void invalidate() { valid = false; }
+};
+
+/// Static pressure (ParticleStore::staticPressure), warm-started from substep to substep.
+struct StaticPressureCache {
+  AlignedArray<float> sums, next;  // Jacobi scratch.
+  bool valid = false;              // False: particles.staticPressure is reset to 0 before use.
+  void invalidate() { valid = false; }
+};
+
+/// What a user's call between steps changed, for invalidateCaches.
+enum class Change : std::uint8_t {
+  kParticlesAdded,    // Particles created (new indices at the end).
+  kParticlesRemoved,  // Compaction: the survivors' indices moved.
+  kPositionsSet,      // A particle moved by the API.
+  kFlagsSet,          // A particle's flags replaced.
+  kSettingsSet,       // Radius, damping, gravity ... (the def).
+  kNoWallsThisStep,   // A step without wall particles: staticWeight was not kept in order.
+  kNoStaticPressureThisStep,  // A step without the flag: staticPressure was not kept in order.
+};
+
+/// Per-step tables of the solid and rigid groups, by group slot.
+struct GroupTables {
+  std::vector<std::uint8_t> staleSolid;  // Solid groups whose depth is stale.
+  bool anySolidStale = false;
+  std::vector<std::int32_t> rigidIndex;  // Each rigid group's index among the rigid groups, or -1.
+  std::size_t rigidCount = 0;
+};
+
+/// Per-worker scratch of the contact search and the solve. Every worker's buffer gets the
+/// room of the largest tile, so whether one grows never depends on which worker happened
+/// to take which tile.
+struct WorkerScratch {
+  std::vector<SearchHits> search;              // Contact search output before batching.
+  std::vector<AlignedArray<float>> solve;      // Pressure impulses of a tile.
 };
 
 struct SystemState {
-  explicit SystemState(const ParticleSystemDef& d) : def(d), executor(d.threadCount) {}
+  explicit SystemState(const ParticleSystemDef& d);
 
   ParticleSystemDef def;
   ParticleStore particles;
@@ -56,63 +120,47 @@ struct SystemState {
   HandleTable groupHandles;  // Group slot == index into groups.
   std::vector<GroupRecord> groups;
   std::uint32_t liveGroupCount = 0;
-  std::uint32_t finiteLifetimeCount = 0;  // Particles with a lifetime (so kLifetimes can be skipped).
-
-  // Substep working data, reused across steps.
-  CellGrid grid;
-  CellKeys keys;
-  bool keysWereSorted = false;
-  // The last sort's keys, kept for the next substep's sort: where a particle's key is
-  // unchanged it needs no sorting (resort.h). Valid while the particles keep the order and
-  // indices that sort gave them; creating particles changes the count (checked), removing
-  // them resets it.
-  AlignedArray<std::uint32_t> previousKeys;
-  bool lastSortKeysValid = false;  // keys.narrow (after the sort) are the particles' keys.
-  bool previousKeysUsable = false;  // This substep: previousKeys hold them, in this grid.
-  ResortScratch resortScratch;
-  AlignedArray<std::uint32_t> coldOrder, coldOrderSpare;  // Sort orders of this step, composed.
-  bool coldPending = false;                               // Cold arrays lag the hot ones by coldOrder.
-  // staticWeight is up to date with the wall particles (reset by every API change).
-  bool staticWeightsValid = false;
-  bool wallPairsSkipped = false;    // This substep's search left wall-wall pairs out.
-  parallel::RadixSorter sorter;
-  std::vector<Tile> tiles;
-  std::vector<ContactBuffer> tileContacts;   // One per tile, batched solve layout; grows only.
-  std::vector<AlignedArray<float>> solveScratch;  // Per worker: pressure impulses of a tile.
-  AlignedArray<float> velocityPairs;              // (vx, vy) per particle during the contact solve.
-  std::vector<SearchHits> threadScratch;  // Contact search output before batching, one per worker.
-  AlignedArray<float> pressure;
-  AlignedArray<std::uint8_t> keep;  // Compaction mask.
-
+  std::uint32_t finiteLifetimeCount = 0;  // Particles with a lifetime (so the lifetimes stage can be skipped).
   // Springs and elastic triads, by current particle index (remapped on every reorder).
   ParticlePairs pairs;
   ParticleTriads triads;
-  AlignedArray<std::uint32_t> newIndexOfOld;  // Remapping scratch.
-  // This step the group data moves with the hot arrays (kFeaturesReadingGroups).
-  bool groupsInHot = false;
-  // Per-step group tables, by group slot: solid groups whose depth is stale, and each
-  // rigid group's index among the rigid groups (or -1).
-  std::vector<std::uint8_t> staleSolidGroups;
-  bool anySolidStale = false;
-  std::vector<std::int32_t> rigidIndex;
-  std::size_t rigidCount = 0;
-  DepthScratch depthScratch;
-  std::vector<MaterialContacts> tileMaterials;  // One per tile; grows only.
+
+  // Caches kept across substeps and steps; invalidateCaches says when each goes stale.
+  SortCache sortCache;
+  WallPairWeights wallWeights;
+  StaticPressureCache staticPressure;
+
+  // Substep working data, reused across steps (buffers only grow).
+  CellGrid grid;
+  CellKeys keys;
+  bool keysAlreadySorted = false;  // This substep's keys came out in order: no sort, no reorder.
+  parallel::RadixSorter sorter;
+  ColdOrder cold;
+  std::vector<Tile> tiles;
+  std::vector<ContactBuffer> tileContacts;      // One per tile, batched solve layout.
+  std::vector<MaterialContacts> tileMaterials;  // One per tile.
+  WorkerScratch workers;
+  AlignedArray<float> velocityPairs;  // (vx, vy) per particle during the contact solve.
+  AlignedArray<float> pressure;
   AlignedArray<float> tensionX, tensionY;
-  AlignedArray<float> staticPressureSums, staticPressureNext;
-  // particles.staticPressure is in particle order (it was gathered every substep since the
-  // flag appeared); false resets it to 0 before use.
-  bool staticPressureValid = false;
+  AlignedArray<std::uint8_t> keep;            // Compaction mask.
+  AlignedArray<std::uint32_t> newIndexOfOld;  // Remapping scratch for pairs and triads.
+  DepthScratch depthScratch;
   std::vector<RigidSums> rigidSums;
   std::vector<RigidMotion> rigidMotions;
 
+  // Set once per step, read by the stages.
+  std::uint32_t features = 0;  // OR of particle flags + pseudo-flags (step/features.h).
+  bool uniformFlags = false;   // Every particle has the same flags (found with `features`).
+  bool groupsInHot = false;    // Group ids and depth move with the hot arrays this step.
+  GroupTables groupTables;
+  float timeStep = 0.0f;  // Of the step running now.
+  SubstepConstants substep;
+  std::uint32_t substepIndex = 0;  // Of the substep running now, 0 first.
+
   parallel::Executor executor;
   parallel::JobGraph substepGraph;
-  bool useSimd = simd::kSimdEnabled;  // Runtime switch to the scalar instantiation (tests).
-  SubstepConstants substep;
-  std::uint32_t features = 0;  // OR of particle flags + pseudo-flags, once per step.
-  bool uniformFlags = false;   // Every particle has the same flags (found with `features`).
-  std::uint32_t substepIndex = 0;  // Of the substep running now, 0 first.
+  bool useSimd = simd::kSimdEnabled;  // Runtime switch to the scalar instantiation.
 
   // Rigid-body coupling (not owned); its bodies and this substep's contacts with them.
   BodyCoupling* coupling = nullptr;
@@ -123,6 +171,10 @@ struct SystemState {
   double time = 0.0;
   bool stepping = false;
 };
+
+/// The one place that answers "what becomes stale when X changes": invalidates every cache
+/// that `change` makes stale.
+void invalidateCaches(SystemState& s, Change change);
 
 /// Removes the particles whose keep[i] is 0, keeping order; frees their handles and updates
 /// group member lists. Returns the number removed.

@@ -54,7 +54,7 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
 
   const int warmup = o.steps / 10;
   std::vector<double> stepMs;
-  std::array<std::vector<double>, kStageCount> stageMs;
+  std::vector<std::vector<double>> stageMs(stageNames().size());
   Progress progress("demo", o.steps);
   for (int k = 0; k < o.steps; ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -62,7 +62,7 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (k >= warmup) {
       stepMs.push_back(ms);
-      for (std::size_t s = 0; s < kStageCount; ++s) stageMs[s].push_back(system.profile().stageMilliseconds[s]);
+      for (std::size_t s = 0; s < stageNames().size(); ++s) stageMs[s].push_back(system.profile().stages[s].milliseconds);
     }
     char detail[64];
     std::snprintf(detail, sizeof detail, "%.2f ms/step", ms);
@@ -74,9 +74,9 @@ nlohmann::ordered_json runDemo(const DemoOptions& o) {
   const Spread perStep = spreadOf(stepMs);
   const WaterBoxMetrics metrics = measureWaterBox(system, scene);
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
-  for (std::size_t s = 0; s < kStageCount; ++s) {
-    stages[std::string(stageName(static_cast<Stage>(s)))] = {{"median_ms", tidy(quantile(stageMs[s], 0.5))},
-                                                             {"runs", last.stageRuns[s]}};
+  for (std::size_t s = 0; s < stageNames().size(); ++s) {
+    stages[std::string(stageNames()[s])] = {{"median_ms", tidy(quantile(stageMs[s], 0.5))},
+                                                             {"runs", last.stages[s].runs}};
   }
   const double substepsPerSecond =
       perStep.median > 0.0 ? double(system.particleCount()) * last.substeps / (perStep.median * 1e-3) : 0.0;

@@ -172,7 +172,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
 
   const long warmup = steps / 10;
   std::vector<double> stepMs;
-  std::array<std::vector<double>, kStageCount> stageMs;
+  std::vector<std::vector<double>> stageMs(stageNames().size());
   Progress progress("run " + scene.name, steps);
   for (long k = 0; k < steps; ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -180,8 +180,8 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (k >= warmup) {
       stepMs.push_back(ms);
-      for (std::size_t s = 0; s < kStageCount; ++s)
-        stageMs[s].push_back(scene.particles->profile().stageMilliseconds[s]);
+      for (std::size_t s = 0; s < stageNames().size(); ++s)
+        stageMs[s].push_back(scene.particles->profile().stages[s].milliseconds);
     }
     if (metrics.is_open()) {
       nlohmann::ordered_json line = {{"step", k + 1}, {"time", tidy(scene.particles->time())}, {"ms", tidy(ms)}};
@@ -205,9 +205,9 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   const Spread perStep = spreadOf(stepMs);
   const SceneHealth health = measureHealth(scene);
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
-  for (std::size_t s = 0; s < kStageCount; ++s) {
-    if (p.profile().stageRuns[s] == 0) continue;
-    stages[std::string(stageName(static_cast<Stage>(s)))] = tidy(quantile(stageMs[s], 0.5));
+  for (std::size_t s = 0; s < stageNames().size(); ++s) {
+    if (p.profile().stages[s].runs == 0) continue;
+    stages[std::string(stageNames()[s])] = tidy(quantile(stageMs[s], 0.5));
   }
   nlohmann::ordered_json observables = nlohmann::ordered_json::object();
   for (const std::string& name : scene.observables) observables[name] = observe(scene, name, initialSurface);

@@ -1,0 +1,71 @@
+// Bodies: the particle side of the exchange with a BodyCoupling (contacts, pressure,
+// damping, continuous collision). The coupling does the body side.
+
+#include "body_solve.h"
+#include "stage_helpers.h"
+#include "stage_table.h"
+
+namespace surge::detail {
+namespace {
+
+// The view of the particles a BodyCoupling gets in this substep.
+SubstepParticles substepParticles(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::size_t n = p.size();
+  SubstepParticles view(s);
+  view.positionX = std::span<const float>(p.positionX.data(), n);
+  view.positionY = std::span<const float>(p.positionY.data(), n);
+  view.velocityX = std::span<float>(p.velocityX.data(), n);
+  view.velocityY = std::span<float>(p.velocityY.data(), n);
+  view.flags = std::span<const std::uint32_t>(p.flags.data(), n);
+  view.dt = s.substep.dt;
+  view.diameter = s.substep.diameter;
+  view.particleMass = s.substep.particleMass;
+  view.substep = s.substepIndex;
+  return view;
+}
+
+BodySolveParams bodySolveParams(const SystemState& s) {
+  const SubstepConstants& c = s.substep;
+  BodySolveParams params;
+  params.velocityPerPressure = c.velocityPerPressure;
+  params.pressurePerWeight = s.def.pressureStrength * c.criticalPressure;
+  params.linearDamping = s.def.dampingStrength;
+  params.quadraticDamping = 1.0f / c.criticalVelocity;
+  params.particleInverseMass = 1.0f / c.particleMass;
+  return params;
+}
+
+ParticleArrays particleArrays(SystemState& s) {
+  ParticleStore& p = s.particles;
+  return {p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), p.flags.data()};
+}
+
+}  // namespace
+
+// Beside the particle contact search: both only read the sorted positions.
+bool stageBodyContacts(SystemState& s) {
+  s.coupling->findContacts(substepParticles(s), s.bodies, s.bodyContacts);
+  s.profile.bodyContactCount = s.bodyContacts.size();
+  return true;
+}
+
+bool stageBodyPressure(SystemState& s) {
+  solveBodyPressure(s.bodyContacts, s.pressure.data(), particleArrays(s), s.bodies, bodySolveParams(s));
+  return true;
+}
+
+bool stageBodyDamping(SystemState& s) {
+  solveBodyDamping(s.bodyContacts, particleArrays(s), s.bodies, bodySolveParams(s));
+  return true;
+}
+
+// After the velocity limit, so a particle moves at most D per substep (what bounds the
+// coupling's search boxes).
+bool stageBodyCollision(SystemState& s) {
+  SubstepParticles view = substepParticles(s);
+  s.coupling->collide(view, s.bodies);
+  return true;
+}
+
+}  // namespace surge::detail

@@ -1,0 +1,72 @@
+// Contacts: the tiled search for particle pairs closer than a diameter, and the weights.
+
+#include "contacts.h"
+#include "body_solve.h"
+#include "stage_helpers.h"
+#include "stage_table.h"
+#include "surge/parallel/tsan_sync.h"
+
+namespace surge::detail {
+namespace {
+
+// Room per particle of the largest tile in the search scratch and the contact buffers.
+constexpr std::size_t kReservedContactsPerParticle = 8;
+
+}  // namespace
+
+bool stageContacts(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::uint32_t* wallFlags = (s.features & kWallParticle) ? p.flags.data() : nullptr;
+  ContactInputs inputs{p.positionX.data(), p.positionY.data(), s.substep.diameter, wallFlags};
+  // Colour mixing and tension act on wall-wall contacts too, so those keep them.
+  inputs.skipWallPairs =
+      wallFlags != nullptr && s.wallWeights.valid && !(s.features & (kColorMixingParticle | kTensileParticle));
+  s.wallWeights.skippedThisSubstep = inputs.skipWallPairs;
+  // Every tile gets the room of the largest: rows move between tiles as the flow changes,
+  // so sizing each by its own particles would keep reallocating.
+  std::size_t largestTileRoom = 0;
+  for (const Tile& tile : s.tiles)
+    largestTileRoom = std::max<std::size_t>(largestTileRoom, kReservedContactsPerParticle * (tile.end - tile.begin));
+  // The search output is scratch: one buffer per worker is enough, and which worker
+  // searches a tile does not change the tile's result.
+  reserveWorkerScratch(s.workers.search, static_cast<std::size_t>(s.executor.threadCount()), largestTileRoom);
+  withLanes(s.useSimd, [&](auto lanes) {
+    parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
+      SearchHits& scratch = s.workers.search[currentWorker()];
+      const parallel::TsanSlotScratch slotScratch(&scratch);
+      s.tileContacts[t].reserve(largestTileRoom);
+      if (wallFlags != nullptr) s.tileContacts[t].reserveWallBits(largestTileRoom);
+      findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
+    });
+  });
+  std::uint64_t total = 0;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileContacts[t].realCount;
+  s.profile.contactCount = total;
+  return true;
+}
+
+bool stageWeights(SystemState& s) {
+  ParticleStore& p = s.particles;
+  float* weight = p.weight.data();
+  // When the search skipped wall-wall pairs, their stored weights are the starting point
+  // (not otherwise: colour mixing and tension keep those pairs, which would count twice).
+  const float* start = s.wallWeights.skippedThisSubstep ? p.staticWeight.data() : nullptr;
+  forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) weight[i] = start != nullptr ? start[i] : 0.0f;
+  });
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) { accumulateWeights(s.tileContacts[t], weight); });
+  if (s.features & kFeatureBodies) addBodyContactWeights(s.bodyContacts, weight);
+  if ((s.features & kWallParticle) && !s.wallWeights.valid) {
+    // This substep still found wall-wall pairs: keep their weights for the next ones.
+    float* fixed = p.staticWeight.data();
+    forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) fixed[i] = 0.0f;
+    });
+    forEachTileByParity(s.tiles.size(),
+                        [&](std::size_t t) { accumulateWallPairWeights(s.tileContacts[t], p.flags.data(), fixed); });
+    s.wallWeights.valid = true;
+  }
+  return true;
+}
+
+}  // namespace surge::detail

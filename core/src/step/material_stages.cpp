@@ -1,0 +1,162 @@
+// Materials: solid groups' depth, the per-material contact lists, the per-contact material
+// forces, colour mixing, elastic triads and springs, and rigid groups.
+
+#include "color_mixing.h"
+#include "material_forces.h"
+#include "pairs_triads.h"
+#include "rigid_groups.h"
+#include "solid_groups.h"
+#include "stage_helpers.h"
+#include "stage_table.h"
+
+namespace surge::detail {
+namespace {
+
+MaterialParams materialParams(const SystemState& s) {
+  const SubstepConstants& c = s.substep;
+  const ParticleSystemDef& d = s.def;
+  MaterialParams m;
+  m.viscousStrength = d.viscousStrength;
+  m.powderImpulse = d.powderStrength * c.criticalVelocity;
+  m.repulsiveImpulse = d.repulsiveStrength * c.criticalVelocity;
+  m.tensionPressure = d.surfaceTensionPressureStrength * c.criticalVelocity;
+  m.tensionNormal = d.surfaceTensionNormalStrength * c.criticalVelocity;
+  m.maxVelocityChange = 0.5f * c.criticalVelocity;
+  m.ejectionPerDepth = d.ejectionStrength / c.dt;
+  return m;
+}
+
+bool wallShares(const SystemState& s) { return (s.features & kWallParticle) != 0; }
+
+}  // namespace
+
+// Solid groups that changed get their depth, from this substep's contacts.
+bool stageDepth(SystemState& s) {
+  GroupTables& tables = s.groupTables;
+  if (!tables.anySolidStale) return false;
+  ParticleStore& p = s.particles;
+  computeSolidDepth(std::span<const ContactBuffer>(s.tileContacts.data(), s.tiles.size()), p.group.span(),
+                    tables.staleSolid, s.substep.diameter, p.depth.span(), s.depthScratch);
+  for (std::size_t g = 0; g < tables.staleSolid.size(); ++g) {
+    if (!tables.staleSolid[g]) continue;
+    s.groups[g].depthStale = false;
+    tables.staleSolid[g] = 0;
+  }
+  tables.anySolidStale = false;
+  return true;
+}
+
+// One pass over the contacts lists, per tile, the contacts of each material stage, so a
+// material that is a small part of the scene does not walk every contact.
+bool stageMaterialContacts(SystemState& s) {
+  ParticleStore& p = s.particles;
+  if (s.tileMaterials.size() < s.tiles.size()) s.tileMaterials.resize(s.tiles.size());
+  const bool solids = (s.features & kFeatureSolidGroups) != 0;
+  parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
+    listMaterialContacts(s.tileContacts[t], p.flags.data(), p.group.data(), solids ? p.depth.data() : nullptr,
+                         s.features, s.tileMaterials[t]);
+  });
+  return true;
+}
+
+bool stageViscous(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveViscous(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
+                 ContactSelection::of(s.tileMaterials[t].viscous));
+  });
+  return true;
+}
+
+bool stageRepulsive(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveRepulsive(s.tileContacts[t], p.flags.data(), p.group.data(), p.velocityX.data(), p.velocityY.data(), m,
+                   wallShares(s), ContactSelection::of(s.tileMaterials[t].repulsive));
+  });
+  return true;
+}
+
+bool stagePowder(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solvePowder(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
+                ContactSelection::of(s.tileMaterials[t].powder));
+  });
+  return true;
+}
+
+bool stageTensile(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::size_t n = p.size();
+  s.tensionX.resize(n);
+  s.tensionY.resize(n);
+  float* tx = s.tensionX.data();
+  float* ty = s.tensionY.data();
+  forEachParticleChunk(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) tx[i] = 0.0f, ty[i] = 0.0f;
+  });
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    accumulateTension(s.tileContacts[t], p.flags.data(), tx, ty, ContactSelection::of(s.tileMaterials[t].tensile));
+  });
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveTension(s.tileContacts[t], p.flags.data(), p.weight.data(), tx, ty, p.velocityX.data(), p.velocityY.data(), m,
+                 wallShares(s), ContactSelection::of(s.tileMaterials[t].tensile));
+  });
+  return true;
+}
+
+bool stageEjection(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const MaterialParams m = materialParams(s);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    solveEjection(s.tileContacts[t], p.group.data(), p.depth.data(), p.velocityX.data(), p.velocityY.data(), m,
+                  wallShares(s), ContactSelection::of(s.tileMaterials[t].ejection));
+  });
+  return true;
+}
+
+// Colours are cold: a current particle's colour is at cold.order[i] once this step has
+// sorted (composeColdOrder of this substep has run), else at i.
+bool stageColorMixing(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const std::uint32_t* coldIndex = s.cold.pending ? s.cold.order.data() : nullptr;
+  const std::int32_t k = colorMixingFactor(s.def.colorMixingStrength);
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    mixColors(s.tileContacts[t], p.flags.data(), coldIndex, p.color.data(), k);
+  });
+  return true;
+}
+
+// Pairs and triads are solved serially in creation order (LiquidFun's Gauss-Seidel); they
+// are few next to the contacts.
+bool stageElastic(SystemState& s) {
+  if (s.triads.size() == 0) return false;
+  ParticleStore& p = s.particles;
+  solveElastic(s.triads, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
+               s.def.elasticStrength);
+  return true;
+}
+
+bool stageSpring(SystemState& s) {
+  if (s.pairs.size() == 0) return false;
+  ParticleStore& p = s.particles;
+  solveSprings(s.pairs, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
+               s.def.springStrength);
+  return true;
+}
+
+// After the velocity limit and the body collision (LiquidFun's order).
+bool stageRigid(SystemState& s) {
+  ParticleStore& p = s.particles;
+  solveRigidGroups(p.group.span(), s.groupTables.rigidIndex, s.groupTables.rigidCount, p.flags.data(),
+                   p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
+                   s.rigidSums, s.rigidMotions);
+  return true;
+}
+
+}  // namespace surge::detail

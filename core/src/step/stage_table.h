@@ -1,0 +1,212 @@
+#pragma once
+// The one description of the step: every stage, in pipeline order, with its function, the
+// scene features it needs, the stages it runs after, the data it reads and writes, and how
+// it is parallel. From it come the profile's entries and names, the gating, the job graph's
+// edges and the stage table of docs/architecture.md (tests/stage_table_test.cpp checks the
+// doc and that the edges order every two stages that touch the same data).
+//
+// Adding a stage: declare its function below, add its row to kStages, write it in the pass
+// file of its kind (sort_stages.cpp, contact_stages.cpp, water_stages.cpp,
+// material_stages.cpp, body_stages.cpp, lifecycle_stages.cpp).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "features.h"
+
+namespace surge::detail {
+
+struct SystemState;
+
+/// When a stage runs: once before the substeps, in every substep (as a node of the job
+/// graph), or once after the substeps.
+enum class Phase : std::uint8_t { kStepStart, kSubstep, kStepEnd };
+
+/// The data stages share. Who reads and who writes each is what orders the graph.
+enum Data : std::uint32_t {
+  kPositions = 1u << 0,
+  kVelocities = 1u << 1,
+  kFlags = 1u << 2,
+  kWeights = 1u << 3,
+  kKeys = 1u << 4,           // Grid, cell keys and the sort order.
+  kSortCache = 1u << 5,      // The last sort's keys.
+  kColdOrder = 1u << 6,      // This step's sort orders, composed.
+  kColdArrays = 1u << 7,     // Slot, user data, lifetime (and group data while it is cold).
+  kColors = 1u << 8,
+  kHandles = 1u << 9,        // Slot -> index table.
+  kTiles = 1u << 10,
+  kContacts = 1u << 11,      // Per-tile contact buffers.
+  kBodyContacts = 1u << 12,
+  kBodies = 1u << 13,        // The coupled bodies' velocities.
+  kPressure = 1u << 14,
+  kStaticPressure = 1u << 15,
+  kWallWeights = 1u << 16,   // Wall-pair weights and whether they are valid.
+  kGroupData = 1u << 17,     // Group ids and solid depth.
+  kMaterialLists = 1u << 18, // Per-tile contact lists of each material stage.
+  kPairsTriads = 1u << 19,
+  kDataCount = 20
+};
+
+inline constexpr std::array<std::string_view, kDataCount> kDataNames = {
+    "positions",     "velocities",   "flags",          "weights",       "keys",      "sort cache",  "cold order",
+    "cold arrays",   "colours",      "handles",        "tiles",         "contacts",  "body contacts", "bodies",
+    "pressure",      "static pressure", "wall weights", "group data",   "material lists", "pairs and triads"};
+
+using StageFunction = bool (*)(SystemState&);
+
+/// One stage. `run` returns false when it found nothing to do (then it is not counted).
+struct StageSpec {
+  std::string_view name;
+  StageFunction run;
+  Phase phase;
+  std::uint32_t features;  // Runs only when the scene has one of these; 0: always.
+  std::array<std::string_view, 2> after;  // Stages of the same phase it waits for.
+  std::uint32_t reads;
+  std::uint32_t writes;
+  std::string_view parallelOver;
+};
+
+// Lifecycle (lifecycle_stages.cpp).
+bool stageLifetimes(SystemState& s);
+bool stageZombies(SystemState& s);
+// Sort and reorder (sort_stages.cpp).
+bool stageCellKeys(SystemState& s);
+bool stageSort(SystemState& s);
+bool stageReorderHot(SystemState& s);
+bool stageComposeColdOrder(SystemState& s);
+bool stageTiles(SystemState& s);
+bool stageReorderCold(SystemState& s);
+// Contacts (contact_stages.cpp).
+bool stageContacts(SystemState& s);
+bool stageWeights(SystemState& s);
+// Materials (material_stages.cpp).
+bool stageDepth(SystemState& s);
+bool stageMaterialContacts(SystemState& s);
+bool stageViscous(SystemState& s);
+bool stageRepulsive(SystemState& s);
+bool stagePowder(SystemState& s);
+bool stageTensile(SystemState& s);
+bool stageEjection(SystemState& s);
+bool stageColorMixing(SystemState& s);
+bool stageElastic(SystemState& s);
+bool stageSpring(SystemState& s);
+bool stageRigid(SystemState& s);
+// Water (water_stages.cpp).
+bool stageStaticPressure(SystemState& s);
+bool stagePressureField(SystemState& s);
+bool stagePressureDamping(SystemState& s);
+bool stageWall(SystemState& s);
+bool stageLimitVelocity(SystemState& s);
+bool stageIntegrate(SystemState& s);
+// Bodies (body_stages.cpp).
+bool stageBodyContacts(SystemState& s);
+bool stageBodyPressure(SystemState& s);
+bool stageBodyDamping(SystemState& s);
+bool stageBodyCollision(SystemState& s);
+
+inline constexpr std::uint32_t kMaterialListFeatures =
+    kViscousParticle | kRepulsiveParticle | kPowderParticle | kTensileParticle | kFeatureSolidGroups;
+// The velocity limit is a stage of its own when something runs between it and the move;
+// otherwise integrate limits and moves in one pass.
+inline constexpr std::uint32_t kSeparateLimitFeatures = kFeatureBodies | kFeatureRigidGroups;
+inline constexpr std::uint32_t kEveryParticleArray = kPositions | kVelocities | kFlags | kWeights | kColdArrays |
+                                                     kColors | kHandles | kStaticPressure | kWallWeights | kGroupData |
+                                                     kPairsTriads | kSortCache;
+
+// Material stages run in LiquidFun's order, each changing velocities in place.
+inline constexpr StageSpec kStages[] = {
+    {"lifetimes", stageLifetimes, Phase::kStepStart, kFeatureLifetime, {}, kColdArrays, kColdArrays | kFlags,
+     "fixed chunks"},
+    {"zombies", stageZombies, Phase::kStepStart, kZombieParticle, {"lifetimes"}, kFlags, kEveryParticleArray,
+     "serial (stable compaction)"},
+    {"cellKeys", stageCellKeys, Phase::kSubstep, 0, {}, kPositions | kSortCache, kKeys | kSortCache,
+     "fixed chunks"},
+    {"sort", stageSort, Phase::kSubstep, 0, {"cellKeys"}, kKeys | kSortCache, kKeys | kSortCache,
+     "chunks of keys, then buckets (skipped when the keys are in order)"},
+    {"reorderHot", stageReorderHot, Phase::kSubstep, 0, {"sort"}, kKeys,
+     kPositions | kVelocities | kFlags | kWallWeights | kStaticPressure | kGroupData | kPairsTriads, "fixed chunks"},
+    {"composeColdOrder", stageComposeColdOrder, Phase::kSubstep, 0, {"sort"}, kKeys, kColdOrder, "fixed chunks"},
+    {"tiles", stageTiles, Phase::kSubstep, 0, {"sort"}, kKeys, kTiles, "serial, O(tiles)"},
+    {"contacts", stageContacts, Phase::kSubstep, 0, {"tiles", "reorderHot"},
+     kKeys | kPositions | kFlags | kTiles | kWallWeights, kContacts | kWallWeights, "all tiles at once"},
+    {"bodyContacts", stageBodyContacts, Phase::kSubstep, kFeatureBodies, {"reorderHot"},
+     kKeys | kPositions | kFlags | kBodies, kBodyContacts, "one task per fixture child"},
+    {"weights", stageWeights, Phase::kSubstep, 0, {"contacts", "bodyContacts"},
+     kContacts | kBodyContacts | kFlags | kWallWeights, kWeights | kWallWeights, "even tiles, then odd tiles"},
+    {"depth", stageDepth, Phase::kSubstep, kFeatureSolidGroups, {"weights"}, kContacts | kGroupData, kGroupData,
+     "serial (only when a solid group changed)"},
+    {"materialContacts", stageMaterialContacts, Phase::kSubstep, kMaterialListFeatures, {"depth"},
+     kContacts | kFlags | kGroupData, kMaterialLists, "all tiles at once"},
+    {"viscous", stageViscous, Phase::kSubstep, kViscousParticle, {"materialContacts"},
+     kContacts | kMaterialLists | kFlags, kVelocities, "even tiles, then odd tiles"},
+    {"repulsive", stageRepulsive, Phase::kSubstep, kRepulsiveParticle, {"viscous"},
+     kContacts | kMaterialLists | kFlags | kGroupData, kVelocities, "even tiles, then odd tiles"},
+    {"powder", stagePowder, Phase::kSubstep, kPowderParticle, {"repulsive"}, kContacts | kMaterialLists | kFlags,
+     kVelocities, "even tiles, then odd tiles"},
+    {"tensile", stageTensile, Phase::kSubstep, kTensileParticle, {"powder"},
+     kContacts | kMaterialLists | kFlags | kWeights, kVelocities, "even tiles, then odd tiles (two passes)"},
+    {"ejection", stageEjection, Phase::kSubstep, kFeatureSolidGroups, {"tensile"},
+     kContacts | kMaterialLists | kGroupData, kVelocities, "even tiles, then odd tiles"},
+    {"colorMixing", stageColorMixing, Phase::kSubstep, kColorMixingParticle, {"contacts", "composeColdOrder"},
+     kContacts | kFlags | kColdOrder, kColors, "even tiles, then odd tiles (beside the velocity chain)"},
+    {"staticPressure", stageStaticPressure, Phase::kSubstep, kStaticPressureParticle, {"ejection"},
+     kContacts | kFlags | kWeights, kStaticPressure, "Jacobi sweeps: tiles by parity, fixed chunks"},
+    {"pressureField", stagePressureField, Phase::kSubstep, 0, {"staticPressure"}, kWeights | kFlags | kStaticPressure,
+     kPressure | kVelocities, "fixed chunks"},
+    {"bodyPressure", stageBodyPressure, Phase::kSubstep, kFeatureBodies, {"pressureField"},
+     kBodyContacts | kPressure | kPositions | kFlags, kVelocities | kBodies, "serial, in contact order"},
+    {"pressureDamping", stagePressureDamping, Phase::kSubstep, 0, {"bodyPressure"}, kContacts | kPressure | kFlags,
+     kVelocities, "even tiles, then odd tiles"},
+    {"bodyDamping", stageBodyDamping, Phase::kSubstep, kFeatureBodies, {"pressureDamping"},
+     kBodyContacts | kPositions | kFlags, kVelocities | kBodies, "serial, in contact order"},
+    {"elastic", stageElastic, Phase::kSubstep, kElasticParticle, {"bodyDamping"}, kPairsTriads | kPositions,
+     kVelocities, "serial, in creation order"},
+    {"spring", stageSpring, Phase::kSubstep, kSpringParticle, {"elastic"}, kPairsTriads | kPositions, kVelocities,
+     "serial, in creation order"},
+    {"wall", stageWall, Phase::kSubstep, kWallParticle, {"spring"}, kFlags, kVelocities, "fixed chunks"},
+    {"limitVelocity", stageLimitVelocity, Phase::kSubstep, kSeparateLimitFeatures, {"wall"}, kVelocities,
+     kVelocities, "fixed chunks"},
+    {"bodyCollision", stageBodyCollision, Phase::kSubstep, kFeatureBodies, {"limitVelocity"},
+     kKeys | kPositions | kFlags | kBodies, kVelocities | kBodies, "rays: one task per fixture child"},
+    {"rigid", stageRigid, Phase::kSubstep, kFeatureRigidGroups, {"bodyCollision"}, kGroupData | kFlags | kPositions,
+     kVelocities, "fixed chunks; per-group sums folded in chunk order"},
+    {"integrate", stageIntegrate, Phase::kSubstep, 0, {"rigid"}, kVelocities, kPositions | kVelocities,
+     "fixed chunks"},
+    {"reorderCold", stageReorderCold, Phase::kStepEnd, 0, {}, kColdOrder,
+     kColdArrays | kColors | kGroupData | kHandles, "fixed chunks"},
+};
+
+inline constexpr std::size_t kStageCount = std::size(kStages);
+
+/// Index of the stage named `name` in kStages, or kStageCount.
+constexpr std::size_t stageIndex(std::string_view name) {
+  for (std::size_t i = 0; i < kStageCount; ++i)
+    if (kStages[i].name == name) return i;
+  return kStageCount;
+}
+
+/// True when the scene's features include one the stage needs (or it needs none).
+constexpr bool stageNeeded(std::size_t stage, std::uint32_t features) {
+  const std::uint32_t need = kStages[stage].features;
+  return need == 0 || (features & need) != 0;
+}
+
+// Every stage waits only for stages of its own phase listed before it: the graph has no
+// cycle and the table's order is a valid serial order.
+static_assert(
+    [] {
+      for (std::size_t i = 0; i < kStageCount; ++i) {
+        for (std::size_t k = 0; k < kStages[i].after.size(); ++k) {
+          if (kStages[i].after[k].empty()) continue;
+          const std::size_t j = stageIndex(kStages[i].after[k]);
+          if (j >= i || kStages[j].phase != kStages[i].phase) return false;
+        }
+        if (stageIndex(kStages[i].name) != i) return false;  // Names are unique.
+      }
+      return true;
+    }(),
+    "kStages: a stage runs after an earlier stage of its phase, and names are unique");
+
+}  // namespace surge::detail

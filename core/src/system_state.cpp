@@ -1,0 +1,37 @@
+#include "system_state.h"
+
+namespace surge::detail {
+
+SystemState::SystemState(const ParticleSystemDef& d) : def(d), executor(d.threadCount) {
+  for (std::string_view name : stageNames()) profile.stages.push_back({name});
+}
+
+void invalidateCaches(SystemState& s, Change change) {
+  switch (change) {
+    case Change::kParticlesAdded:
+      // The new particles have no sorted key yet, and any of them may be a wall.
+      s.sortCache.invalidate();
+      s.wallWeights.invalidate();
+      break;
+    case Change::kParticlesRemoved:
+      // Compaction moved the survivors: the last sort's keys no longer line up with them.
+      s.sortCache.invalidate();
+      s.wallWeights.invalidate();
+      break;
+    case Change::kPositionsSet:  // A wall may have moved (the sort finds changed keys itself).
+    case Change::kFlagsSet:      // A particle may have become, or stopped being, a wall.
+    case Change::kSettingsSet:   // The radius sets every weight.
+      s.wallWeights.invalidate();
+      break;
+    case Change::kNoWallsThisStep:
+      // The reorder moves staticWeight only in steps with walls.
+      s.wallWeights.invalidate();
+      break;
+    case Change::kNoStaticPressureThisStep:
+      // The reorder moves staticPressure only in steps with the flag.
+      s.staticPressure.invalidate();
+      break;
+  }
+}
+
+}  // namespace surge::detail
