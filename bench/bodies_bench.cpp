@@ -28,13 +28,13 @@ void bodiesStep(benchmark::State& state) {
   std::snprintf(hash, sizeof hash, "state_hash 0x%016" PRIx64,
                 surge::scenes::sceneStateHash(*scene.particles, *scene.world));
   state.SetLabel(hash);
-  std::array<double, surge::kStageCount> stageTotals{};
+  std::vector<double> stageTotals(surge::stageNames().size());
   double particleMs = 0.0;
   std::uint64_t bodyContacts = 0;
   for (auto _ : state) {
     scene.step();
     const surge::StepProfile& p = scene.particles->profile();
-    for (std::size_t s = 0; s < surge::kStageCount; ++s) stageTotals[s] += p.stageMilliseconds[s];
+    for (std::size_t s = 0; s < surge::stageNames().size(); ++s) stageTotals[s] += p.stages[s].milliseconds;
     particleMs += p.totalMilliseconds;
     bodyContacts += p.bodyContactCount;
   }
@@ -44,12 +44,10 @@ void bodiesStep(benchmark::State& state) {
   state.counters["body_contacts"] = static_cast<double>(bodyContacts) / steps;
   state.counters["ms_particle_step"] = particleMs / steps;
   double couplingMs = 0.0;
-  for (std::size_t s = 0; s < surge::kStageCount; ++s) {
-    const auto stage = static_cast<surge::Stage>(s);
-    if (stageTotals[s] > 0.0) state.counters["ms_" + std::string(surge::stageName(stage))] = stageTotals[s] / steps;
-    if (stage == surge::Stage::kBodyContacts || stage == surge::Stage::kBodyPressure ||
-        stage == surge::Stage::kBodyDamping || stage == surge::Stage::kBodyCollision)
-      couplingMs += stageTotals[s];
+  for (std::size_t s = 0; s < surge::stageNames().size(); ++s) {
+    const std::string_view stage = surge::stageNames()[s];
+    if (stageTotals[s] > 0.0) state.counters["ms_" + std::string(stage)] = stageTotals[s] / steps;
+    if (stage.starts_with("body")) couplingMs += stageTotals[s];
   }
   state.counters["ms_body_coupling"] = couplingMs / steps;
 }
