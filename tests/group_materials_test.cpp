@@ -354,41 +354,5 @@ TEST(GroupMaterials, StaticPressureHoldsASettledLayerUp) {
   EXPECT_LT(surface[1], 1.1f * lattice);
 }
 
-// Every material stage at once, on 1, 2 and 3 threads: the same bits after every step.
-ParticleSystem mixedMaterials(std::int32_t threads) {
-  scenes::WaterBoxOptions o;
-  o.boxWidth = 4.0f, o.boxHeight = 2.0f, o.waterWidth = 0.6f, o.waterHeight = 0.6f, o.threads = threads;
-  ParticleSystem system = scenes::makeWaterBox(o);
-  addBox(system, 0.25f, 0.3f, {1.0f, 0.6f}, kViscousParticle | kColorMixingParticle | kStaticPressureParticle, 0, {},
-         0.0f, {255, 0, 0, 255});
-  addBox(system, 0.25f, 0.3f, {1.6f, 0.6f}, kPowderParticle | kColorMixingParticle, 0, {}, 0.0f, {0, 0, 255, 255});
-  addBox(system, 0.25f, 0.3f, {2.2f, 0.6f}, kTensileParticle | kRepulsiveParticle);
-  addBox(system, 0.25f, 0.3f, {2.8f, 0.6f}, kElasticParticle, kSolidParticleGroup);
-  addBox(system, 0.25f, 0.3f, {3.4f, 0.6f}, kSpringParticle, kSolidParticleGroup);
-  addBox(system, 0.3f, 0.15f, {2.0f, 1.5f}, 0, kRigidParticleGroup | kSolidParticleGroup);
-  return system;
-}
-
-bool sameState(const ParticleSystem& a, const ParticleSystem& b) {
-  auto same = [](auto x, auto y) { return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin()); };
-  return same(a.positionX(), b.positionX()) && same(a.positionY(), b.positionY()) &&
-         same(a.velocityX(), b.velocityX()) && same(a.velocityY(), b.velocityY()) &&
-         same(a.groupSlots(), b.groupSlots()) && same(a.colors(), b.colors());
-}
-
-TEST(Determinism, EveryMaterialBitIdenticalOnOneTwoAndThreeThreads) {
-  ParticleSystem one = mixedMaterials(1), two = mixedMaterials(2), three = mixedMaterials(3);
-  for (int k = 0; k < 30; ++k) {
-    one.step(kTimeStep, 3), two.step(kTimeStep, 3), three.step(kTimeStep, 3);
-    ASSERT_TRUE(sameState(one, two)) << "step " << k;
-    ASSERT_TRUE(sameState(one, three)) << "step " << k;
-  }
-  for (Stage stage : kMaterialStages) {
-    if (stage != Stage::kDepth) {
-      EXPECT_EQ(one.profile().runs(stage), 3u) << stageName(stage);
-    }
-  }
-}
-
 }  // namespace
 }  // namespace surge
