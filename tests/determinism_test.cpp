@@ -2,80 +2,32 @@
 // (and with the scalar instead of the SIMD kernels) must give the same bits after every
 // step. Plus a slot-order state hash and a golden hash that pins the model's arithmetic.
 #include <gtest/gtest.h>
-#include <oneapi/tbb/global_control.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <random>
-#include <span>
-#include <sstream>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
-#include "surge/particle_system.h"
-#include "system_state.h"
+#include "state_compare.h"
 #include "state_hash.h"
+#include "surge/particle_system.h"
 #include "water_box.h"
+#include "worker_threads.h"
 
 namespace surge {
 namespace {
 
 constexpr float kTimeStep = 1.0f / 60.0f;
 
-// TBB caps workers process-wide at the hardware concurrency; raise the cap so an 8-thread
-// system really runs on 8 threads even on a small CI machine.
-tbb::global_control allowThreads(int n) {
-  return tbb::global_control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(n));
-}
+using testing::allowThreads;
 
-template <class T>
-bool sameBits(std::span<const T> a, std::span<const T> b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size_bytes()) == 0);
-}
-
-// First index where two float arrays differ in their bits, or -1.
-template <class T>
-std::ptrdiff_t firstDifference(std::span<const T> a, std::span<const T> b) {
-  const std::size_t n = std::min(a.size(), b.size());
-  for (std::size_t i = 0; i < n; ++i)
-    if (std::memcmp(&a[i], &b[i], sizeof(T)) != 0) return static_cast<std::ptrdiff_t>(i);
-  return a.size() == b.size() ? -1 : static_cast<std::ptrdiff_t>(n);
-}
-
-// Compares the whole per-particle state bitwise, in index order (the order itself is part of
-// the state: sorting must be deterministic too). Returns an empty string when identical,
-// otherwise a description of the first difference.
+// The whole state, bitwise (state_compare.h).
 std::string compareStates(const ParticleSystem& a, const ParticleSystem& b) {
-  std::ostringstream out;
-  if (a.particleCount() != b.particleCount()) {
-    out << "particle count " << a.particleCount() << " vs " << b.particleCount();
-    return out.str();
-  }
-  auto check = [&](const char* what, auto sa, auto sb) {
-    if (!out.str().empty() || sameBits(sa, sb)) return;
-    const std::ptrdiff_t i = firstDifference(sa, sb);
-    out << what << " differs first at index " << i;
-    if constexpr (std::is_same_v<typename decltype(sa)::element_type, const float>) {
-      out << ": " << sa[static_cast<std::size_t>(i)] << " vs " << sb[static_cast<std::size_t>(i)] << " (bits "
-          << std::bit_cast<std::uint32_t>(sa[static_cast<std::size_t>(i)]) << " vs "
-          << std::bit_cast<std::uint32_t>(sb[static_cast<std::size_t>(i)]) << ")";
-    }
-  };
-  check("positionX", a.positionX(), b.positionX());
-  check("positionY", a.positionY(), b.positionY());
-  check("velocityX", a.velocityX(), b.velocityX());
-  check("velocityY", a.velocityY(), b.velocityY());
-  check("weight", a.weights(), b.weights());
-  check("flags", a.flags(), b.flags());
-  check("slot", std::span<const std::uint32_t>(a.state().particles.slot.span()),
-        std::span<const std::uint32_t>(b.state().particles.slot.span()));
-  return out.str();
+  return testing::firstStateDifference(a, b);
 }
 
 // The state hash is tools/scenes/state_hash.h's (slot order, so independent of the
@@ -138,8 +90,10 @@ TEST(Determinism, WaterBoxBitIdenticalOnOneTwoThreeAndEightThreads) {
   }
   ASSERT_GT(systems[0].particleCount(), 2500u);  // ~1000 water + ~1650 wall particles.
   stepSideBySide(systems, names, 40, 2);
-  // The scene did something: several tiles (so parity scheduling really ran in parallel)
-  // and many contacts.
+  // The scene did something: many contacts, in two tiles or more, which the contact search
+  // takes as one task each. Each parity phase of the tile loops then holds one tile and the
+  // per-particle loops one chunk, so those run inline here: material_determinism_test.cpp
+  // has the scene on which they run in parallel.
   EXPECT_GE(systems[0].profile().tileCount, 2u);
   EXPECT_GT(systems[0].profile().contactCount, systems[0].particleCount());
 }
@@ -194,22 +148,49 @@ TEST(Determinism, StateHashEqualForAllThreadCountsAfter100Steps) {
   for (std::size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[k], hashes[0]) << "thread count index " << k;
 }
 
-// The hash must see positions, velocities and handle identity (else the tests above and the
-// golden below could pass vacuously).
-TEST(Determinism, StateHashSeesEveryComponent) {
+// The state hash covers each particle's position and velocity and which handle (slot and
+// generation) holds them: a change to any one of these must change it, or the hash
+// comparisons above and the goldens below could pass vacuously. It does not cover flags,
+// colours, lifetimes or groups; the side-by-side tests compare those bitwise.
+TEST(Determinism, StateHashSeesPositionsVelocitiesAndHandles) {
   ParticleSystem system = randomVelocityScene(1, 64, 0.5f);
   system.step(kTimeStep, 1);
   const std::uint64_t base = stateHash(system);
-  const ParticleHandle h = system.handleAt(5);
+  const ParticleHandle h = system.handleAt(5), other = system.handleAt(40);
   const Vec2 p = system.position(h), v = system.velocity(h);
-  system.setPosition(h, {std::nextafter(p.x, 1e9f), p.y});
-  EXPECT_NE(stateHash(system), base);
-  system.setPosition(h, p);
-  EXPECT_EQ(stateHash(system), base);
-  system.setVelocity(h, {v.x, std::nextafter(v.y, 1e9f)});
-  EXPECT_NE(stateHash(system), base);
-  system.setVelocity(h, v);
-  EXPECT_EQ(stateHash(system), base);
+  auto put = [&](ParticleHandle handle, Vec2 position, Vec2 velocity) {
+    system.setPosition(handle, position);
+    system.setVelocity(handle, velocity);
+  };
+  // Each component by one ulp, and back.
+  for (int component = 0; component < 4; ++component) {
+    Vec2 state[2] = {p, v};
+    float& value =
+        component < 2 ? (component == 0 ? state[0].x : state[0].y) : (component == 2 ? state[1].x : state[1].y);
+    value = std::nextafter(value, 1e9f);
+    put(h, state[0], state[1]);
+    EXPECT_NE(stateHash(system), base) << "component " << component << " of (x, y, vx, vy)";
+    put(h, p, v);
+    EXPECT_EQ(stateHash(system), base);
+  }
+  // Two particles trade states: the same positions and velocities, held by other handles.
+  const Vec2 po = system.position(other), vo = system.velocity(other);
+  put(h, po, vo);
+  put(other, p, v);
+  EXPECT_NE(stateHash(system), base) << "the hash does not see which handle holds which state";
+  put(h, p, v);
+  put(other, po, vo);
+  ASSERT_EQ(stateHash(system), base);
+  // The particle removed and made again with the same state: it takes back its slot (the
+  // most recently freed) with the next generation, and nothing else the hash covers changes.
+  ASSERT_EQ(system.destroyParticlesInShape(Shape::circle(p, 1e-4f), Transform{}), 1u);
+  ParticleDef again;
+  again.position = p;
+  again.velocity = v;
+  const ParticleHandle reborn = system.createParticle(again);
+  ASSERT_EQ(reborn.slot, h.slot);
+  ASSERT_NE(reborn.generation, h.generation);
+  EXPECT_NE(stateHash(system), base) << "the hash does not see the handle's generation";
 }
 
 // A fixed small scene built without random-number distributions (whose output is
@@ -282,7 +263,7 @@ constexpr std::uint64_t kGoldenHashTiled = 0x0ac5405da2e4c110ull;
 
 std::uint64_t tiledGoldenRun(std::int32_t threads, bool simd) {
   ParticleSystem system = waterBox(threads, 6000);
-  system.state().useSimd = simd && system.state().useSimd;
+  system.setSimdEnabled(simd);
   std::uint32_t incrementalSorts = 0;
   for (int step = 0; step < 40; ++step) {
     system.step(kTimeStep, 3);
@@ -300,29 +281,29 @@ TEST(Determinism, GoldenHashOverSeveralTiles) {
   for (std::int32_t threads : {1, 3}) {
     for (bool simd : {true, false}) {
       const std::uint64_t measured = tiledGoldenRun(threads, simd);
-      EXPECT_EQ(measured, kGoldenHashTiled) << "threads " << threads << (simd ? " simd" : " scalar") << ", measured 0x"
-                                            << std::hex << measured << "ull";
+      EXPECT_EQ(measured, kGoldenHashTiled)
+          << "threads " << threads << (simd ? " simd" : " scalar") << ", measured 0x" << std::hex << measured << "ull";
     }
   }
 }
 
 #if SURGE_SIMD
-// The scalar instantiation of every kernel (state().useSimd = false) gives the same bits as
+// The scalar instantiation of every kernel (setSimdEnabled(false)) gives the same bits as
 // the SIMD one, for the whole step, every step.
 TEST(Determinism, ScalarKernelsMatchSimdKernelsEveryStep) {
   for (int scene = 0; scene < 2; ++scene) {
     std::vector<ParticleSystem> systems;
     systems.push_back(scene == 0 ? waterBox(1) : randomVelocityScene(1));
     systems.push_back(scene == 0 ? waterBox(1) : randomVelocityScene(1));
-    ASSERT_TRUE(systems[0].state().useSimd);
-    systems[1].state().useSimd = false;
+    ASSERT_TRUE(systems[0].simdEnabled());
+    systems[1].setSimdEnabled(false);
     stepSideBySide(systems, {"SIMD", "scalar"}, 30, 2);
   }
 }
 
 TEST(Determinism, GoldenHashWithScalarKernels) {
   ParticleSystem system = goldenScene(1);
-  system.state().useSimd = false;
+  system.setSimdEnabled(false);
   for (int step = 0; step < 60; ++step) system.step(kTimeStep, 3);
   const std::uint64_t measured = stateHash(system);
   EXPECT_EQ(measured, kGoldenHash60Steps) << "measured 0x" << std::hex << measured << "ull";
