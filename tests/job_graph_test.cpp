@@ -3,24 +3,21 @@
 #include "surge/parallel/job_graph.h"
 
 #include <gtest/gtest.h>
-#include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <functional>
-#include <mutex>
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "rendezvous.h"
 #include "surge/parallel/executor.h"
 #include "surge/parallel/parallel_for.h"
+#include "worker_threads.h"
 
 namespace {
 
@@ -29,6 +26,7 @@ using surge::parallel::forEachChunk;
 using surge::parallel::JobGraph;
 using surge::parallel::reduceChunks;
 
+using surge::testing::allowThreads;
 using surge::testing::Rendezvous;
 
 /// Records, per job and per run, when it started and ended on one shared clock
@@ -65,7 +63,7 @@ TEST(JobGraph, ChainRunsInOrder) {
 
 TEST(JobGraph, DiamondRespectsAllEdgesOverManyRuns) {
   // Let the 4-thread executor really get its threads on a small machine.
-  tbb::global_control allowThreads(tbb::global_control::max_allowed_parallelism, 4);
+  const auto control = allowThreads(4);
   for (int threads : {1, 2, 4}) {
     Executor executor(threads);
     Timeline timeline(4);
@@ -91,7 +89,9 @@ TEST(JobGraph, DiamondRespectsAllEdgesOverManyRuns) {
 }
 
 TEST(JobGraph, IndependentJobsRunConcurrently) {
-  // Each job waits for the other: only possible if both run at the same time.
+  // Each job waits for the other: only possible if both run at the same time. The second
+  // thread exists even on one CPU (worker_threads.h).
+  const auto control = allowThreads(2);
   Executor executor(2);
   Rendezvous rendezvous(2);
   std::atomic<int> met{0};
@@ -170,40 +170,55 @@ TEST(JobGraph, EmptyGraphRuns) {
 }
 
 TEST(JobGraph, ExceptionPropagatesAndTheGraphRunsCorrectlyAfterwards) {
-  // first -> failing -> last, plus first -> last. When `failing` throws, `last`
-  // has already heard from `first`; unless that partial count is cleared, the
-  // next run would start `last` as soon as `first` ends, while `failing` sleeps.
-  Executor executor(2);
-  Timeline timeline(3);
-  std::atomic<bool> shouldThrow{true};
-  JobGraph graph;
-  const auto first = graph.add("first", timeline.job(0));
-  const auto failing = graph.add("failing", [&] {
-    if (shouldThrow.load()) throw std::runtime_error("job failed");
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    timeline.job(1)();
-  });
-  const auto last = graph.add("last", timeline.job(2));
-  graph.depend(failing, first);
-  graph.depend(last, failing);
-  graph.depend(last, first);
+  // first -> failing -> last, plus first -> last. When `failing` throws, `last` has already
+  // heard from `first`; unless that partial count is cleared, the next run makes `last`
+  // ready as soon as `first` ends, together with `failing`. On one thread two ready jobs run
+  // one after the other in an order set by the order of the edges, so the graph is built
+  // both ways round (`failing` added before `last`, and after): in one of them a premature
+  // `last` runs before `failing`, with no timing involved. Two threads run it too.
+  for (int threads : {1, 2}) {
+    for (bool failingAddedFirst : {true, false}) {
+      SCOPED_TRACE("threads " + std::to_string(threads) +
+                   (failingAddedFirst ? ", failing added first" : ", last added first"));
+      Executor executor(threads);
+      Timeline timeline(3);
+      std::atomic<bool> shouldThrow{true};
+      JobGraph graph;
+      const auto failingJob = [&] {
+        if (shouldThrow.load()) throw std::runtime_error("job failed");
+        timeline.job(1)();
+      };
+      const auto first = graph.add("first", timeline.job(0));
+      JobGraph::JobId failing = 0, last = 0;
+      if (failingAddedFirst) {
+        failing = graph.add("failing", failingJob);
+        last = graph.add("last", timeline.job(2));
+      } else {
+        last = graph.add("last", timeline.job(2));
+        failing = graph.add("failing", failingJob);
+      }
+      graph.depend(failing, first);
+      graph.depend(last, failing);
+      graph.depend(last, first);
 
-  try {
-    graph.run(executor);
-    FAIL() << "run() should have thrown";
-  } catch (const std::runtime_error& error) {
-    EXPECT_STREQ(error.what(), "job failed");
-  }
-  EXPECT_EQ(timeline.runs[0].load(), 1);
-  EXPECT_EQ(timeline.runs[2].load(), 0);  // downstream of the failure: skipped
+      try {
+        graph.run(executor);
+        FAIL() << "run() should have thrown";
+      } catch (const std::runtime_error& error) {
+        EXPECT_STREQ(error.what(), "job failed");
+      }
+      EXPECT_EQ(timeline.runs[0].load(), 1);
+      EXPECT_EQ(timeline.runs[2].load(), 0);  // downstream of the failure: skipped
 
-  shouldThrow.store(false);
-  for (int run = 1; run <= 3; ++run) {
-    graph.run(executor);
-    EXPECT_TRUE(timeline.before(first, failing));
-    EXPECT_TRUE(timeline.before(failing, last)) << "run " << run;
-    EXPECT_EQ(timeline.runs[1].load(), run);
-    EXPECT_EQ(timeline.runs[2].load(), run);
+      shouldThrow.store(false);
+      for (int run = 1; run <= 3; ++run) {
+        graph.run(executor);
+        EXPECT_TRUE(timeline.before(0, 1));  // The timeline's ids: first, failing, last.
+        EXPECT_TRUE(timeline.before(1, 2)) << "run " << run;
+        EXPECT_EQ(timeline.runs[1].load(), run);
+        EXPECT_EQ(timeline.runs[2].load(), run);
+      }
+    }
   }
 }
 

@@ -3,7 +3,6 @@
 #include "surge/parallel/parallel_for.h"
 
 #include <gtest/gtest.h>
-#include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
@@ -11,10 +10,8 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdint>
 #include <cstring>
-#include <mutex>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -22,6 +19,7 @@
 
 #include "rendezvous.h"
 #include "surge/parallel/executor.h"
+#include "worker_threads.h"
 
 namespace {
 
@@ -31,6 +29,7 @@ using surge::parallel::forEachChunk;
 using surge::parallel::forEachTask;
 using surge::parallel::reduceChunks;
 
+using surge::testing::allowThreads;
 using surge::testing::Rendezvous;
 
 TEST(Executor, RejectsThreadCountsOutOfRange) {
@@ -152,7 +151,9 @@ TEST(ForEachTask, CallsEveryTaskOnce) {
 }
 
 TEST(ForEachTask, TasksRunConcurrently) {
-  // Two tasks that each wait for the other only both succeed if they overlap.
+  // Two tasks that each wait for the other only both succeed if they overlap. The second
+  // thread exists even on one CPU (worker_threads.h).
+  const auto control = allowThreads(2);
   Executor executor(2);
   Rendezvous rendezvous(2);
   std::atomic<int> met{0};
@@ -185,7 +186,8 @@ bool waitRelaxed(const std::atomic<int>& flag, std::chrono::milliseconds timeout
 
 /// Runs a two-task loop from a frame 64 KB deep, so TBB's wait object lies inside the
 /// region scribbleStack writes later. The task on the worker sleeps after the two meet, so
-/// the worker finishes last and reads the wait object. True if the tasks met.
+/// the worker finishes last and reads the wait object (a pause, not a rendezvous: nothing
+/// the caller's task can signal comes after its own end inside TBB). True if the tasks met.
 [[gnu::noinline]] bool loopFinishedByTheWorker(std::thread::id caller) {
   volatile char depth[64 * 1024];
   depth[0] = 0;
@@ -207,6 +209,7 @@ bool waitRelaxed(const std::atomic<int>& flag, std::chrono::milliseconds timeout
 }
 
 TEST(ForEachChunk, CallerMayReuseItsStackAfterAWorkerFinishedTheLoop) {
+  const auto control = allowThreads(2);
   Executor executor(2);
   bool twoThreads = false, workerFlooded = false, floodWritten = false, scribbled = false;
   executor.run([&] {
@@ -238,7 +241,7 @@ TEST(ForEachChunk, CallerMayReuseItsStackAfterAWorkerFinishedTheLoop) {
 }
 
 TEST(ReduceChunks, FloatSumIsBitwiseIdenticalForAnyThreadCount) {
-  tbb::global_control allowThreads(tbb::global_control::max_allowed_parallelism, 8);
+  const auto control = allowThreads(8);
   // Magnitudes spread over many octaves make float addition visibly order-dependent.
   std::mt19937 rng(11);
   std::vector<float> data(1'000'003);

@@ -6,6 +6,7 @@
 
 #include <oneapi/tbb/global_control.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -22,14 +23,18 @@ inline tbb::global_control allowThreads(int threads) {
 }
 
 /// True if an Executor of `threads` threads really runs that many at once: one task each,
-/// every task waiting (up to `timeout`) until all have started.
+/// every task waiting until all have started, for `timeout` in all (a thread that runs the
+/// tasks one after the other waits once).
 inline bool allThreadsMeet(int threads, std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
   parallel::Executor executor(threads);
   Rendezvous rendezvous(threads);
   std::atomic<int> met{0};
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   executor.run([&] {
     parallel::forEachTask(static_cast<std::size_t>(threads), [&](std::size_t) {
-      if (rendezvous.arriveAndWait(timeout)) met.fetch_add(1);
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (rendezvous.arriveAndWait(std::max(left, std::chrono::milliseconds(0)))) met.fetch_add(1);
     });
   });
   return met.load() == threads;
