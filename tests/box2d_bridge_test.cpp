@@ -8,10 +8,8 @@
 // under test; measured figures are printed (and recorded as test properties).
 #include <box2d/box2d.h>
 #include <gtest/gtest.h>
-#include <oneapi/tbb/global_control.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -20,13 +18,14 @@
 #include <memory>
 #include <numbers>
 #include <span>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "state_compare.h"
 #include "surge/box2d/bridge.h"
 #include "surge/error.h"
 #include "surge/particle_system.h"
+#include "worker_threads.h"
 
 namespace surge::box2d {
 namespace {
@@ -516,11 +515,6 @@ TEST(Box2DBridge, KinematicPaddleStirsWithoutLeaks) {
 
 // ---- Determinism ---------------------------------------------------------------------------
 
-// TBB caps workers process-wide at the hardware concurrency; lift the cap for the test.
-tbb::global_control allowThreads(int n) {
-  return tbb::global_control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(n));
-}
-
 // ~5,300 particles (3 tiles) in an edge tank, two dynamic bodies sitting in the surface, one
 // falling onto it, and a kinematic paddle turning in the water.
 Scene deterministicScene(std::int32_t threads) {
@@ -539,53 +533,14 @@ Scene deterministicScene(std::int32_t threads) {
   return scene;
 }
 
-template <class T>
-std::ptrdiff_t firstBitDifference(std::span<const T> a, std::span<const T> b) {
-  if (a.size() != b.size()) return 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::memcmp(&a[i], &b[i], sizeof(T)) != 0) return static_cast<std::ptrdiff_t>(i);
-  return -1;
-}
-
-bool sameBits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
-
-// Empty when both scenes hold the same bits, else the first difference.
+// Empty when both scenes hold the same bits (state_compare.h), else the first difference.
 std::string compareScenes(const Scene& a, const Scene& b) {
-  std::ostringstream out;
-  const ParticleSystem &pa = *a.particles, &pb = *b.particles;
-  if (pa.particleCount() != pb.particleCount()) return "particle counts differ";
-  const std::pair<const char*, std::pair<std::span<const float>, std::span<const float>>> arrays[] = {
-      {"positionX", {pa.positionX(), pb.positionX()}},
-      {"positionY", {pa.positionY(), pb.positionY()}},
-      {"velocityX", {pa.velocityX(), pb.velocityX()}},
-      {"velocityY", {pa.velocityY(), pb.velocityY()}}};
-  for (const auto& [name, spans] : arrays) {
-    const std::ptrdiff_t i = firstBitDifference(spans.first, spans.second);
-    if (i >= 0) {
-      out << name << " differs at index " << i << ": " << spans.first[i] << " vs " << spans.second[i];
-      return out.str();
-    }
-  }
-  const b2Body* ba = a.world->GetBodyList();
-  const b2Body* bb = b.world->GetBodyList();
-  for (int k = 0; ba != nullptr && bb != nullptr; ++k, ba = ba->GetNext(), bb = bb->GetNext()) {
-    const float fa[] = {ba->GetPosition().x,       ba->GetPosition().y,       ba->GetAngle(),
-                        ba->GetLinearVelocity().x, ba->GetLinearVelocity().y, ba->GetAngularVelocity()};
-    const float fb[] = {bb->GetPosition().x,       bb->GetPosition().y,       bb->GetAngle(),
-                        bb->GetLinearVelocity().x, bb->GetLinearVelocity().y, bb->GetAngularVelocity()};
-    for (int f = 0; f < 6; ++f) {
-      if (!sameBits(fa[f], fb[f])) {
-        out << "body " << k << " field " << f << " (x, y, angle, vx, vy, w): " << fa[f] << " vs " << fb[f];
-        return out.str();
-      }
-    }
-  }
-  if ((ba == nullptr) != (bb == nullptr)) return "body counts differ";
-  return {};
+  const std::string particles = testing::firstStateDifference(*a.particles, *b.particles);
+  return particles.empty() ? testing::firstBodyDifference(*a.world, *b.world) : particles;
 }
 
 TEST(Box2DBridge, DeterministicAcrossThreadCounts) {
-  const auto control = allowThreads(3);
+  const auto control = testing::allowThreads(3);
   std::vector<Scene> scenes;
   for (std::int32_t threads : {1, 2, 3}) scenes.push_back(deterministicScene(threads));
   ASSERT_GT(scenes[0].particles->particleCount(), 5000u);
