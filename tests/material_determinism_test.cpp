@@ -103,6 +103,7 @@ MixedScene mixedScene(std::int32_t threads, bool simd) {
   struct Column {
     std::uint32_t flags, groupFlags;
     Color color;
+    float lifetime = 0.0f;
   };
   const Column columns[] = {
       {kViscousParticle | kColorMixingParticle | kStaticPressureParticle, 0, {255, 0, 0, 255}},
@@ -113,7 +114,7 @@ MixedScene mixedScene(std::int32_t threads, bool simd) {
       {kSpringParticle, kSolidParticleGroup, {128, 0, 0, 255}},
       {0, kRigidParticleGroup | kSolidParticleGroup, {0, 128, 0, 255}},
       {0, kRigidParticleGroup, {0, 0, 128, 255}},
-      {0, 0, {9, 9, 9, 255}},  // Lifetime: gone at step 18.
+      {0, 0, {9, 9, 9, 255}, 0.3f},  // Gone at step 18.
       {kElasticParticle | kViscousParticle | kColorMixingParticle, 0, {128, 128, 0, 255}},
       {kTensileParticle | kPowderParticle, 0, {0, 128, 128, 255}},
       {kSpringParticle | kStaticPressureParticle, 0, {128, 0, 128, 255}},
@@ -128,8 +129,8 @@ MixedScene mixedScene(std::int32_t threads, bool simd) {
     if (c.flags == kRepulsiveParticle) {
       addBlock(p, {x + 0.475f, y}, 0.075f, halfDepth, c.flags, 0, c.color);
       addBlock(p, {x + 0.625f, y}, 0.075f, halfDepth, c.flags, 0, {255, 128, 0, 255});
-    } else if (c.color == Color{9, 9, 9, 255}) {
-      scene.lifetime = addBlock(p, {x + 0.55f, y}, 0.15f, halfDepth, 0, 0, c.color, 0.3f, 7);
+    } else if (c.lifetime > 0.0f) {
+      scene.lifetime = addBlock(p, {x + 0.55f, y}, 0.15f, halfDepth, c.flags, c.groupFlags, c.color, c.lifetime, 7);
     } else {
       const GroupHandle g = addBlock(p, {x + 0.55f, y}, 0.15f, halfDepth, c.flags, c.groupFlags, c.color);
       if (c.flags == kTensileParticle) scene.tensile = g;
@@ -167,7 +168,7 @@ MixedScene mixedScene(std::int32_t threads, bool simd) {
   b2PolygonShape obstacle;
   obstacle.SetAsBox(0.3f, 0.3f);
   addBody(world, b2_staticBody, {2.0f, 0.6f}, obstacle, 0.0f, 5);
-  // The water where the obstacle stands, and a diameter around it.
+  // No particles where the obstacle stands, nor within a diameter of it.
   p.destroyParticlesInShape(Shape::box(0.3f + 2.0f * kRadius, 0.3f + 2.0f * kRadius, {2.0f, 0.6f}), Transform{});
   for (std::uint32_t index = 0; index < p.particleCount(); index += 97)
     if (p.flags()[index] == 0) scene.recoloured.push_back(p.handleAt(index));
