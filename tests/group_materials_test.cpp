@@ -218,8 +218,22 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> pairHandles(const ParticleSyst
   return out;
 }
 
+// Mean |length - rest length| / rest length of the spring pairs, as the buffers are now.
+double meanSpringStrain(const ParticleSystem& system) {
+  const auto pairs = system.pairs();
+  double sum = 0;
+  for (std::size_t k = 0; k < pairs.a.size(); ++k) {
+    const double len = std::hypot(system.positionX()[pairs.a[k]] - system.positionX()[pairs.b[k]],
+                                  system.positionY()[pairs.a[k]] - system.positionY()[pairs.b[k]]);
+    sum += std::abs(len - pairs.restLength[k]) / pairs.restLength[k];
+  }
+  return sum / static_cast<double>(pairs.a.size());
+}
+
 // Axis-neighbour springs have no shear stiffness, so a spring block sags (as LiquidFun's
-// does) but holds together where the same water block spreads over the floor.
+// does) but holds together where the same water block spreads over the floor. Its width is
+// set more by the sagging than by the springs' strength; their lengths show the strength:
+// the mean strain grows about as 1 / springStrength (4.9% at the default, 25% at a tenth).
 TEST(GroupMaterials, SpringPairsFollowTheirParticlesAndKeepTheirLength) {
   float width[2];
   for (int spring = 0; spring < 2; ++spring) {
@@ -236,8 +250,11 @@ TEST(GroupMaterials, SpringPairsFollowTheirParticlesAndKeepTheirLength) {
     EXPECT_EQ(system.pairs().a.size(), spring ? close : 0u);
     for (int k = 0; k < 120; ++k) system.step(kTimeStep, 3);
     width[spring] = groupWidth(system, g);
+    if (spring) {
+      EXPECT_LT(meanSpringStrain(system), 0.1);
+    }
   }
-  EXPECT_LT(width[1], 0.7f * width[0]);
+  EXPECT_LT(width[1], 0.5f * width[0]);
 }
 
 TEST(GroupMaterials, SpringPairsFollowTheirParticlesThroughTheSort) {
@@ -309,18 +326,25 @@ TEST(GroupMaterials, ElasticBlockKeepsItsShapeWhereWaterSpreads) {
   EXPECT_GT(width[0], 1.0f);
 }
 
+// How far the front of a collapsing block runs in 0.75 s: viscous water about 60% as far
+// as water (at a fifth of the default strength, 87%).
 TEST(GroupMaterials, ViscousWaterSpreadsSlowerThanWater) {
-  float front[2];
+  float run[2];
   for (int viscous = 0; viscous < 2; ++viscous) {
     scenes::WaterBoxOptions o;
     o.boxWidth = 3.0f, o.boxHeight = 2.0f, o.waterWidth = 0.15f, o.waterHeight = 0.15f;
     ParticleSystem system = scenes::makeWaterBox(o);
     const GroupHandle g = addBox(system, 0.3f, 0.45f, {0.5f, 0.5f}, viscous ? std::uint32_t{kViscousParticle} : 0u);
+    const auto front = [&] {
+      float x = -1e30f;
+      for (ParticleHandle h : system.groupParticles(g)) x = std::max(x, system.position(h).x);
+      return x;
+    };
+    const float start = front();
     for (int k = 0; k < 45; ++k) system.step(kTimeStep, 3);
-    front[viscous] = -1e30f;
-    for (ParticleHandle h : system.groupParticles(g)) front[viscous] = std::max(front[viscous], system.position(h).x);
+    run[viscous] = front() - start;
   }
-  EXPECT_LT(front[1], front[0] - 0.05f);
+  EXPECT_LT(run[1], 0.7f * run[0]);
 }
 
 // 99th percentile of the heights of a group's particles.
