@@ -1,6 +1,7 @@
 // surge::box2d::Bridge against physics: Archimedes (a body of half the fluid's density floats
-// with its centre at the surface, a dense one sinks), momentum exchanged between particles
-// and bodies, a falling body slowed by the water it displaces, continuous collision for a
+// with its centre at the surface, a dense one sinks, a light square turns upright), linear
+// and angular momentum exchanged between particles and bodies (an off-centre hit spins the
+// body), a falling body slowed by the water it displaces, continuous collision for a
 // fast body, no particle escaping at one-second steps (LiquidFun's confinement test) nor
 // from a tank stirred by a kinematic paddle, bit-identical results on any thread count, and
 // refusal of a non-finite body.
@@ -317,11 +318,31 @@ FloatResult floatBody(bool circle, double densityRatio, float absoluteDensity = 
   return result;
 }
 
+// Archimedes: how far (in body sizes) the centre of a body floating with `fraction` of its
+// area under the waterline stands above it: a square upright, or a circle (whose
+// submerged segment below a line h under the centre has area R^2 acos(h/R) - h sqrt(R^2 - h^2)).
+double archimedesOffset(bool circle, double fraction) {
+  if (!circle) return 0.5 - fraction;
+  const double r = 0.5;  // In body sizes.
+  double lo = -r, hi = r;
+  for (int k = 0; k < 60; ++k) {
+    const double h = 0.5 * (lo + hi);
+    const double area = r * r * std::acos(h / r) - h * std::sqrt(r * r - h * h);
+    (area > fraction * std::numbers::pi * r * r ? lo : hi) = h;
+  }
+  return 0.5 * (lo + hi);
+}
+
 TEST(Box2DBridge, BuoyancyHalfDensityFloatsHalfSubmerged) {
   // Archimedes: a body of half the fluid's density floats with half its area submerged.
   // For a centrally symmetric body (square at any tilt, circle) the waterline then passes
   // through its centre. The fluid density is the settled water's own mass per area (the
-  // particle water is compressible: it settles ~40% denser than ParticleSystemDef::density).
+  // particle water is compressible: it settles ~40% denser than ParticleSystemDef::density),
+  // taken up to the top particles' centres; the fluid's surface is somewhere between those
+  // centres and a radius above them, so the body's centre must be in that band above the
+  // waterline Archimedes gives (with 0.02 body sizes to spare). A buoyant force 15% off
+  // moves it out of the band.
+  const double band = kRadius / kBodySize, spare = 0.02;
   for (bool circle : {false, true}) {
     const char* name = circle ? "circle" : "box";
     SCOPED_TRACE(name);
@@ -330,17 +351,48 @@ TEST(Box2DBridge, BuoyancyHalfDensityFloatsHalfSubmerged) {
     report(std::string(name) + " density 0.5 * fluid: (centre - surface) / size", half.offset);
     report(std::string(name) + " density 0.5 * fluid: angle (rad)", half.tilt);
     EXPECT_GT(half.fluidDensity, 1.0);  // Denser than the lattice it started on, not thinner.
-    EXPECT_LT(std::abs(half.offset), 0.1) << "body centre " << half.offset << " body sizes from the surface";
+    EXPECT_GT(half.offset, -spare) << "body centre " << half.offset << " body sizes from the surface";
+    EXPECT_LT(half.offset, band + spare) << "body centre " << half.offset << " body sizes from the surface";
     EXPECT_LT(std::abs(half.drift), 1.0) << "the body drifted " << half.drift << " body sizes";
 
     // The nominal density 0.5 kg/m^2 (half of ParticleSystemDef::density, ~0.35 of the
-    // settled water): it must float higher than the half-density body. Its offset is a
-    // measured figure (LiquidFun: 0.3 body sizes above in its bodies scene).
+    // settled water) floats higher (LiquidFun: 0.3 body sizes above in its bodies scene).
     const FloatResult nominal = floatBody(circle, 0.0, 0.5f);
+    const double expected = archimedesOffset(circle, 0.5 / nominal.fluidDensity);
     report(std::string(name) + " density 0.5 kg/m^2: (centre - surface) / size", nominal.offset);
-    EXPECT_GT(nominal.offset, half.offset);
-    EXPECT_LT(nominal.offset, 0.5);  // Floats in the water, not on top of it.
+    report(std::string(name) + " density 0.5 kg/m^2: Archimedes' (centre - waterline) / size", expected);
+    if (circle) {
+      EXPECT_GT(nominal.offset, expected - spare);
+      EXPECT_LT(nominal.offset, expected + band + spare);
+      // Every contact pushes along a normal through a circle's centre: no torque.
+      EXPECT_LT(std::abs(half.tilt), 1e-3);
+      EXPECT_LT(std::abs(nominal.tilt), 1e-3);
+    } else {
+      // The square turns (upright it is unstable between density ratios 0.21 and 0.79, see
+      // LightBoxTurnsUpright), which changes its waterline: only the rise is bounded.
+      EXPECT_GT(nominal.offset - half.offset, 0.5 * expected);
+      EXPECT_LT(nominal.offset, 0.5);  // Floats in the water, not on top of it.
+    }
   }
+}
+
+// Metacentric stability: a floating square of density ratio s is stable upright when its
+// metacentre is above its centre of mass, s / 2 + 1 / (12 s) > 1 / 2, that is s below
+// (3 - sqrt(3)) / 6 = 0.21 (or above 0.79). At 0.15, let down tilted by 0.3 rad, the
+// water turns it back upright; water that could not turn it would leave it at 0.3.
+TEST(Box2DBridge, LightBoxTurnsUpright) {
+  double fluidDensity = 0;
+  Scene scene = settledTank(1.0f, 3.0f, &fluidDensity);
+  const float x0 = 0.5f * kTankWidth, tilt = 0.3f;
+  const double surface0 = surfaceHeight(*scene.particles, x0, 0.0f, 0.0f, kTankWidth);
+  // The lowest corner a particle radius above the particle centres.
+  const float corner = 0.5f * kBodySize * (std::cos(tilt) + std::sin(tilt));
+  b2Body* body = addBody(*scene.world, b2_dynamicBody, {x0, static_cast<float>(surface0) + corner + kRadius},
+                         boxShape(0.5f * kBodySize, 0.5f * kBodySize), static_cast<float>(0.15 * fluidDensity));
+  body->SetTransform(body->GetPosition(), tilt);
+  for (int k = 0; k < 180; ++k) scene.step();
+  report("light box (density 0.15 * fluid), let down at 0.3 rad: angle after 3 s (rad)", body->GetAngle());
+  EXPECT_LT(std::abs(body->GetAngle()), 0.5 * tilt);
 }
 
 TEST(Box2DBridge, DenseBodySinks) {
@@ -388,8 +440,58 @@ TEST(Box2DBridge, TwoWayMomentumConservedInZeroGravity) {
   report("momentum: worst relative error over 60 steps", worst);
   report("momentum: body x momentum / initial", bodyShare);
   report("momentum: particle x momentum / initial total", particleShare);
-  EXPECT_LT(bodyShare, 0.8);      // The body did slow down ...
-  EXPECT_GT(particleShare, 0.2);  // ... and the water took it up.
+  // Without the coupling the body would keep all of it; a perfectly inelastic
+  // collision would leave it M / (M + m_water) = 0.1.
+  EXPECT_LT(bodyShare, 0.4);      // The body did slow down ...
+  EXPECT_GT(particleShare, 0.6);  // ... and the water took it up.
+}
+
+// An off-centre hit: a block of water moving at 3 m/s along +x strikes a free box above
+// (below) its centre, so the impulses at the contact points turn the box clockwise
+// (counter-clockwise), the two alike, and a centred hit barely at all. Angular momentum
+// about any point (no gravity, no static body) is conserved: the box's plus the particles'.
+TEST(Box2DBridge, OffCentreHitSpinsTheBodyAndConservesAngularMomentum) {
+  const float offsets[] = {0.15f, 0.0f, -0.15f};
+  double spin[3];
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(offsets[k]);
+    Scene scene = makeScene(0.0f);
+    scene.world->DestroyBody(scene.ground);
+    ParticleSystem& particles = *scene.particles;
+    b2Body* body = addBody(*scene.world, b2_dynamicBody, {0.0f, 0.0f}, boxShape(0.2f, 0.2f), 1.0f);
+    const Shape block = Shape::box(0.15f, 0.1f);
+    ParticleGroupDef group;
+    group.shape = &block;
+    group.position = {-0.5f, offsets[k]};
+    group.linearVelocity = {3.0f, 0.0f};
+    particles.createGroup(group);
+    const double m = particleMass(particles);
+    auto angularMomentum = [&] {
+      double l = 0;
+      const auto x = particles.positionX(), y = particles.positionY();
+      const auto vx = particles.velocityX(), vy = particles.velocityY();
+      for (std::size_t i = 0; i < x.size(); ++i) l += m * (double{x[i]} * vy[i] - double{y[i]} * vx[i]);
+      const b2Vec2 c = body->GetWorldCenter(), v = body->GetLinearVelocity();
+      return l + body->GetInertia() * body->GetAngularVelocity() +
+             body->GetMass() * (double{c.x} * v.y - double{c.y} * v.x);
+    };
+    // Scale: the block's momentum times the box's half size.
+    const double scale = particleMomentum(particles).x * 0.2, l0 = angularMomentum();
+    double worst = 0;
+    for (int step = 0; step < 30; ++step) {
+      scene.step();
+      worst = std::max(worst, std::abs(angularMomentum() - l0) / scale);
+    }
+    spin[k] = body->GetAngularVelocity();
+    report("off-centre hit at " + std::to_string(offsets[k]) + " m: angular velocity (rad/s)", spin[k]);
+    report("off-centre hit at " + std::to_string(offsets[k]) + " m: worst angular momentum error / scale", worst);
+    EXPECT_LT(worst, 1e-4);
+    EXPECT_GT(body->GetLinearVelocity().x, 0.5f) << "the water did not hit the box";
+  }
+  EXPECT_LT(spin[0], -1.0) << "a hit above the centre turns the box clockwise";
+  EXPECT_GT(spin[2], 1.0) << "a hit below the centre turns it counter-clockwise";
+  EXPECT_NEAR(spin[2], -spin[0], 0.1 * std::abs(spin[0]));
+  EXPECT_LT(std::abs(spin[1]), 0.05 * std::abs(spin[0]));
 }
 
 // ---- A body dropped into water -------------------------------------------------------------
@@ -440,11 +542,12 @@ TEST(Box2DBridge, DroppedBoxSlowsAndWaterRises) {
   report("dropped box: highest rise of the water beside it, over the undisturbed tank (diameters)", rise / kDiameter);
   report("dropped box: largest extra upward momentum of the water beside it / box momentum at entry",
          push / bodyMomentum);
-  EXPECT_LT(ratio, 0.8);
-  // The box's 0.25 m^2 spread over the 3 m of water beside it would lift it 0.8 diameters;
-  // ask for half of that.
-  EXPECT_GT(rise, 0.4 * kDiameter);
-  EXPECT_GT(push, 0.1 * bodyMomentum);
+  // Without the coupling: ratio 1, no rise, no push. The bounds sit half-way between that
+  // and the effect seen (about 0.44, 1.4 D and 0.7).
+  EXPECT_LT(ratio, 0.7);
+  // The box's 0.25 m^2 spread over the 3 m of water beside it would lift it 0.8 diameters.
+  EXPECT_GT(rise, 0.7 * kDiameter);
+  EXPECT_GT(push, 0.35 * bodyMomentum);
 }
 
 // ---- Continuous collision ------------------------------------------------------------------
@@ -509,9 +612,10 @@ TEST(Box2DBridge, KinematicPaddleStirsWithoutLeaks) {
   report("paddle: mean kinetic energy while stirring (J)", meanEnergy);
   EXPECT_EQ(worstOutside, 0u) << "particles left the tank";
   EXPECT_EQ(countOutside(particles, lo, hi, kRadius), 0u);
-  // Peak paddle speed ~4 m/s; the water it drives must hold far more energy than at rest.
+  // Peak paddle speed ~4 m/s: the tank's 4.8 kg of water moving as the paddle does would
+  // hold 0.5 m <v^2> = 19 J on average; a paddle passing through it, what it had at rest.
   EXPECT_GT(meanEnergy, 100.0 * stillEnergy);
-  EXPECT_GT(meanEnergy, 0.05);
+  EXPECT_GT(meanEnergy, 8.0);
 }
 
 // ---- Determinism ---------------------------------------------------------------------------
