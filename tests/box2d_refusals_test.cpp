@@ -175,7 +175,8 @@ TEST(Box2DBridgeRefusals, BadBodiesAndShapesAreRefusedBeforeAnythingChanges) {
     expectRefused([&] { rig.step(); }, refusal.name);
     refusal.repair(rig);
     EXPECT_EQ(stateBits(rig), before) << "the refused step changed the scene";
-    rig.step(), twin.step();
+    EXPECT_NO_THROW(rig.step());
+    twin.step();
     EXPECT_EQ(stateBits(rig), stateBits(twin)) << "the refusal changed what the next step does";
     EXPECT_GT(rig.particles.profile().bodyContactCount, 0u);  // The step did couple the bodies.
   }
