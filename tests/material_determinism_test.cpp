@@ -14,6 +14,7 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "state_compare.h"
@@ -236,10 +237,10 @@ std::string firstDifference(const MixedScene& a, const MixedScene& b) {
   return diff;
 }
 
-constexpr Stage kMaterialStages[] = {
-    Stage::kViscous,      Stage::kRepulsive,      Stage::kPowder,      Stage::kTensile,      Stage::kEjection,
-    Stage::kColorMixing,  Stage::kStaticPressure, Stage::kElastic,     Stage::kSpring,       Stage::kRigid,
-    Stage::kBodyContacts, Stage::kBodyPressure,   Stage::kBodyDamping, Stage::kBodyCollision};
+constexpr std::string_view kMaterialStages[] = {
+    "viscous",      "repulsive",      "powder",      "tensile",      "ejection",
+    "colorMixing",  "staticPressure", "elastic",     "spring",       "rigid",
+    "bodyContacts", "bodyPressure",   "bodyDamping", "bodyCollision"};
 
 TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar) {
   const auto control = testing::allowThreads(7);
@@ -276,7 +277,7 @@ TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar)
     fewestParticles = std::min(fewestParticles, profile.particleCount);
     bodyContacts += profile.bodyContactCount;
     if (step == 1) {
-      EXPECT_EQ(profile.runs(Stage::kDepth), 1u);
+      EXPECT_EQ(profile.runs("depth"), 1u);
     }
   }
   // The loops had several chunks and both parity phases several tiles, in every step.
@@ -284,8 +285,8 @@ TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar)
   EXPECT_GE(fewestTiles, 3u);
   // Every material and body stage ran in the last step, and removal happened.
   const ParticleSystem& reference = *scenes[0].particles;
-  for (Stage stage : kMaterialStages) {
-    EXPECT_EQ(reference.profile().runs(stage), static_cast<std::uint32_t>(kSubsteps)) << stageName(stage);
+  for (std::string_view stage : kMaterialStages) {
+    EXPECT_EQ(reference.profile().runs(stage), static_cast<std::uint32_t>(kSubsteps)) << stage;
   }
   EXPECT_GT(bodyContacts, 0u);
   EXPECT_FALSE(reference.isValid(scenes[0].lifetime)) << "the group whose lifetime ran out is still there";
