@@ -13,7 +13,7 @@
 // spring back it turns stored compression energy into kinetic energy. With 3 substeps the
 // pressure is stiff (it scales with 1/dt^2) and the KE falls every step; with 1 substep the
 // blocks compress deeper and the rebound raises the KE by up to ~0.35% per step. That is the
-// model, not Surge: a double-precision O(n^2) reference of MODEL.md on this exact scene gives
+// model, not Surge: a double-precision O(n^2) reference of LiquidFun's formulas on this exact scene gives
 // +0.37% per step at 1 substep (step 80) and a monotone fall at 3. So the strict step-to-step
 // check runs at 3 substeps and, at 1 substep, with pressureStrength 0 (damping only, which is
 // dissipative by construction: each damping impulse scales the pair's approach speed by

@@ -114,7 +114,7 @@ TEST(BundledScenes, ShowcaseScenesHaveTheirMaterials) {
 }
 
 TEST(BundledScenes, AnchorSizesMatchLiquidFunsCounts) {
-  // ../shared/anchors/liquidfun_scenes.md: dam_break N=10k -> 10,082; bodies -> 30,380 + 40
+  // docs/liquidfun_scenes.md: dam_break N=10k -> 10,082; bodies -> 30,380 + 40
   // bodies; mixed -> 42,802.
   EXPECT_EQ(scenes::loadScene(kSceneDir / "dam_break.json").particles->particleCount(), 10082u);
   const scenes::LoadedScene bodies = scenes::loadScene(kSceneDir / "bodies.json");

@@ -1,5 +1,5 @@
 // Validation against physical data and LiquidFun's measured behaviour
-// (../shared/anchors/liquidfun_scenes.md): the dam-break front and the compression of
+// (docs/liquidfun_scenes.md): the dam-break front and the compression of
 // water at rest. These pin the model's behaviour, including the damping scheme: a
 // simultaneous (Jacobi) damping with LiquidFun's coefficient clumps and fails both.
 

@@ -1,6 +1,6 @@
 #pragma once
 // The particle side of particle-body contacts (LiquidFun's body-contact terms of
-// ComputeWeight, SolvePressure and SolveDamping, ../shared/MODEL.md). Body contacts are few
+// ComputeWeight, SolvePressure and SolveDamping in b2ParticleSystem.cpp). Body contacts are few
 // (the particles touching bodies), so they run on one thread, in contact order: that order
 // fixes the sums on particles and bodies alike.
 

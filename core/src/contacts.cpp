@@ -173,7 +173,8 @@ inline void emitCell(std::uint32_t cellBegin, std::uint32_t cellEnd, std::uint32
   }
 }
 
-// How far ahead the finish pass prefetches its output: 8 lines (measured: 4 and 16 gain less).
+// How far ahead the finish pass prefetches its output, in cache lines (bench/README.md
+// gives the distances tried).
 inline constexpr std::size_t kWritePrefetch = 8 * simd::kPerCacheLine<float>;
 
 // Weight and unit normal of `count` contacts (a multiple of kSolveBatch, with room) from
@@ -195,9 +196,8 @@ inline void finishContacts(std::size_t count, const std::int32_t* inA, const std
   for (std::size_t k = 0; k < count; k += W) {
     if (k % simd::kPerCacheLine<float> == 0) {
       // The output was last touched a substep ago and has left this core's cache: without
-      // the prefetch, each store that starts a line waits for it (measured: the contact
-      // stage 7% slower on the 100k water box). Near a block's end this reaches into the
-      // next block's output, which follows in the same arrays.
+      // the prefetch, each store that starts a line waits for it. Near a block's end this
+      // reaches into the next block's output, which follows in the same arrays.
       const std::size_t ahead = k + kWritePrefetch;
       simd::prefetchForWrite(outA, ahead), simd::prefetchForWrite(outB, ahead), simd::prefetchForWrite(outW, ahead);
       simd::prefetchForWrite(outNx, ahead), simd::prefetchForWrite(outNy, ahead);

@@ -1,6 +1,7 @@
 #pragma once
-// Material forces between particles, LiquidFun's model (../shared/MODEL.md, "Material
-// forces"): viscous, powder, repulsive, surface tension and solid-group ejection.
+// Material forces between particles, LiquidFun's model (b2ParticleSystem's SolveViscous,
+// SolvePowder, SolveRepulsive, SolveTension and SolveSolid): viscous, powder, repulsive,
+// surface tension and solid-group ejection.
 //
 // Each function works on ONE tile's ContactBuffer in the batched solve layout; padding
 // contacts (a == b) are skipped. Velocities change in place in contact-slot order

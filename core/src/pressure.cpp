@@ -99,8 +99,8 @@ inline void addImpulses(typename Lanes::F impulse, typename Lanes::F normalX, ty
   }
 }
 
-// How far ahead the solve's first pass prefetches the contact arrays: 16 lines (measured
-// against none on the 100k water box; 8, 32 and 64 lines gained less in single runs).
+// How far ahead the solve's first pass prefetches the contact arrays, in cache lines
+// (bench/README.md gives the distances tried).
 inline constexpr std::size_t kReadPrefetch = 16 * simd::kPerCacheLine<float>;
 
 template <class Lanes, bool kWalls>
@@ -120,16 +120,14 @@ void solveTyped(const ContactBuffer& contacts, const float* pressure, float* vel
 
   // Pressure: impulses depend only on this substep's pressures. v_a -= f, v_b += f with
   // f = dt / (density D) * w * (h_a + h_b) * n, applied as v_a += (-f). All magnitudes are
-  // computed first, then applied, so no gather waits behind the stores of the batch before
-  // (measured: pressure and damping together 4-14% faster on the 100k water box, in
-  // paired runs on a drifting VM).
+  // computed first, then applied, so no gather waits behind the stores of the batch before.
   magnitudes.resize(n);
   float* magnitude = magnitudes.data();
   const F scale = Lanes::splat(-p.velocityPerPressure);
   for (std::size_t c = 0; c < n; c += W) {
     if (c % simd::kPerCacheLine<float> == 0) {
       // The first pass over this tile's contacts brings in all the arrays the two sweeps
-      // below read, so those find them in cache (measured: pressureDamping 5% faster).
+      // below read, so those find them in cache.
       const std::size_t ahead = c + kReadPrefetch;
       simd::prefetchForRead(ia, ahead), simd::prefetchForRead(ib, ahead), simd::prefetchForRead(w, ahead);
       simd::prefetchForRead(nx, ahead), simd::prefetchForRead(ny, ahead);

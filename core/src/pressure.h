@@ -1,5 +1,6 @@
 #pragma once
-// Pressure and damping, LiquidFun's model (../shared/MODEL.md, docs/architecture.md).
+// Pressure and damping, LiquidFun's model (its b2ParticleSystem::SolvePressure and
+// SolveDamping; docs/architecture.md).
 //
 // Per particle (after all weights are summed): gravity, then the pressure
 //   h_i = min(pressureStrength * p_c * max(0, w_i - w0), 0.25 p_c).

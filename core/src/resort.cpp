@@ -91,8 +91,7 @@ std::size_t copyRun(const std::int32_t* stayKey, const std::int32_t* stayIndex, 
   constexpr std::size_t W = Lanes::width;
   if constexpr (W == 1) {
     // One key at a time, the plain loop is the fast one: runs are long, so its branch is
-    // predicted (measured: the vector form at width 1 made the scalar step's sort slower
-    // than the radix sort).
+    // predicted, where the vector form's bookkeeping costs more than it saves.
     while (s < count && (all || pairBefore(static_cast<std::uint32_t>(stayKey[s]),
                                            static_cast<std::uint32_t>(stayIndex[s]), key, position))) {
       *outKey++ = stayKey[s], *outIndex++ = stayIndex[s], ++s;

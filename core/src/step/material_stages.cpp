@@ -1,6 +1,8 @@
 // Materials: solid groups' depth, the per-material contact lists, the per-contact material
 // forces, colour mixing, elastic triads and springs, and rigid groups.
 
+#include <algorithm>
+
 #include "color_mixing.h"
 #include "material_forces.h"
 #include "pairs_triads.h"
@@ -97,7 +99,8 @@ bool stageTensile(SystemState& s) {
   float* tx = s.tensionX.data();
   float* ty = s.tensionY.data();
   forEachParticleChunk(n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) tx[i] = 0.0f, ty[i] = 0.0f;
+    std::fill(tx + begin, tx + end, 0.0f);
+    std::fill(ty + begin, ty + end, 0.0f);
   });
   forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
     accumulateTension(s.tileContacts[t], p.flags.data(), tx, ty, ContactSelection::of(s.tileMaterials[t].tensile));
