@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -46,7 +47,8 @@ std::array<std::array<bool, kStageCount>, kStageCount> reachability() {
 }
 
 TEST(StageTable, ArchitectureDocShowsTheTable) {
-  const std::string doc = readFile(std::string(SURGE_SOURCE_DIR) + "/docs/architecture.md");
+  const std::string path = std::string(SURGE_SOURCE_DIR) + "/docs/architecture.md";
+  const std::string doc = readFile(path);
   const std::string begin = "<!-- stage-table:begin (tests/stage_table_test.cpp checks it) -->\n";
   const std::string end = "<!-- stage-table:end -->";
   const std::size_t from = doc.find(begin);
@@ -54,8 +56,15 @@ TEST(StageTable, ArchitectureDocShowsTheTable) {
   ASSERT_NE(from, std::string::npos) << "docs/architecture.md lacks the line " << begin;
   ASSERT_NE(to, std::string::npos) << "docs/architecture.md lacks the line " << end;
   const std::string table = doc.substr(from + begin.size(), to - from - begin.size());
-  EXPECT_EQ(table, detail::stageTableMarkdown()) << "Paste this table into docs/architecture.md:\n"
-                                                 << detail::stageTableMarkdown();
+  if (std::getenv("SURGE_UPDATE_DOCS") != nullptr && table != detail::stageTableMarkdown()) {
+    // Rewrites the doc's table from the description, for whoever changed a stage.
+    std::ofstream(path) << doc.substr(0, from + begin.size()) << detail::stageTableMarkdown() << doc.substr(to);
+    GTEST_SKIP() << "docs/architecture.md's stage table rewritten";
+  }
+  EXPECT_EQ(table, detail::stageTableMarkdown())
+      << "docs/architecture.md's stage table is not the description's: run this test with SURGE_UPDATE_DOCS=1 to "
+         "rewrite it, or paste:\n"
+      << detail::stageTableMarkdown();
 }
 
 TEST(StageTable, PrintsTheSubstepGraph) {
