@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "surge/particle_system.h"
+#include "wall_bin.h"
 
 namespace surge {
 namespace {
@@ -40,19 +41,9 @@ GroupHandle addBlock(ParticleSystem& system, float halfWidth, float halfHeight, 
   return system.createGroup(def);
 }
 
-// An open bin of wall particles whose inside is [0, width] x [0, ...): a floor and two sides.
+// An open bin whose inside is [0, width] x [0, height].
 void addBin(ParticleSystem& system, float width, float height) {
-  ParticleGroupDef walls;
-  walls.flags = kWallParticle;
-  walls.stride = kRadius;  // Tighter than the fluid's pitch, so nothing squeezes through.
-  const float t = 4.0f * kRadius;
-  const Shape floor = Shape::box(0.5f * width + t, 0.5f * t, {0.5f * width, -0.5f * t - kRadius});
-  const Shape left = Shape::box(0.5f * t, 0.5f * height, {-0.5f * t - kRadius, 0.5f * height});
-  const Shape right = Shape::box(0.5f * t, 0.5f * height, {width + 0.5f * t + kRadius, 0.5f * height});
-  for (const Shape* shape : {&floor, &left, &right}) {
-    walls.shape = shape;
-    system.createGroup(walls);
-  }
+  testing::addWallBin(system, kRadius, width, height, 4.0f * kRadius);
 }
 
 std::vector<Vec2> positionsOf(const ParticleSystem& system, GroupHandle group) {

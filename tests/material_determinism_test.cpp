@@ -20,6 +20,7 @@
 #include "state_compare.h"
 #include "surge/box2d/bridge.h"
 #include "surge/particle_system.h"
+#include "wall_bin.h"
 #include "worker_threads.h"
 
 namespace surge {
@@ -88,19 +89,8 @@ MixedScene mixedScene(std::int32_t threads, bool simd) {
   ParticleSystem& p = *scene.particles;
   p.setSimdEnabled(simd);
   constexpr float kWidth = 8.4f, kDepth = 2.8f, kWall = 0.1f;
-  {
-    ParticleGroupDef walls;  // Four layers at a pitch of one radius (scenes::makeWaterBox's walls).
-    walls.flags = kWallParticle;
-    walls.stride = kRadius;
-    walls.color = {90, 90, 100, 255};
-    const Shape floor = Shape::box(0.5f * kWidth + kWall, 0.5f * kWall, {0.5f * kWidth, -0.5f * kWall - kRadius});
-    const Shape left = Shape::box(0.5f * kWall, 0.6f * kDepth, {-0.5f * kWall - kRadius, 0.6f * kDepth});
-    const Shape right = Shape::box(0.5f * kWall, 0.6f * kDepth, {kWidth + 0.5f * kWall + kRadius, 0.6f * kDepth});
-    for (const Shape* shape : {&floor, &left, &right}) {
-      walls.shape = shape;
-      p.createGroup(walls);
-    }
-  }
+  // Four layers at a pitch of one radius (scenes::makeWaterBox's walls).
+  testing::addWallBin(p, kRadius, kWidth, 1.2f * kDepth, kWall, {90, 90, 100, 255});
   struct Column {
     std::uint32_t flags, groupFlags;
     Color color;

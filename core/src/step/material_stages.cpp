@@ -30,6 +30,14 @@ MaterialParams materialParams(const SystemState& s) {
 
 bool wallShares(const SystemState& s) { return (s.features & kWallParticle) != 0; }
 
+// kernel(tile's contacts, its listed slots) for every tile, even tiles then odd tiles.
+template <class Kernel>
+void solveListed(SystemState& s, AlignedArray<std::uint32_t> MaterialContacts::*list, Kernel&& kernel) {
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    kernel(s.tileContacts[t], ContactSelection::of(s.tileMaterials[t].*list));
+  });
+}
+
 }  // namespace
 
 // Solid groups that changed get their depth, from this substep's contacts.
@@ -64,9 +72,8 @@ bool stageMaterialContacts(SystemState& s) {
 bool stageViscous(SystemState& s) {
   ParticleStore& p = s.particles;
   const MaterialParams m = materialParams(s);
-  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    solveViscous(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
-                 ContactSelection::of(s.tileMaterials[t].viscous));
+  solveListed(s, &MaterialContacts::viscous, [&](const ContactBuffer& contacts, ContactSelection listed) {
+    solveViscous(contacts, p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s), listed);
   });
   return true;
 }
@@ -74,9 +81,9 @@ bool stageViscous(SystemState& s) {
 bool stageRepulsive(SystemState& s) {
   ParticleStore& p = s.particles;
   const MaterialParams m = materialParams(s);
-  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    solveRepulsive(s.tileContacts[t], p.flags.data(), p.group.data(), p.velocityX.data(), p.velocityY.data(), m,
-                   wallShares(s), ContactSelection::of(s.tileMaterials[t].repulsive));
+  solveListed(s, &MaterialContacts::repulsive, [&](const ContactBuffer& contacts, ContactSelection listed) {
+    solveRepulsive(contacts, p.flags.data(), p.group.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
+                   listed);
   });
   return true;
 }
@@ -84,9 +91,8 @@ bool stageRepulsive(SystemState& s) {
 bool stagePowder(SystemState& s) {
   ParticleStore& p = s.particles;
   const MaterialParams m = materialParams(s);
-  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    solvePowder(s.tileContacts[t], p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
-                ContactSelection::of(s.tileMaterials[t].powder));
+  solveListed(s, &MaterialContacts::powder, [&](const ContactBuffer& contacts, ContactSelection listed) {
+    solvePowder(contacts, p.flags.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s), listed);
   });
   return true;
 }
@@ -102,13 +108,13 @@ bool stageTensile(SystemState& s) {
     std::fill(tx + begin, tx + end, 0.0f);
     std::fill(ty + begin, ty + end, 0.0f);
   });
-  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    accumulateTension(s.tileContacts[t], p.flags.data(), tx, ty, ContactSelection::of(s.tileMaterials[t].tensile));
+  solveListed(s, &MaterialContacts::tensile, [&](const ContactBuffer& contacts, ContactSelection listed) {
+    accumulateTension(contacts, p.flags.data(), tx, ty, listed);
   });
   const MaterialParams m = materialParams(s);
-  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    solveTension(s.tileContacts[t], p.flags.data(), p.weight.data(), tx, ty, p.velocityX.data(), p.velocityY.data(), m,
-                 wallShares(s), ContactSelection::of(s.tileMaterials[t].tensile));
+  solveListed(s, &MaterialContacts::tensile, [&](const ContactBuffer& contacts, ContactSelection listed) {
+    solveTension(contacts, p.flags.data(), p.weight.data(), tx, ty, p.velocityX.data(), p.velocityY.data(), m,
+                 wallShares(s), listed);
   });
   return true;
 }
@@ -116,9 +122,9 @@ bool stageTensile(SystemState& s) {
 bool stageEjection(SystemState& s) {
   ParticleStore& p = s.particles;
   const MaterialParams m = materialParams(s);
-  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-    solveEjection(s.tileContacts[t], p.group.data(), p.depth.data(), p.velocityX.data(), p.velocityY.data(), m,
-                  wallShares(s), ContactSelection::of(s.tileMaterials[t].ejection));
+  solveListed(s, &MaterialContacts::ejection, [&](const ContactBuffer& contacts, ContactSelection listed) {
+    solveEjection(contacts, p.group.data(), p.depth.data(), p.velocityX.data(), p.velocityY.data(), m, wallShares(s),
+                  listed);
   });
   return true;
 }
