@@ -12,8 +12,9 @@
 /// instantiations give the same bits for the same per-lane inputs.
 ///
 /// Only this header touches xsimd, so kernels stay readable and version-proof (xsimd renames
-/// several functions after 8.1; see ../shared/XSIMD_8.1_NOTES.md).
+/// several functions after 8.1).
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -229,13 +230,17 @@ struct WideLanes {
   /// then a split of the pairs.
   static void gatherPairs(const float* pairs, I index, F& x, F& y) {
 #if defined(__AVX512F__)
-    alignas(kAlignment) static constexpr std::int32_t kEven[16] = {0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30};
-    alignas(kAlignment) static constexpr std::int32_t kOdd[16] = {1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31};
+    // The x of every pair (even sources of low and high), then every y (odd sources).
+    static constexpr auto kSplit = [] {
+      std::array<std::int32_t, 2 * width> split{};
+      for (std::size_t k = 0; k < split.size(); ++k) split[k] = static_cast<std::int32_t>(2 * (k % width) + k / width);
+      return split;
+    }();
     const __m512i whole = index;
     const __m512 low = _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_castsi512_si256(whole), pairs, 8));
     const __m512 high = _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_extracti64x4_epi64(whole, 1), pairs, 8));
-    x = F(_mm512_permutex2var_ps(low, _mm512_load_si512(kEven), high));
-    y = F(_mm512_permutex2var_ps(low, _mm512_load_si512(kOdd), high));
+    x = F(_mm512_permutex2var_ps(low, _mm512_loadu_si512(kSplit.data()), high));
+    y = F(_mm512_permutex2var_ps(low, _mm512_loadu_si512(kSplit.data() + width), high));
 #else
     alignas(kAlignment) std::int32_t idx[width];
     alignas(kAlignment) float xs[width], ys[width];
@@ -247,20 +252,17 @@ struct WideLanes {
 #endif
   }
   /// Lane by lane, in lane order: pair a[k] += (ax, ay), then pair b[k] -= (bx, by). On
-  /// AVX-512 each update is one 8-byte load, add and store, its operand taken from a
+  /// AVX-512 and AVX2 each update is one 8-byte load, add and store, its operand taken from a
   /// register (a round trip through memory would wait for the vector store to land).
   static void applyPairImpulses(float* pairs, const std::uint32_t* a, const std::uint32_t* b, F ax, F ay, F bx, F by) {
-#if defined(__AVX512F__)
-    alignas(kAlignment) static constexpr std::int32_t kLow[16] = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23};
-    alignas(kAlignment) static constexpr std::int32_t kHigh[16] = {8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
-    const __m512i low = _mm512_load_si512(kLow), high = _mm512_load_si512(kHigh);
-    const __m512 toA[2] = {_mm512_permutex2var_ps(ax, low, ay), _mm512_permutex2var_ps(ax, high, ay)};
-    const __m512 toB[2] = {_mm512_permutex2var_ps(bx, low, by), _mm512_permutex2var_ps(bx, high, by)};
-#pragma GCC unroll 16
-    for (int k = 0; k < 16; ++k) {
+#if defined(__AVX512F__) || defined(__AVX2__)
+    const PairRegisters toA = interleavePairs(ax, ay), toB = interleavePairs(bx, by);
+    // Unrolled, every pairOfLane folds to one extract (or none) and a shuffle.
+#pragma GCC unroll width
+    for (std::size_t k = 0; k < width; ++k) {
       float* pairA = pairs + 2 * std::size_t{a[k]};
-      const __m128 stored = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(pairA)));
-      _mm_store_sd(reinterpret_cast<double*>(pairA), _mm_castps_pd(_mm_add_ps(stored, pairOfLane(toA, k))));
+      const __m128 storedA = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(pairA)));
+      _mm_store_sd(reinterpret_cast<double*>(pairA), _mm_castps_pd(_mm_add_ps(storedA, pairOfLane(toA, k))));
       float* pairB = pairs + 2 * std::size_t{b[k]};
       const __m128 storedB = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(pairB)));
       _mm_store_sd(reinterpret_cast<double*>(pairB), _mm_castps_pd(_mm_sub_ps(storedB, pairOfLane(toB, k))));
@@ -274,18 +276,67 @@ struct WideLanes {
     }
 #endif
   }
+
+ private:
+#if defined(__AVX512F__) || defined(__AVX2__)
 #if defined(__AVX512F__)
-  // Pair k of 16 interleaved (x, y) pairs held in two registers, in the low half of an xmm.
-  static __m128 pairOfLane(const __m512* halves, int k) {
-    const __m512 half = halves[k >> 3];
-    __m128 lane;
-    switch ((k >> 1) & 3) {  // The extract's lane must be a constant; unrolled, this folds.
-      case 0: lane = _mm512_extractf32x4_ps(half, 0); break;
-      case 1: lane = _mm512_extractf32x4_ps(half, 1); break;
-      case 2: lane = _mm512_extractf32x4_ps(half, 2); break;
-      default: lane = _mm512_extractf32x4_ps(half, 3); break;
+  using PairRegister = __m512;
+#else
+  using PairRegister = __m256;
+#endif
+  /// (x, y) pairs one register holds, so the `width` lanes of x and y fill two registers of
+  /// pairs. The AVX-512 and AVX2 paths (here and the intrinsics above) take F to be one whole
+  /// register: 16 lanes on AVX-512, 8 on AVX2; any other width fails to compile here.
+  static constexpr std::size_t kPairsPerRegister = sizeof(PairRegister) / (2 * sizeof(float));
+  static_assert(width == 2 * kPairsPerRegister, "WideLanes: F must be one AVX-512 or AVX2 register");
+  struct PairRegisters {
+    PairRegister half[2];  ///< Lanes [0, width / 2) in half[0], the rest in half[1].
+  };
+
+  /// (x[k], y[k]) for every lane k, in lane order: x0 y0 x1 y1 ...
+  static PairRegisters interleavePairs(F x, F y) {
+#if defined(__AVX512F__)
+    // Source k of permutex2var is lane k of x for k < width, lane k - width of y above.
+    static constexpr auto kIndex = [] {
+      std::array<std::int32_t, 2 * width> index{};
+      for (std::size_t j = 0; j < index.size(); ++j) index[j] = static_cast<std::int32_t>(j / 2 + (j % 2) * width);
+      return index;
+    }();
+    return {{_mm512_permutex2var_ps(x, _mm512_loadu_si512(kIndex.data()), y),
+             _mm512_permutex2var_ps(x, _mm512_loadu_si512(kIndex.data() + width), y)}};
+#else
+    // The unpacks interleave within each 128-bit lane: pairs (0 1 | 4 5) and (2 3 | 6 7).
+    const __m256 low = _mm256_unpacklo_ps(x, y), high = _mm256_unpackhi_ps(x, y);
+    return {{_mm256_permute2f128_ps(low, high, 0x20), _mm256_permute2f128_ps(low, high, 0x31)}};
+#endif
+  }
+
+  /// Pair k (x, y) in the low half of an xmm.
+  static __m128 pairOfLane(const PairRegisters& pairs, std::size_t k) {
+    const PairRegister half = pairs.half[k / kPairsPerRegister];
+    __m128 quarter;
+    // The extracts take their 128-bit lane as an immediate; in the unrolled loop this folds.
+#if defined(__AVX512F__)
+    // The zero-masked form with a full mask is the same extract; gcc 12's plain
+    // _mm512_extractf32x4_ps trips -Wuninitialized inside its own header.
+    switch ((k % kPairsPerRegister) / 2) {
+      case 0:
+        quarter = _mm512_maskz_extractf32x4_ps(0xF, half, 0);
+        break;
+      case 1:
+        quarter = _mm512_maskz_extractf32x4_ps(0xF, half, 1);
+        break;
+      case 2:
+        quarter = _mm512_maskz_extractf32x4_ps(0xF, half, 2);
+        break;
+      default:
+        quarter = _mm512_maskz_extractf32x4_ps(0xF, half, 3);
+        break;
     }
-    return (k & 1) ? _mm_movehl_ps(lane, lane) : lane;
+#else
+    quarter = (k % kPairsPerRegister) / 2 == 0 ? _mm256_castps256_ps128(half) : _mm256_extractf128_ps(half, 1);
+#endif
+    return (k & 1) ? _mm_movehl_ps(quarter, quarter) : quarter;
   }
 #endif
   template <class T, class V>
