@@ -19,8 +19,8 @@ std::vector<std::uint32_t> indicesWithRepeats(std::size_t count, std::uint32_t p
   std::uniform_int_distribution<std::uint32_t> pick(0, particles - 1);
   std::vector<std::uint32_t> out(count);
   for (auto& i : out) i = pick(rng);
-  out[3] = out[1];  // Same particle twice in one vector, as a and as a.
-  out[5] = out[4];
+  out[3] = out[1];  // Same particle twice in one vector, as a and as a (every width has 4 lanes).
+  if (count > 5) out[5] = out[4];
   return out;
 }
 
