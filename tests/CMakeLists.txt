@@ -9,6 +9,6 @@ target_link_libraries(surge_tests PRIVATE surge::surge surge_scenes surge_scene_
                                           surge_cli_commands surge_validation
                                           GTest::gtest GTest::gtest_main)
 target_include_directories(surge_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/parallel/src)
-target_compile_definitions(surge_tests PRIVATE SURGE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                               SURGE_SCENE_DIR="${PROJECT_SOURCE_DIR}/tools/scenes")
+# Data files (tools/data) come with surge_validation's SURGE_DATA_DIR.
+target_compile_definitions(surge_tests PRIVATE SURGE_SCENE_DIR="${PROJECT_SOURCE_DIR}/tools/scenes")
 gtest_discover_tests(surge_tests DISCOVERY_TIMEOUT 60)

@@ -23,7 +23,7 @@ using validation::FrontSample;
 using validation::interpolate;
 
 std::vector<FrontSample> readMartinMoyce() {
-  return validation::readMartinMoyce(std::string(SURGE_TEST_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
+  return validation::readMartinMoyce(std::string(SURGE_DATA_DIR) + "/martin_moyce_1952_surge_front.csv");
 }
 
 float waterFront(const ParticleSystem& system) {
