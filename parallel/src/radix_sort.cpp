@@ -15,10 +15,9 @@
 //     Smaller inputs: chunked LSD passes over the whole array.
 //
 // Work is split by data (fixed chunks, digit buckets), never by thread count, and the
-// strategy is chosen by size alone.
-// Measured on a 2-core VM, 1M random 24-bit keys: 3 chunked LSD passes scale badly
-// across threads (each pass reads what the other thread wrote: 1 thread 3.7 ms,
-// 2 threads 4.4 ms), MSD + in-cache buckets scale (3.5 ms -> 2.6 ms).
+// strategy is chosen by size alone. Large inputs take the MSD pass because chunked LSD
+// passes scale badly across threads (each pass reads what the other threads wrote), while
+// a bucket finished in cache stays with one thread (figures: bench/README.md).
 
 #include <oneapi/tbb/task_arena.h>
 
@@ -220,9 +219,8 @@ void countDigits(const In& in, std::size_t n, DigitPass pass, std::uint32_t* cou
 
 /// Counts the digits of every pass over in[0, n) in one read: counts[p][0, radix of p).
 /// From kFewKeys keys on, two interleaved histograms per pass, for the same reason as in
-/// countDigits (each key already makes one increment per pass; four were slower when the
-/// step's sort still used this count: 1.40 against 1.33 ms per step on 2 threads, five
-/// rounds; not measured again on the large sorts that use it now).
+/// countDigits. Two, not four as there: each key already makes one increment per pass, in
+/// as many histograms, and four per pass measured slower (bench/README.md).
 template <class In>
 void countAllDigits(const In& in, std::size_t n, const DigitPass* passes, int passCount,
                     std::uint32_t (*counts)[kMaxRadix]) {
@@ -296,7 +294,7 @@ template <class In, class Out>
 void scatter(const In& in, const Out& out, std::size_t n, DigitPass pass, std::uint32_t* cursors) {
   std::size_t i = 0;
   // Loading four pairs before the first store lets the loads run ahead of the
-  // data-dependent stores; measured ~8% faster than the plain loop.
+  // data-dependent stores (faster than the plain loop: bench/README.md).
   for (; i + 4 <= n; i += 4) {
     const auto a = in.load(i);
     const auto b = in.load(i + 1);

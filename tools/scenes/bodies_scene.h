@@ -1,5 +1,5 @@
 #pragma once
-// LiquidFun's `bodies` comparison scene (../shared/anchors/liquidfun_scenes.md): a water
+// LiquidFun's `bodies` comparison scene (as tools/scenes/bodies.json; docs/scene-format.md): a water
 // layer in an open-top container of three Box2D edges, with 40 dynamic bodies (boxes and
 // circles, density 0.5) above it. Owns the world, the particles and the bridge.
 

@@ -27,7 +27,7 @@ ParticleSystem makeWaterBox(const WaterBoxOptions& o);
 /// default cap of 6 m keeps a margin.
 WaterBoxOptions waterBoxForCount(std::uint32_t particles, float radius = 0.05f, float maxDepth = 6.0f);
 
-/// LiquidFun's dam_break geometry (../shared/anchors/liquidfun_scenes.md) with walls of
+/// LiquidFun's dam_break geometry (tools/scenes/dam_break.json, docs/scene-format.md) with walls of
 /// particles: block [0, w] x [0, 2w], w = sqrt(N / 2) * 0.75 D, in a 4w x 3w box.
 WaterBoxOptions damBreakForCount(std::uint32_t particles, float radius = 0.05f);
 

@@ -51,7 +51,7 @@ if [ ! -s "$work/surge_rest.dat" ]; then
   exit 0
 fi
 pareto "$work/surge_rest.dat" > "$work/surge_rest_front.dat"
-# LiquidFun's compression at rest (../shared/anchors/liquidfun_scenes.md), measured once at its
+# LiquidFun's compression at rest (bench/README.md, "LiquidFun's figures"), measured once at its
 # defaults (dt 1/60, 3 iterations): the bodies scene's layer (30,380 particles) settled 10 s,
 # surface 2.98 against a lattice height of 4.65; and 0.74 at 10k, t = 30 s (the baseline of
 # its staticPressure comparison; the scene is not named there). Both

@@ -1,8 +1,8 @@
 #pragma once
 // Compression of water at rest: how far a settled layer's surface sits below the height its
-// particles would fill at the initial lattice packing. LiquidFun's figure
-// (../shared/anchors/liquidfun_scenes.md, bodies scene settled 10 s): surface 2.98 against a
-// lattice height of 4.65, compression 0.64. Physical water is incompressible: the ideal is 1.
+// particles would fill at the initial lattice packing. LiquidFun's figure (bodies scene
+// settled 10 s; bench/README.md, "LiquidFun's figures"): surface 2.98 against a lattice
+// height of 4.65, compression 0.64. Physical water is incompressible: the ideal is 1.
 // Shared by `surge sweep` (its rest_compression column) and the validation tests.
 
 #include "surge/particle_system.h"

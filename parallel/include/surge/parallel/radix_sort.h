@@ -32,24 +32,23 @@ class RadixSorter {
   /// (clearing and scanning histograms) would dominate.
   static constexpr std::size_t kInsertionSortLimit = 64;
   /// Widest digit of one pass; key bits are split into as few passes as this
-  /// allows, of nearly equal width. (8 measured faster than 11: a 2048-way
-  /// scatter costs more than the pass it saves.)
+  /// allows, of nearly equal width. (8, not 11: a 2048-way scatter costs more than
+  /// the pass it saves.)
   static constexpr int kMaxDigitBits = 8;
   /// From this size on, one MSD pass splits the input into buckets that are then
   /// finished in cache; below it, LSD passes over the whole input. With more than one
   /// thread each LSD pass makes every thread read what the others wrote, while a bucket
-  /// stays with one thread. On one thread, measured in the particle step, where the
-  /// scratch is cold (100k water box, 117k keys): the bucket path 1.8-2.0 ms per step
-  /// against 2.6-2.9 for LSD passes; with everything in cache (radix_sort_bench) LSD
-  /// passes win up to ~2^19 keys, but the step is what this is tuned for. So the
-  /// strategy depends on the size only, never on the thread count.
+  /// stays with one thread. On one thread the bucket path is also the faster in the
+  /// particle step, where the scratch is cold (117k keys on the 100k water box), though
+  /// LSD passes win up to ~2^19 keys when everything is in cache (radix_sort_bench); the
+  /// step is what this is tuned for (bench/README.md). So the strategy depends on the size
+  /// only, never on the thread count.
   static constexpr std::size_t kBucketSortMinSize = std::size_t{1} << 15;
   /// From this size on (4 MB of 32-bit pairs, twice this machine's L2 per core) the
   /// caller's arrays are cold when a bucket is written back, so each bucket prefetches
-  /// its final place for writing and counts all its lower digits in one read (1M random
-  /// keys: 5-7% faster on one thread, 0-3% on two). In the step's sort (117k keys) that
-  /// showed no gain (2.23 against 2.12 ms per step on one thread, six rounds, within the
-  /// noise), so smaller sorts count digit by digit as before.
+  /// its final place for writing and counts all its lower digits in one read. Smaller
+  /// sorts, such as the step's (117k keys), gain nothing from it and count digit by digit
+  /// (figures: bench/README.md).
   static constexpr std::size_t kColdBucketsMinSize = std::size_t{1} << 19;
   /// Buckets whose working set (packed pairs, a packed buffer and the final
   /// place) exceeds this many bytes are finished by chunked passes instead.

@@ -65,8 +65,8 @@ inline constexpr std::size_t kTsanWaitFrameBytes = 4096;
 /// wait_context with an atomic; the caller's matching acquire happens inside the
 /// uninstrumented library. Without that edge, TSan sees the worker's read racing with
 /// whatever the caller's thread later writes at that address. It can blame TBB (and the
-/// suppressions drop the report) only while it still has the worker's stack; in CI a
-/// report came through once that history was lost.
+/// suppressions drop the report) only while it still has the worker's stack; once that
+/// history is lost, the report comes through.
 ///
 /// Acquiring the whole region restores the edge. It can over-synchronise only through
 /// a synchronisation object in this thread's dead frames there that another thread

@@ -1,12 +1,10 @@
 #pragma once
 /// @file gather.h
 /// Gather by index: dst[i] = src[index[i]]. After a stable sort of nearly sorted keys the
-/// index array is mostly short runs of consecutive values, and one block in six of 16 is
-/// a whole run (measured on the 100k water box); such a block is one vector copy. Other
-/// blocks take plain loads: on this CPU (Zen 4) the hardware gather is slower than them
-/// (a throwaway benchmark of six 117k-element gathers by the step's real order, two
-/// threads: plain loads 164-202 us, hardware gathers 208-229 us, vector copy of whole
-/// runs with plain loads elsewhere 136-149 us).
+/// index array is mostly short runs of consecutive values, and on the 100k water box one
+/// block in six of 16 is a whole run; such a block is one vector copy. Other blocks take
+/// plain loads: on the AMD EPYC (Zen) cores this is tuned on, the hardware gather is slower
+/// than them (figures in bench/README.md, "Figures behind the code").
 
 #include <cstddef>
 #include <cstdint>

@@ -29,8 +29,7 @@ namespace detail {
 // In-register transpose of 16 rows of 16 words: r[c][k] becomes old r[k][c]. Two stages of
 // in-lane unpacks give, per 128-bit lane, 4 x 4 transposed sub-blocks; two stages of
 // 128-bit lane shuffles then move the sub-blocks into place. (In-lane unpacks and lane
-// shuffles are cheaper than two-source permutes: 8192 words in 0.97-0.98 us against
-// 1.13-1.16 us, three runs of a throwaway benchmark on the CI machine kind, not kept.)
+// shuffles are cheaper than two-source permutes: bench/README.md, "Figures behind the code".)
 inline void transpose16x16(__m512i* r) {
   __m512i t[16], u[16];
   // The zero-masked forms with a full mask are the same instructions; gcc 12's plain
