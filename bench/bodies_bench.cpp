@@ -1,4 +1,4 @@
-// LiquidFun's `bodies` scene (../shared/anchors/liquidfun_scenes.md): 30,380 water particles
+// LiquidFun's `bodies` scene (docs/scene-format.md; bench/README.md): 30,380 water particles
 // and 40 dynamic bodies in an edge container, coupled through the Box2D bridge; ms per
 // 1/60 s step (particles in 3 substeps, then b2World::Step), 1 and 2 threads, with the
 // body-coupling stages' share of the step from the profile. The first 60 steps (the bodies

@@ -1,7 +1,7 @@
 // Contact generation for ~100k particles (the water box after 60 steps, so the water
 // flows): the search over every tile plus the batching pass, 1 and 2 threads, SIMD and
 // scalar kernels. LiquidFun's FindContacts takes about 6 ms per substep at 100k on one
-// thread on this machine kind (../shared/anchors/liquidfun_scenes.md).
+// thread on this machine kind (bench/README.md, "LiquidFun's figures").
 //   ./bench/contacts_bench --benchmark_format=json
 
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// LiquidFun's `mixed` scene (../shared/anchors/liquidfun_scenes.md), loaded from
+// LiquidFun's `mixed` scene (docs/scene-format.md; bench/README.md), loaded from
 // tools/scenes/mixed.json: six material columns (water, viscous, powder, tensile, elastic
 // solid, spring solid) and a rigid box, 42,802 particles, 13,363 spring pairs and 13,024
 // elastic triads; ms per 1/60 s step (3 substeps, with b2World::Step of its container), 1
