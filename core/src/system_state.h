@@ -1,6 +1,6 @@
 #pragma once
 // Everything a ParticleSystem owns. Private to the library. Who writes which array in a
-// step: docs/architecture.md (its stage table comes from step/stage_table.cpp).
+// step: docs/architecture.md (its stage table comes from step/stage_table.h).
 
 #include <cstdint>
 #include <memory>
@@ -83,7 +83,8 @@ struct StaticPressureCache {
   void invalidate() { valid = false; }
 };
 
-/// What a user's call between steps changed, for invalidateCaches.
+/// What changed since the caches were filled, for invalidateCaches: a user's call between
+/// steps, or a step whose scene lacks what a cache follows.
 enum class Change : std::uint8_t {
   kParticlesAdded,    // Particles created (new indices at the end).
   kParticlesRemoved,  // Compaction: the survivors' indices moved.

@@ -2,6 +2,8 @@
 // from kStages, re-run every substep), the step-end stages.
 
 #include <chrono>
+#include <utility>
+#include <vector>
 
 #include "stage_helpers.h"
 #include "stage_table.h"
@@ -99,19 +101,17 @@ SubstepConstants substepConstants(const ParticleSystemDef& def, float timeStep, 
   return c;
 }
 
+// Every figure back to its default, keeping the stage entries' storage (a step allocates nothing).
 void resetProfile(StepProfile& profile, std::int32_t iterations) {
-  for (StageFigures& figures : profile.stages) {
-    figures.milliseconds = 0.0;
-    figures.runs = 0;
-  }
-  profile.totalMilliseconds = 0.0;
+  std::vector<StageFigures> stages = std::move(profile.stages);
+  for (StageFigures& figures : stages) figures = StageFigures{figures.name};
+  profile = StepProfile{};
+  profile.stages = std::move(stages);
   profile.substeps = static_cast<std::uint32_t>(iterations);
-  profile.contactCount = 0;
-  profile.bodyContactCount = 0;
-  profile.tileCount = 0;
-  profile.incrementalSorts = 0;
-  profile.particleCount = 0;
 }
+
+constexpr std::size_t kZombiesStage = stageIndex("zombies");
+static_assert(kZombiesStage < kStageCount);
 
 }  // namespace
 
@@ -126,7 +126,7 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     s.features = collectFeatures(s);
     runPhase(s, Phase::kStepStart);
     // Removing zombies can drop flags from the scene; otherwise the features stand.
-    if (s.profile.stages[stageIndex("zombies")].runs > 0) s.features = collectFeatures(s);
+    if (s.profile.stages[kZombiesStage].runs > 0) s.features = collectFeatures(s);
     s.groupsInHot = (s.features & kFeaturesReadingGroups) != 0;
     if (!(s.features & kStaticPressureParticle)) invalidateCaches(s, Change::kNoStaticPressureThisStep);
     if (!(s.features & kWallParticle)) invalidateCaches(s, Change::kNoWallsThisStep);
@@ -139,9 +139,11 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
       }
       if (s.coupling != nullptr) s.coupling->endStep(s.bodies);
     } catch (...) {
-      // A coupling that throws mid-step: the cold arrays and handles still catch up with
-      // the hot ones, so the system stays consistent (if part-way through the step).
-      stageReorderCold(s);
+      // A coupling that throws mid-step: the step-end stages still run (the cold arrays
+      // and handles catch up with the hot ones), so the system stays consistent, if
+      // part-way through the step.
+      for (const StageSpec& stage : kStages)
+        if (stage.phase == Phase::kStepEnd) stage.run(s);
       throw;
     }
     runPhase(s, Phase::kStepEnd);

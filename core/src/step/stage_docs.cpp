@@ -25,6 +25,20 @@ constexpr std::pair<std::uint32_t, std::string_view> kFeatureNames[] = {
     {kRepulsiveParticle, "repulsive"},
 };
 
+// Every feature a stage needs has a name in the doc, and every kind of data.
+static_assert(
+    [] {
+      for (const StageSpec& stage : kStages) {
+        std::uint32_t named = 0;
+        for (const auto& [bit, name] : kFeatureNames) named |= bit;
+        if ((stage.features & ~named) != 0) return false;
+      }
+      for (std::string_view name : kDataNames)
+        if (name.empty()) return false;
+      return true;
+    }(),
+    "a stage's feature or a data kind has no name for docs/architecture.md");
+
 std::string joined(std::uint32_t bits, auto&& nameOf, std::size_t count) {
   std::string text;
   for (std::size_t i = 0; i < count; ++i) {

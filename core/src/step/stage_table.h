@@ -25,12 +25,13 @@ struct SystemState;
 enum class Phase : std::uint8_t { kStepStart, kSubstep, kStepEnd };
 
 /// The data stages share. Who reads and who writes each is what orders the graph.
-enum Data : std::uint32_t {
+namespace data {
+enum Kind : std::uint32_t {
   kPositions = 1u << 0,
   kVelocities = 1u << 1,
   kFlags = 1u << 2,
   kWeights = 1u << 3,
-  kKeys = 1u << 4,           // Grid, cell keys and the sort order.
+  kKeys = 1u << 4,           // Grid, cell keys, the sort order, and whether they came out sorted.
   kSortCache = 1u << 5,      // The last sort's keys.
   kColdOrder = 1u << 6,      // This step's sort orders, composed.
   kColdArrays = 1u << 7,     // Slot, user data, lifetime (and group data while it is cold).
@@ -46,10 +47,11 @@ enum Data : std::uint32_t {
   kGroupData = 1u << 17,     // Group ids and solid depth.
   kMaterialLists = 1u << 18, // Per-tile contact lists of each material stage.
   kPairsTriads = 1u << 19,
-  kDataCount = 20
+  kCount = 20
 };
+}  // namespace data
 
-inline constexpr std::array<std::string_view, kDataCount> kDataNames = {
+inline constexpr std::array<std::string_view, data::kCount> kDataNames = {
     "positions",     "velocities",   "flags",          "weights",       "keys",      "sort cache",  "cold order",
     "cold arrays",   "colours",      "handles",        "tiles",         "contacts",  "body contacts", "bodies",
     "pressure",      "static pressure", "wall weights", "group data",   "material lists", "pairs and triads"};
@@ -62,7 +64,9 @@ struct StageSpec {
   StageFunction run;
   Phase phase;
   std::uint32_t features;  // Runs only when the scene has one of these; 0: always.
-  std::array<std::string_view, 2> after;  // Stages of the same phase it waits for.
+  // Up to two stages of the same phase it waits for. Step-start and step-end stages run
+  // in table order, so for them this only documents the order.
+  std::array<std::string_view, 2> after;
   std::uint32_t reads;
   std::uint32_t writes;
   std::string_view parallelOver;
@@ -111,72 +115,140 @@ inline constexpr std::uint32_t kMaterialListFeatures =
 // The velocity limit is a stage of its own when something runs between it and the move;
 // otherwise integrate limits and moves in one pass.
 inline constexpr std::uint32_t kSeparateLimitFeatures = kFeatureBodies | kFeatureRigidGroups;
-inline constexpr std::uint32_t kEveryParticleArray = kPositions | kVelocities | kFlags | kWeights | kColdArrays |
-                                                     kColors | kHandles | kStaticPressure | kWallWeights | kGroupData |
-                                                     kPairsTriads | kSortCache;
+inline constexpr std::uint32_t kEverythingPerParticle = data::kPositions | data::kVelocities | data::kFlags | data::kWeights | data::kColdArrays |
+                                                     data::kColors | data::kHandles | data::kStaticPressure | data::kWallWeights | data::kGroupData |
+                                                     data::kPairsTriads | data::kSortCache;
 
 // Material stages run in LiquidFun's order, each changing velocities in place.
+// clang-format off
 inline constexpr StageSpec kStages[] = {
-    {"lifetimes", stageLifetimes, Phase::kStepStart, kFeatureLifetime, {}, kColdArrays, kColdArrays | kFlags,
+    {"lifetimes", stageLifetimes, Phase::kStepStart, kFeatureLifetime, {},
+     /* reads */ data::kColdArrays,
+     /* writes */ data::kColdArrays | data::kFlags,
      "fixed chunks"},
-    {"zombies", stageZombies, Phase::kStepStart, kZombieParticle, {"lifetimes"}, kFlags, kEveryParticleArray,
+    {"zombies", stageZombies, Phase::kStepStart, kZombieParticle, {"lifetimes"},
+     /* reads */ data::kFlags,
+     /* writes */ kEverythingPerParticle,
      "serial (stable compaction)"},
-    {"cellKeys", stageCellKeys, Phase::kSubstep, 0, {}, kPositions | kSortCache, kKeys | kSortCache,
+    {"cellKeys", stageCellKeys, Phase::kSubstep, 0, {},
+     /* reads */ data::kPositions | data::kSortCache,
+     /* writes */ data::kKeys | data::kSortCache,
      "fixed chunks"},
-    {"sort", stageSort, Phase::kSubstep, 0, {"cellKeys"}, kKeys | kSortCache, kKeys | kSortCache,
+    {"sort", stageSort, Phase::kSubstep, 0, {"cellKeys"},
+     /* reads */ data::kKeys | data::kSortCache,
+     /* writes */ data::kKeys | data::kSortCache,
      "chunks of keys, then buckets (skipped when the keys are in order)"},
-    {"reorderHot", stageReorderHot, Phase::kSubstep, 0, {"sort"}, kKeys,
-     kPositions | kVelocities | kFlags | kWallWeights | kStaticPressure | kGroupData | kPairsTriads, "fixed chunks"},
-    {"composeColdOrder", stageComposeColdOrder, Phase::kSubstep, 0, {"sort"}, kKeys, kColdOrder, "fixed chunks"},
-    {"tiles", stageTiles, Phase::kSubstep, 0, {"sort"}, kKeys, kTiles, "serial, O(tiles)"},
+    {"reorderHot", stageReorderHot, Phase::kSubstep, 0, {"sort"},
+     /* reads */ data::kKeys,
+     /* writes */ data::kPositions | data::kVelocities | data::kFlags | data::kWeights | data::kWallWeights |
+         data::kStaticPressure | data::kGroupData | data::kPairsTriads,
+     "fixed chunks"},
+    {"composeColdOrder", stageComposeColdOrder, Phase::kSubstep, 0, {"sort"},
+     /* reads */ data::kKeys,
+     /* writes */ data::kColdOrder,
+     "fixed chunks"},
+    {"tiles", stageTiles, Phase::kSubstep, 0, {"sort"},
+     /* reads */ data::kKeys,
+     /* writes */ data::kTiles | data::kContacts,
+     "serial, O(tiles)"},
     {"contacts", stageContacts, Phase::kSubstep, 0, {"tiles", "reorderHot"},
-     kKeys | kPositions | kFlags | kTiles | kWallWeights, kContacts | kWallWeights, "all tiles at once"},
+     /* reads */ data::kKeys | data::kPositions | data::kFlags | data::kTiles | data::kWallWeights,
+     /* writes */ data::kContacts | data::kWallWeights,
+     "all tiles at once"},
     {"bodyContacts", stageBodyContacts, Phase::kSubstep, kFeatureBodies, {"reorderHot"},
-     kKeys | kPositions | kFlags | kBodies, kBodyContacts, "one task per fixture child"},
+     /* reads */ data::kKeys | data::kPositions | data::kFlags | data::kBodies,
+     /* writes */ data::kBodyContacts,
+     "one task per fixture child"},
     {"weights", stageWeights, Phase::kSubstep, 0, {"contacts", "bodyContacts"},
-     kContacts | kBodyContacts | kFlags | kWallWeights, kWeights | kWallWeights, "even tiles, then odd tiles"},
-    {"depth", stageDepth, Phase::kSubstep, kFeatureSolidGroups, {"weights"}, kContacts | kGroupData, kGroupData,
+     /* reads */ data::kTiles | data::kContacts | data::kBodyContacts | data::kFlags | data::kWallWeights,
+     /* writes */ data::kWeights | data::kWallWeights,
+     "even tiles, then odd tiles"},
+    {"depth", stageDepth, Phase::kSubstep, kFeatureSolidGroups, {"weights"},
+     /* reads */ data::kTiles | data::kContacts | data::kGroupData,
+     /* writes */ data::kGroupData,
      "serial (only when a solid group changed)"},
     {"materialContacts", stageMaterialContacts, Phase::kSubstep, kMaterialListFeatures, {"depth"},
-     kContacts | kFlags | kGroupData, kMaterialLists, "all tiles at once"},
+     /* reads */ data::kTiles | data::kContacts | data::kFlags | data::kGroupData,
+     /* writes */ data::kMaterialLists,
+     "all tiles at once"},
     {"viscous", stageViscous, Phase::kSubstep, kViscousParticle, {"materialContacts"},
-     kContacts | kMaterialLists | kFlags, kVelocities, "even tiles, then odd tiles"},
+     /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kFlags,
+     /* writes */ data::kVelocities,
+     "even tiles, then odd tiles"},
     {"repulsive", stageRepulsive, Phase::kSubstep, kRepulsiveParticle, {"viscous"},
-     kContacts | kMaterialLists | kFlags | kGroupData, kVelocities, "even tiles, then odd tiles"},
-    {"powder", stagePowder, Phase::kSubstep, kPowderParticle, {"repulsive"}, kContacts | kMaterialLists | kFlags,
-     kVelocities, "even tiles, then odd tiles"},
+     /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kFlags | data::kGroupData,
+     /* writes */ data::kVelocities,
+     "even tiles, then odd tiles"},
+    {"powder", stagePowder, Phase::kSubstep, kPowderParticle, {"repulsive"},
+     /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kFlags,
+     /* writes */ data::kVelocities,
+     "even tiles, then odd tiles"},
     {"tensile", stageTensile, Phase::kSubstep, kTensileParticle, {"powder"},
-     kContacts | kMaterialLists | kFlags | kWeights, kVelocities, "even tiles, then odd tiles (two passes)"},
+     /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kFlags | data::kWeights,
+     /* writes */ data::kVelocities,
+     "even tiles, then odd tiles (two passes)"},
     {"ejection", stageEjection, Phase::kSubstep, kFeatureSolidGroups, {"tensile"},
-     kContacts | kMaterialLists | kGroupData, kVelocities, "even tiles, then odd tiles"},
+     /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kGroupData,
+     /* writes */ data::kVelocities,
+     "even tiles, then odd tiles"},
     {"colorMixing", stageColorMixing, Phase::kSubstep, kColorMixingParticle, {"contacts", "composeColdOrder"},
-     kContacts | kFlags | kColdOrder, kColors, "even tiles, then odd tiles (beside the velocity chain)"},
+     /* reads */ data::kTiles | data::kContacts | data::kFlags | data::kColdOrder,
+     /* writes */ data::kColors,
+     "even tiles, then odd tiles (beside the velocity chain)"},
     {"staticPressure", stageStaticPressure, Phase::kSubstep, kStaticPressureParticle, {"ejection"},
-     kContacts | kFlags | kWeights, kStaticPressure, "Jacobi sweeps: tiles by parity, fixed chunks"},
-    {"pressureField", stagePressureField, Phase::kSubstep, 0, {"staticPressure"}, kWeights | kFlags | kStaticPressure,
-     kPressure | kVelocities, "fixed chunks"},
-    {"bodyPressure", stageBodyPressure, Phase::kSubstep, kFeatureBodies, {"pressureField"},
-     kBodyContacts | kPressure | kPositions | kFlags, kVelocities | kBodies, "serial, in contact order"},
-    {"pressureDamping", stagePressureDamping, Phase::kSubstep, 0, {"bodyPressure"}, kContacts | kPressure | kFlags,
-     kVelocities, "even tiles, then odd tiles"},
-    {"bodyDamping", stageBodyDamping, Phase::kSubstep, kFeatureBodies, {"pressureDamping"},
-     kBodyContacts | kPositions | kFlags, kVelocities | kBodies, "serial, in contact order"},
-    {"elastic", stageElastic, Phase::kSubstep, kElasticParticle, {"bodyDamping"}, kPairsTriads | kPositions,
-     kVelocities, "serial, in creation order"},
-    {"spring", stageSpring, Phase::kSubstep, kSpringParticle, {"elastic"}, kPairsTriads | kPositions, kVelocities,
-     "serial, in creation order"},
-    {"wall", stageWall, Phase::kSubstep, kWallParticle, {"spring"}, kFlags, kVelocities, "fixed chunks"},
-    {"limitVelocity", stageLimitVelocity, Phase::kSubstep, kSeparateLimitFeatures, {"wall"}, kVelocities,
-     kVelocities, "fixed chunks"},
-    {"bodyCollision", stageBodyCollision, Phase::kSubstep, kFeatureBodies, {"limitVelocity"},
-     kKeys | kPositions | kFlags | kBodies, kVelocities | kBodies, "rays: one task per fixture child"},
-    {"rigid", stageRigid, Phase::kSubstep, kFeatureRigidGroups, {"bodyCollision"}, kGroupData | kFlags | kPositions,
-     kVelocities, "fixed chunks; per-group sums folded in chunk order"},
-    {"integrate", stageIntegrate, Phase::kSubstep, 0, {"rigid"}, kVelocities, kPositions | kVelocities,
+     /* reads */ data::kTiles | data::kContacts | data::kFlags | data::kWeights,
+     /* writes */ data::kStaticPressure,
+     "Jacobi sweeps: tiles by parity, fixed chunks"},
+    {"pressureField", stagePressureField, Phase::kSubstep, 0, {"staticPressure"},
+     /* reads */ data::kWeights | data::kFlags | data::kStaticPressure,
+     /* writes */ data::kPressure | data::kVelocities,
      "fixed chunks"},
-    {"reorderCold", stageReorderCold, Phase::kStepEnd, 0, {}, kColdOrder,
-     kColdArrays | kColors | kGroupData | kHandles, "fixed chunks"},
+    {"bodyPressure", stageBodyPressure, Phase::kSubstep, kFeatureBodies, {"pressureField"},
+     /* reads */ data::kBodyContacts | data::kPressure | data::kPositions | data::kFlags,
+     /* writes */ data::kVelocities | data::kBodies,
+     "serial, in contact order"},
+    {"pressureDamping", stagePressureDamping, Phase::kSubstep, 0, {"bodyPressure"},
+     /* reads */ data::kTiles | data::kContacts | data::kPressure,
+     /* writes */ data::kVelocities,
+     "even tiles, then odd tiles"},
+    {"bodyDamping", stageBodyDamping, Phase::kSubstep, kFeatureBodies, {"pressureDamping"},
+     /* reads */ data::kBodyContacts | data::kPositions | data::kFlags,
+     /* writes */ data::kVelocities | data::kBodies,
+     "serial, in contact order"},
+    {"elastic", stageElastic, Phase::kSubstep, kElasticParticle, {"bodyDamping"},
+     /* reads */ data::kPairsTriads | data::kPositions,
+     /* writes */ data::kVelocities,
+     "serial, in creation order"},
+    {"spring", stageSpring, Phase::kSubstep, kSpringParticle, {"elastic"},
+     /* reads */ data::kPairsTriads | data::kPositions,
+     /* writes */ data::kVelocities,
+     "serial, in creation order"},
+    {"wall", stageWall, Phase::kSubstep, kWallParticle, {"spring"},
+     /* reads */ data::kFlags,
+     /* writes */ data::kVelocities,
+     "fixed chunks"},
+    {"limitVelocity", stageLimitVelocity, Phase::kSubstep, kSeparateLimitFeatures, {"wall"},
+     /* reads */ data::kVelocities,
+     /* writes */ data::kVelocities,
+     "fixed chunks"},
+    {"bodyCollision", stageBodyCollision, Phase::kSubstep, kFeatureBodies, {"limitVelocity"},
+     /* reads */ data::kKeys | data::kPositions | data::kFlags | data::kBodies,
+     /* writes */ data::kVelocities | data::kBodies,
+     "rays: one task per fixture child"},
+    {"rigid", stageRigid, Phase::kSubstep, kFeatureRigidGroups, {"bodyCollision"},
+     /* reads */ data::kGroupData | data::kFlags | data::kPositions,
+     /* writes */ data::kVelocities,
+     "fixed chunks; per-group sums folded in chunk order"},
+    {"integrate", stageIntegrate, Phase::kSubstep, 0, {"rigid"},
+     /* reads */ data::kVelocities,
+     /* writes */ data::kPositions | data::kVelocities,
+     "fixed chunks"},
+    {"reorderCold", stageReorderCold, Phase::kStepEnd, 0, {},
+     /* reads */ data::kColdOrder,
+     /* writes */ data::kColdOrder | data::kColdArrays | data::kColors | data::kGroupData | data::kHandles,
+     "fixed chunks"},
 };
+// clang-format on
 
 inline constexpr std::size_t kStageCount = std::size(kStages);
 

@@ -129,11 +129,14 @@ bool stageLimitVelocity(SystemState& s) {
   return true;
 }
 
+constexpr std::size_t kLimitStage = stageIndex("limitVelocity");
+static_assert(kLimitStage < kStageCount);
+
 bool stageIntegrate(SystemState& s) {
   ParticleStore& p = s.particles;
   const SubstepConstants& c = s.substep;
   // Without a separate limit stage, the limit and the move are one pass.
-  const bool limited = stageNeeded(stageIndex("limitVelocity"), s.features);
+  const bool limited = stageNeeded(kLimitStage, s.features);
   withLanes(s.useSimd, [&](auto lanes) {
     forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
       if (limited) {
