@@ -29,6 +29,11 @@ std::vector<Vec2> readVertices(const surge_shape& shape, const std::string& argu
   return vertices;
 }
 
+// Non-finite shape input is a bad shape (INVALID_SHAPE), as surge::Shape's factories rule.
+void requireFiniteShape(surge_vec2 v, const std::string& argument) {
+  if (!std::isfinite(v.x) || !std::isfinite(v.y)) refuseShape(argument + ": must be finite, not " + describe(v));
+}
+
 const surge_shape& requireShape(const surge_shape* shape, const std::string& argument) {
   requirePointer(shape, argument.c_str());
   if (shape->type < SURGE_SHAPE_CIRCLE || shape->type > SURGE_SHAPE_CHAIN)
@@ -157,7 +162,7 @@ FixtureShape::FixtureShape(const surge_shape* shape, const std::string& argument
   const surge_shape& s = requireShape(shape, argument);
   switch (s.type) {
     case SURGE_SHAPE_CIRCLE:
-      requireFinite(s.center, argument + ".center");
+      requireFiniteShape(s.center, argument + ".center");
       if (!std::isfinite(s.radius) || !(s.radius > 0.0f))
         refuseShape(argument + ".radius: must be finite and > 0, not " + describe(s.radius));
       circle_.m_p = toBox2D(s.center);
@@ -165,8 +170,8 @@ FixtureShape::FixtureShape(const surge_shape* shape, const std::string& argument
       shape_ = &circle_;
       return;
     case SURGE_SHAPE_BOX: {
-      requireFinite(s.center, argument + ".center");
-      requireFinite(s.angle, argument + ".angle");
+      requireFiniteShape(s.center, argument + ".center");
+      if (!std::isfinite(s.angle)) refuseShape(argument + ".angle: must be finite, not " + describe(s.angle));
       for (const auto& [value, name] :
            {std::pair{s.half_width, ".half_width"}, std::pair{s.half_height, ".half_height"}})
         if (!std::isfinite(value) || !(2.0f * value >= b2_linearSlop))

@@ -8,7 +8,7 @@ add_test(NAME capi_hello_surge COMMAND hello_surge)
 
 # The C API called from C++ (error paths, coverage, scenes), linked against libsurge_c.so as
 # a user would be, plus the C++ API for the reference runs.
-file(GLOB SURGE_CAPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB SURGE_CAPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(surge_capi_tests ${SURGE_CAPI_TEST_SOURCES})
 target_link_libraries(surge_capi_tests PRIVATE surge_c surge::surge surge_scenes surge_scene_file
                                                GTest::gtest GTest::gtest_main)
