@@ -1,0 +1,488 @@
+// What the C API does when used right: defaults, round trips, zero-copy arrays, groups,
+// bodies, events, queries and the profile, checked against the C++ API where it has the
+// same call.
+#include <box2d/b2_body.h>
+#include <box2d/b2_fixture.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "capi_world.h"
+#include "surge/particle_system.h"
+#include "surge/step_profile.h"
+#include "surge/surge.h"
+
+namespace surge::capi_test {
+namespace {
+
+TEST(CApi, VersionComesFromTheProject) {
+  const surge_version v = surge_get_version();
+  EXPECT_EQ(v.major, SURGE_VERSION_MAJOR);
+  EXPECT_EQ(v.minor, SURGE_VERSION_MINOR);
+  EXPECT_EQ(v.patch, SURGE_VERSION_PATCH);
+  EXPECT_EQ(SURGE_VERSION, v.major * 1000000 + v.minor * 1000 + v.patch);
+  EXPECT_EQ(std::string(SURGE_VERSION_STRING),
+            std::to_string(v.major) + "." + std::to_string(v.minor) + "." + std::to_string(v.patch));
+}
+
+TEST(CApi, DefaultDefsAreTheCppDefaults) {
+  const surge_world_def w = surge_default_world_def();
+  const ParticleSystemDef p;
+  EXPECT_EQ(w.gravity.x, p.gravity.x);
+  EXPECT_EQ(w.gravity.y, p.gravity.y);
+  EXPECT_EQ(w.thread_count, p.threadCount);
+  EXPECT_EQ(w.particle_system.radius, p.radius);
+  EXPECT_EQ(w.particle_system.pressure_strength, p.pressureStrength);
+  EXPECT_EQ(w.particle_system.color_mixing_strength, p.colorMixingStrength);
+  EXPECT_EQ(w.particle_system.static_pressure_iterations, p.staticPressureIterations);
+  EXPECT_EQ(w.particle_system.lifetime_granularity, p.lifetimeGranularity);
+  EXPECT_EQ(w.particle_filter.category_bits, 1);
+  EXPECT_EQ(w.particle_filter.mask_bits, 0xFFFF);
+  const surge_body_def b = surge_default_body_def();
+  const b2BodyDef bd;
+  EXPECT_EQ(static_cast<int>(b.type), static_cast<int>(bd.type));
+  EXPECT_EQ(b.gravity_scale, bd.gravityScale);
+  EXPECT_EQ(b.allow_sleep, bd.allowSleep);
+  const surge_fixture_def f = surge_default_fixture_def();
+  const b2FixtureDef fd;
+  EXPECT_EQ(f.friction, fd.friction);
+  EXPECT_EQ(f.restitution_threshold, fd.restitutionThreshold);
+  EXPECT_EQ(surge_default_group_def().strength, ParticleGroupDef{}.strength);
+}
+
+TEST(CApi, ParticleRoundTripsAndZeroCopyArrays) {
+  TestWorld tw;
+  surge_particle_def def = surge_default_particle_def();
+  def.flags = SURGE_PARTICLE_VISCOUS;
+  def.position = {0.25f, 1.5f};
+  def.velocity = {1.0f, -2.0f};
+  def.color = {1, 2, 3, 4};
+  def.user_data = 77;
+  def.lifetime = 3.0f;
+  def.group = tw.water;
+  surge_particle_id p{};
+  SURGE_OK_OR_FAIL(surge_particle_create(tw.world, &def, &p));
+  EXPECT_TRUE(surge_particle_is_valid(tw.world, p));
+  surge_vec2 v;
+  SURGE_OK_OR_FAIL(surge_particle_get_position(tw.world, p, &v));
+  EXPECT_TRUE(v == def.position);
+  SURGE_OK_OR_FAIL(surge_particle_get_velocity(tw.world, p, &v));
+  EXPECT_TRUE(v == def.velocity);
+  uint32_t flags = 0;
+  SURGE_OK_OR_FAIL(surge_particle_get_flags(tw.world, p, &flags));
+  EXPECT_EQ(flags, SURGE_PARTICLE_VISCOUS);
+  surge_color color;
+  SURGE_OK_OR_FAIL(surge_particle_get_color(tw.world, p, &color));
+  EXPECT_EQ(color.r + 10 * color.g + 100 * color.b + 1000 * color.a, 4321);
+  uintptr_t user = 0;
+  SURGE_OK_OR_FAIL(surge_particle_get_user_data(tw.world, p, &user));
+  EXPECT_EQ(user, 77u);
+  float lifetime = 0;
+  SURGE_OK_OR_FAIL(surge_particle_get_lifetime(tw.world, p, &lifetime));
+  EXPECT_NEAR(lifetime, 3.0f, 1.0f / 60.0f);
+
+  SURGE_OK_OR_FAIL(surge_particle_set_position(tw.world, p, {0.5f, 2.0f}));
+  SURGE_OK_OR_FAIL(surge_particle_set_velocity(tw.world, p, {0.0f, 0.0f}));
+  SURGE_OK_OR_FAIL(surge_particle_set_flags(tw.world, p, SURGE_PARTICLE_POWDER));
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));  // Reorders the arrays.
+
+  // Index <-> handle, and every array at that index agrees with the per-particle getters.
+  uint32_t index = 0;
+  SURGE_OK_OR_FAIL(surge_particle_get_index(tw.world, p, &index));
+  surge_particle_id back{};
+  SURGE_OK_OR_FAIL(surge_particle_at_index(tw.world, index, &back));
+  EXPECT_EQ(back.slot, p.slot);
+  EXPECT_EQ(back.generation, p.generation);
+  surge_float_array x, y, vx, vy, weights;
+  surge_uint32_array flagArray;
+  surge_color_array colors;
+  surge_uintptr_array users;
+  surge_int32_array groups;
+  SURGE_OK_OR_FAIL(surge_particles_get_positions(tw.world, &x, &y));
+  SURGE_OK_OR_FAIL(surge_particles_get_velocities(tw.world, &vx, &vy));
+  SURGE_OK_OR_FAIL(surge_particles_get_flags(tw.world, &flagArray));
+  SURGE_OK_OR_FAIL(surge_particles_get_colors(tw.world, &colors));
+  SURGE_OK_OR_FAIL(surge_particles_get_weights(tw.world, &weights));
+  SURGE_OK_OR_FAIL(surge_particles_get_user_data(tw.world, &users));
+  SURGE_OK_OR_FAIL(surge_particles_get_group_slots(tw.world, &groups));
+  uint32_t count = 0;
+  SURGE_OK_OR_FAIL(surge_world_get_particle_count(tw.world, &count));
+  for (const uint32_t n :
+       {x.count, y.count, vx.count, vy.count, weights.count, flagArray.count, colors.count, users.count, groups.count})
+    EXPECT_EQ(n, count);
+  SURGE_OK_OR_FAIL(surge_particle_get_position(tw.world, p, &v));
+  EXPECT_EQ(x.data[index], v.x);
+  EXPECT_EQ(y.data[index], v.y);
+  SURGE_OK_OR_FAIL(surge_particle_get_velocity(tw.world, p, &v));
+  EXPECT_EQ(vx.data[index], v.x);
+  EXPECT_EQ(vy.data[index], v.y);
+  EXPECT_EQ(flagArray.data[index], SURGE_PARTICLE_POWDER);
+  EXPECT_EQ(colors.data[index].b, 3);
+  EXPECT_EQ(users.data[index], 77u);
+  EXPECT_EQ(groups.data[index], static_cast<int32_t>(tw.water.slot));
+  EXPECT_GT(*std::max_element(weights.data, weights.data + weights.count), 0.0f);  // The water touches itself.
+
+  // A batch, with velocities and handles out.
+  const std::vector<surge_vec2> positions = {{3, 3}, {3.2f, 3}, {3.4f, 3}};
+  const std::vector<surge_vec2> velocities = {{1, 0}, {2, 0}, {3, 0}};
+  surge_particle_batch_def batch = surge_default_particle_batch_def();
+  batch.positions = positions.data();
+  batch.velocities = velocities.data();
+  batch.count = 3;
+  batch.user_data = 5;
+  surge_particle_id ids[3];
+  SURGE_OK_OR_FAIL(surge_particles_create(tw.world, &batch, ids));
+  for (int k = 0; k < 3; ++k) {
+    SURGE_OK_OR_FAIL(surge_particle_get_velocity(tw.world, ids[k], &v));
+    EXPECT_TRUE(v == velocities[k]);
+  }
+  SURGE_OK_OR_FAIL(surge_particle_destroy(tw.world, ids[1]));
+  EXPECT_TRUE(surge_particle_is_valid(tw.world, ids[1]));  // A zombie until the next step.
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  EXPECT_FALSE(surge_particle_is_valid(tw.world, ids[1]));
+  EXPECT_TRUE(surge_particle_is_valid(tw.world, ids[0]));
+}
+
+// The group API against the C++ API on the same group.
+TEST(CApi, GroupsMatchTheCppApi) {
+  TestWorld tw;
+  const std::vector<surge_vec2> hexagon = {{0.3f, 0},  {0.15f, 0.26f},   {-0.15f, 0.26f},
+                                           {-0.3f, 0}, {-0.15f, -0.26f}, {0.15f, -0.26f}};
+  surge_shape shape{};
+  shape.type = SURGE_SHAPE_POLYGON;
+  shape.vertices = hexagon.data();
+  shape.vertex_count = 6;
+  surge_group_def def = surge_default_group_def();
+  def.shape = &shape;
+  def.position = {0.0f, 2.0f};
+  def.angle = 0.3f;
+  def.linear_velocity = {1.0f, 0.0f};
+  def.angular_velocity = 2.0f;
+  def.flags = SURGE_PARTICLE_SPRING | SURGE_PARTICLE_ELASTIC;
+  def.group_flags = SURGE_GROUP_SOLID;
+  def.strength = 0.5f;
+  def.user_data = 9;
+  surge_group_id group{};
+  SURGE_OK_OR_FAIL(surge_group_create(tw.world, &def, &group));
+
+  ParticleSystemDef cppDef;
+  cppDef.radius = 0.05f;
+  ParticleSystem cpp(cppDef);
+  std::vector<Vec2> vertices;
+  for (surge_vec2 v : hexagon) vertices.push_back({v.x, v.y});
+  const Shape cppShape = Shape::polygon(vertices);
+  ParticleGroupDef g;
+  g.shape = &cppShape;
+  g.position = {0.0f, 2.0f};
+  g.angle = 0.3f;
+  g.linearVelocity = {1.0f, 0.0f};
+  g.angularVelocity = 2.0f;
+  g.flags = kSpringParticle | kElasticParticle;
+  g.groupFlags = kSolidParticleGroup;
+  g.strength = 0.5f;
+  g.userData = 9;
+  const ParticleGroupInfo expected = cpp.groupInfo(cpp.createGroup(g));
+
+  surge_group_info info;
+  SURGE_OK_OR_FAIL(surge_group_get_info(tw.world, group, &info));
+  EXPECT_EQ(info.count, expected.count);
+  EXPECT_EQ(info.flags, expected.flags);
+  EXPECT_EQ(info.group_flags, expected.groupFlags);
+  EXPECT_EQ(info.strength, expected.strength);
+  EXPECT_EQ(info.user_data, expected.userData);
+  EXPECT_EQ(info.mass, expected.mass);
+  EXPECT_EQ(info.inertia, expected.inertia);
+  EXPECT_EQ(info.center.x, expected.center.x);
+  EXPECT_EQ(info.center.y, expected.center.y);
+  EXPECT_EQ(info.linear_velocity.x, expected.linearVelocity.x);
+  EXPECT_EQ(info.angular_velocity, expected.angularVelocity);
+  EXPECT_GT(info.count, 10u);
+
+  uint32_t count = 0;
+  SURGE_OK_OR_FAIL(surge_group_get_particles(tw.world, group, nullptr, 0, &count));
+  EXPECT_EQ(count, info.count);
+  std::vector<surge_particle_id> members(count);
+  SURGE_OK_OR_FAIL(surge_group_get_particles(tw.world, group, members.data(), count, &count));
+  for (const surge_particle_id m : members) EXPECT_TRUE(surge_particle_is_valid(tw.world, m));
+
+  // Springs and triads, zero copy, as the C++ API has them.
+  surge_particle_pairs pairs;
+  surge_particle_triads triads;
+  SURGE_OK_OR_FAIL(surge_world_get_particle_pairs(tw.world, &pairs));
+  SURGE_OK_OR_FAIL(surge_world_get_particle_triads(tw.world, &triads));
+  EXPECT_EQ(pairs.count, cpp.pairs().a.size());
+  EXPECT_EQ(triads.count, cpp.triads().a.size());
+  EXPECT_GT(pairs.count, 0u);
+  EXPECT_GT(triads.count, 0u);
+
+  uint32_t groups = 0;
+  SURGE_OK_OR_FAIL(surge_world_get_group_count(tw.world, &groups));
+  EXPECT_EQ(groups, 2u);
+  SURGE_OK_OR_FAIL(surge_group_destroy(tw.world, group));
+  SURGE_OK_OR_FAIL(surge_world_get_group_count(tw.world, &groups));
+  EXPECT_EQ(groups, 1u);
+  EXPECT_FALSE(surge_particle_is_valid(tw.world, members[0]));
+}
+
+TEST(CApi, BodiesAndFixtures) {
+  TestWorld tw;
+  surge_body_type type;
+  SURGE_OK_OR_FAIL(surge_body_get_type(tw.world, tw.box, &type));
+  EXPECT_EQ(type, SURGE_BODY_DYNAMIC);
+  float mass = 0, inertia = 0;
+  SURGE_OK_OR_FAIL(surge_body_get_mass(tw.world, tw.box, &mass));
+  SURGE_OK_OR_FAIL(surge_body_get_inertia(tw.world, tw.box, &inertia));
+  EXPECT_FLOAT_EQ(mass, 0.16f);                        // 0.4 m x 0.4 m at 1 kg/m^2.
+  EXPECT_NEAR(inertia, 0.16f * 0.32f / 12.0f, 1e-4f);  // m (w^2 + h^2) / 12, Box2D's rounded corners aside.
+
+  SURGE_OK_OR_FAIL(surge_body_set_transform(tw.world, tw.box, {{1.5f, 2.0f}, 0.5f}));
+  surge_transform xf;
+  SURGE_OK_OR_FAIL(surge_body_get_transform(tw.world, tw.box, &xf));
+  EXPECT_TRUE((xf.position == surge_vec2{1.5f, 2.0f}));
+  EXPECT_EQ(xf.angle, 0.5f);
+  SURGE_OK_OR_FAIL(surge_body_set_linear_velocity(tw.world, tw.box, {0.5f, 0.0f}));
+  SURGE_OK_OR_FAIL(surge_body_set_angular_velocity(tw.world, tw.box, 1.0f));
+  surge_vec2 v;
+  float w = 0;
+  SURGE_OK_OR_FAIL(surge_body_get_linear_velocity(tw.world, tw.box, &v));
+  SURGE_OK_OR_FAIL(surge_body_get_angular_velocity(tw.world, tw.box, &w));
+  EXPECT_TRUE((v == surge_vec2{0.5f, 0.0f}));
+  EXPECT_EQ(w, 1.0f);
+
+  // A force of m g upward cancels gravity for a step; an impulse changes velocity by J / m.
+  SURGE_OK_OR_FAIL(surge_world_set_gravity(tw.world, {0.0f, -10.0f}));
+  SURGE_OK_OR_FAIL(surge_body_apply_force_to_center(tw.world, tw.box, {0.0f, 10.0f * mass}, true));
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  SURGE_OK_OR_FAIL(surge_body_get_linear_velocity(tw.world, tw.box, &v));
+  EXPECT_NEAR(v.y, 0.0f, 1e-5f);
+  SURGE_OK_OR_FAIL(surge_body_apply_linear_impulse_to_center(tw.world, tw.box, {0.0f, mass}, true));
+  surge_vec2 after;
+  SURGE_OK_OR_FAIL(surge_body_get_linear_velocity(tw.world, tw.box, &after));
+  EXPECT_NEAR(after.y - v.y, 1.0f, 1e-5f);
+  bool awake = false;
+  SURGE_OK_OR_FAIL(surge_body_is_awake(tw.world, tw.box, &awake));
+  EXPECT_TRUE(awake);
+
+  // Every fixture shape; user data, filters and the fixture lists.
+  surge_body_def kinematic = surge_default_body_def();
+  kinematic.type = SURGE_BODY_KINEMATIC;
+  kinematic.user_data = 1234;
+  surge_body_id body{};
+  SURGE_OK_OR_FAIL(surge_body_create(tw.world, &kinematic, &body));
+  uintptr_t user = 0;
+  SURGE_OK_OR_FAIL(surge_body_get_user_data(tw.world, body, &user));
+  EXPECT_EQ(user, 1234u);
+  const std::vector<surge_vec2> points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  std::vector<surge_shape> shapes(5);
+  shapes[0].type = SURGE_SHAPE_CIRCLE, shapes[0].radius = 0.2f;
+  shapes[1].type = SURGE_SHAPE_BOX, shapes[1].half_width = 0.1f, shapes[1].half_height = 0.2f, shapes[1].angle = 1.0f;
+  shapes[2].type = SURGE_SHAPE_POLYGON, shapes[2].vertices = points.data(), shapes[2].vertex_count = 4;
+  shapes[3].type = SURGE_SHAPE_EDGE, shapes[3].vertices = points.data(), shapes[3].vertex_count = 2;
+  shapes[4].type = SURGE_SHAPE_CHAIN, shapes[4].vertices = points.data(), shapes[4].vertex_count = 4;
+  shapes[4].loop = true;
+  surge_fixture_def fd = surge_default_fixture_def();
+  std::vector<surge_fixture_id> made;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    fd.user_data = 100 + k;
+    surge_fixture_id f{};
+    SURGE_OK_OR_FAIL(surge_fixture_create(tw.world, body, &fd, &shapes[k], &f));
+    made.push_back(f);
+    surge_shape_type t;
+    SURGE_OK_OR_FAIL(surge_fixture_get_shape_type(tw.world, f, &t));
+    EXPECT_EQ(t, shapes[k].type == SURGE_SHAPE_BOX ? SURGE_SHAPE_POLYGON : shapes[k].type);
+    SURGE_OK_OR_FAIL(surge_fixture_get_user_data(tw.world, f, &user));
+    EXPECT_EQ(user, 100 + k);
+    surge_body_id owner{};
+    SURGE_OK_OR_FAIL(surge_fixture_get_body(tw.world, f, &owner));
+    EXPECT_EQ(owner.slot, body.slot);
+  }
+  uint32_t count = 0;
+  std::vector<surge_fixture_id> listed(8);
+  SURGE_OK_OR_FAIL(surge_body_get_fixtures(tw.world, body, listed.data(), 8, &count));
+  ASSERT_EQ(count, 5u);
+  EXPECT_EQ(listed[0].slot, made.back().slot);  // Newest first.
+  const surge_filter filter = {2, 0xFFFD, -3};
+  SURGE_OK_OR_FAIL(surge_fixture_set_filter(tw.world, made[0], filter));
+  surge_filter read{};
+  SURGE_OK_OR_FAIL(surge_fixture_get_filter(tw.world, made[0], &read));
+  EXPECT_EQ(read.category_bits, 2);
+  EXPECT_EQ(read.mask_bits, 0xFFFD);
+  EXPECT_EQ(read.group_index, -3);
+  SURGE_OK_OR_FAIL(surge_fixture_destroy(tw.world, made[2]));
+  SURGE_OK_OR_FAIL(surge_body_get_fixtures(tw.world, body, nullptr, 0, &count));
+  EXPECT_EQ(count, 4u);
+
+  std::vector<surge_body_id> bodies(2);
+  SURGE_OK_OR_FAIL(surge_world_get_bodies(tw.world, bodies.data(), 2, &count));
+  EXPECT_EQ(count, 3u);
+  EXPECT_EQ(bodies[0].slot, tw.floor.slot);  // Creation order; the first `capacity` of them.
+  EXPECT_EQ(bodies[1].slot, tw.box.slot);
+}
+
+TEST(CApi, ContactEventsNameTheParticleBodyAndFixture) {
+  TestWorld tw;
+  surge_particle_def def = surge_default_particle_def();
+  def.flags = SURGE_PARTICLE_FIXTURE_CONTACT_LISTENER;
+  def.position = {1.5f, 0.3f};
+  surge_particle_id drop{};
+  SURGE_OK_OR_FAIL(surge_particle_create(tw.world, &def, &drop));
+  std::vector<surge_contact_event> begins;
+  for (int step = 0; step < 60 && begins.empty(); ++step) {
+    SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+    surge_contact_events events;
+    SURGE_OK_OR_FAIL(surge_world_get_contact_events(tw.world, &events));
+    begins.assign(events.begin_events, events.begin_events + events.begin_count);
+  }
+  ASSERT_EQ(begins.size(), 1u);
+  EXPECT_EQ(begins[0].particle.slot, drop.slot);
+  EXPECT_EQ(begins[0].particle.generation, drop.generation);
+  EXPECT_EQ(begins[0].body.slot, tw.floor.slot);
+  EXPECT_EQ(begins[0].fixture.slot, tw.floorFixture.slot);
+  EXPECT_EQ(begins[0].child_index, 0);
+  // Moved away, it ends the contact.
+  SURGE_OK_OR_FAIL(surge_particle_set_position(tw.world, drop, {1.5f, 3.0f}));
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  surge_contact_events events;
+  SURGE_OK_OR_FAIL(surge_world_get_contact_events(tw.world, &events));
+  ASSERT_EQ(events.end_count, 1u);
+  EXPECT_EQ(events.end_events[0].fixture.slot, tw.floorFixture.slot);
+  EXPECT_EQ(events.begin_count, 0u);
+}
+
+TEST(CApi, Queries) {
+  TestWorld tw;
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  const surge_aabb box = {{-0.6f, 0.2f}, {-0.3f, 0.6f}};
+  uint32_t found = 0;
+  auto count = [](void* context, surge_particle_id, uint32_t) {
+    ++*static_cast<uint32_t*>(context);
+    return true;
+  };
+  SURGE_OK_OR_FAIL(surge_world_query_particles(tw.world, box, count, &found));
+  surge_float_array x, y;
+  SURGE_OK_OR_FAIL(surge_particles_get_positions(tw.world, &x, &y));
+  uint32_t inside = 0;
+  for (uint32_t i = 0; i < x.count; ++i)
+    inside +=
+        x.data[i] >= box.lower.x && x.data[i] <= box.upper.x && y.data[i] >= box.lower.y && y.data[i] <= box.upper.y;
+  EXPECT_EQ(found, inside);
+  EXPECT_GT(found, 0u);
+
+  std::vector<surge_fixture_id> fixtures;
+  auto collect = [](void* context, surge_fixture_id f) {
+    static_cast<std::vector<surge_fixture_id>*>(context)->push_back(f);
+    return true;
+  };
+  SURGE_OK_OR_FAIL(surge_world_query_fixtures(tw.world, {{0.9f, 0.9f}, {1.1f, 1.1f}}, collect, &fixtures));
+  ASSERT_EQ(fixtures.size(), 1u);
+  EXPECT_EQ(fixtures[0].slot, tw.boxFixture.slot);
+
+  // Straight down onto the floor's top (y = 0) from y = 1, away from the box.
+  struct Hit {
+    surge_fixture_id fixture{};
+    float fraction = -1;
+    surge_vec2 normal{};
+  } hit;
+  auto closest = [](void* context, surge_fixture_id f, surge_vec2, surge_vec2 normal, float fraction) {
+    auto& h = *static_cast<Hit*>(context);
+    h = {f, fraction, normal};
+    return fraction;
+  };
+  SURGE_OK_OR_FAIL(surge_world_ray_cast(tw.world, {-1.5f, 1.0f}, {-1.5f, -1.0f}, closest, &hit));
+  EXPECT_EQ(hit.fixture.slot, tw.floorFixture.slot);
+  EXPECT_NEAR(hit.fraction, 0.5f, 0.01f);  // Box2D polygons have a skin of b2_polygonRadius.
+  EXPECT_EQ(hit.normal.y, 1.0f);
+}
+
+TEST(CApi, ProfileByStageNameAndIndex) {
+  TestWorld tw;
+  ASSERT_EQ(surge_stage_count(), stageNames().size());
+  for (uint32_t k = 0; k < surge_stage_count(); ++k) EXPECT_EQ(std::string(surge_stage_name(k)), stageNames()[k]);
+  EXPECT_EQ(surge_stage_name(surge_stage_count()), nullptr);
+  for (int k = 0; k < 30; ++k) SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));  // Water on the floor.
+  surge_step_profile profile;
+  SURGE_OK_OR_FAIL(surge_world_get_profile(tw.world, &profile));
+  EXPECT_EQ(profile.substeps, 2u);  // TestWorld's particle_iterations.
+  uint32_t particles = 0;
+  SURGE_OK_OR_FAIL(surge_world_get_particle_count(tw.world, &particles));
+  EXPECT_EQ(profile.particle_count, particles);
+  EXPECT_GT(profile.contact_count, 0u);
+  EXPECT_GT(profile.body_contact_count, 0u);
+  uint32_t totalRuns = 0;
+  for (uint32_t k = 0; k < surge_stage_count(); ++k) {
+    surge_stage_figures byIndex, byName;
+    SURGE_OK_OR_FAIL(surge_world_get_stage_figures(tw.world, k, &byIndex));
+    SURGE_OK_OR_FAIL(surge_world_get_stage_figures_by_name(tw.world, surge_stage_name(k), &byName));
+    EXPECT_STREQ(byIndex.name, surge_stage_name(k));
+    EXPECT_EQ(byIndex.runs, byName.runs);
+    EXPECT_EQ(byIndex.milliseconds, byName.milliseconds);
+    totalRuns += byIndex.runs;
+  }
+  EXPECT_GT(totalRuns, 0u);
+  surge_stage_figures sort;
+  SURGE_OK_OR_FAIL(surge_world_get_stage_figures_by_name(tw.world, "sort", &sort));
+  EXPECT_EQ(sort.runs, 2u);  // Once per substep.
+  surge_particle_contacts contacts;
+  SURGE_OK_OR_FAIL(surge_world_get_particle_contacts(tw.world, &contacts));
+  EXPECT_GT(contacts.count, 0u);
+  for (uint32_t k = 0; k < contacts.count; ++k) ASSERT_LT(std::max(contacts.a[k], contacts.b[k]), particles);
+}
+
+TEST(CApi, SettersTakeEffect) {
+  TestWorld tw;
+  SURGE_OK_OR_FAIL(surge_world_set_thread_count(tw.world, 3));
+  SURGE_OK_OR_FAIL(surge_world_set_particle_radius(tw.world, 0.04f));
+  SURGE_OK_OR_FAIL(surge_world_set_particle_damping(tw.world, 0.5f));
+  SURGE_OK_OR_FAIL(surge_world_set_particle_gravity_scale(tw.world, 2.0f));
+  SURGE_OK_OR_FAIL(surge_world_set_gravity(tw.world, {1.0f, -5.0f}));
+  SURGE_OK_OR_FAIL(surge_world_set_iterations(tw.world, 5, 4, 1));
+  SURGE_OK_OR_FAIL(surge_world_set_simd_enabled(tw.world, false));
+  int32_t threads = 0, vi = 0, pi = 0, particle = 0;
+  SURGE_OK_OR_FAIL(surge_world_get_thread_count(tw.world, &threads));
+  EXPECT_EQ(threads, 3);
+  SURGE_OK_OR_FAIL(surge_world_get_iterations(tw.world, &vi, &pi, &particle));
+  EXPECT_EQ(vi * 100 + pi * 10 + particle, 541);
+  surge_particle_system_def def;
+  SURGE_OK_OR_FAIL(surge_world_get_particle_system_def(tw.world, &def));
+  EXPECT_EQ(def.radius, 0.04f);
+  EXPECT_EQ(def.damping_strength, 0.5f);
+  EXPECT_EQ(def.gravity_scale, 2.0f);
+  EXPECT_EQ(def.max_count, 400u);
+  surge_vec2 g;
+  SURGE_OK_OR_FAIL(surge_world_get_gravity(tw.world, &g));
+  EXPECT_TRUE((g == surge_vec2{1.0f, -5.0f}));
+  bool simd = true;
+  SURGE_OK_OR_FAIL(surge_world_get_simd_enabled(tw.world, &simd));
+  EXPECT_FALSE(simd);
+  for (int k = 0; k < 3; ++k) SURGE_OK_OR_FAIL(surge_world_step(tw.world, 0.02f));
+  double time = 0;
+  SURGE_OK_OR_FAIL(surge_world_get_time(tw.world, &time));
+  EXPECT_NEAR(time, 0.06, 1e-6);
+  surge_step_profile profile;
+  SURGE_OK_OR_FAIL(surge_world_get_profile(tw.world, &profile));
+  EXPECT_EQ(profile.substeps, 1u);
+  int32_t recommended = 0;
+  SURGE_OK_OR_FAIL(surge_recommended_particle_iterations({0, -10}, 0.05f, 1.0f / 60.0f, &recommended));
+  EXPECT_EQ(recommended, recommendedParticleIterations({0, -10}, 0.05f, 1.0f / 60.0f));
+}
+
+// The thread count and the SIMD switch do not change the bits, through the C API as well.
+TEST(CApi, SameHashForEveryThreadCountAndKernel) {
+  std::vector<std::uint64_t> hashes;
+  for (const auto& [threads, simd] : {std::pair{1, true}, std::pair{3, true}, std::pair{2, false}}) {
+    TestWorld tw;
+    SURGE_OK_OR_FAIL(surge_world_set_thread_count(tw.world, threads));
+    SURGE_OK_OR_FAIL(surge_world_set_simd_enabled(tw.world, simd));
+    for (int k = 0; k < 30; ++k) SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+    hashes.push_back(tw.snapshot().hash);
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+  EXPECT_EQ(hashes[0], hashes[2]);
+}
+
+}  // namespace
+}  // namespace surge::capi_test
