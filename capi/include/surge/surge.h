@@ -23,6 +23,11 @@
  * call during a step or from inside a query callback) is reported, never asserted on:
  * Box2D's own asserts are never reached. Outputs are written only on success.
  *
+ * Getters. A getter writes its result to *out. Like every call on a world, it fails with
+ * SURGE_ERROR_INVALID_HANDLE for a stale world or object, SURGE_ERROR_INVALID_ARGUMENT for a
+ * NULL out, and SURGE_ERROR_INVALID_STATE while the world steps; a call that changes the
+ * world also fails with SURGE_ERROR_INVALID_STATE inside one of its query callbacks.
+ *
  * Zero-copy arrays. surge_particles_get_* return pointers into the world's own
  * structure-of-arrays storage. They stay valid until the next call that changes the world's
  * particles (create, destroy, step, set position/velocity/flags, set radius) or destroys the
@@ -307,6 +312,7 @@ SURGE_API surge_status surge_world_step(surge_world_id world, float time_step);
 
 /** Gravity for bodies and particles (m/s^2, finite). */
 SURGE_API surge_status surge_world_set_gravity(surge_world_id world, surge_vec2 gravity);
+/** Gravity now (m/s^2). */
 SURGE_API surge_status surge_world_get_gravity(surge_world_id world, surge_vec2* out);
 
 /** Iterations of later steps: Box2D velocity and position iterations (>= 1) and particle
@@ -319,6 +325,7 @@ SURGE_API surge_status surge_world_get_iterations(surge_world_id world, int32_t*
 
 /** Worker threads ([1, 256]) from the next step; results do not depend on it. */
 SURGE_API surge_status surge_world_set_thread_count(surge_world_id world, int32_t thread_count);
+/** Worker threads of the next step. */
 SURGE_API surge_status surge_world_get_thread_count(surge_world_id world, int32_t* out);
 
 /** Particle radius (metre, > 0, finite) from now on (ParticleSystem::setRadius). */
@@ -330,6 +337,7 @@ SURGE_API surge_status surge_world_set_particle_gravity_scale(surge_world_id wor
 /** SIMD kernels (true, the default in a SIMD build) or their scalar instantiation (false);
  *  both give bit-identical results. Ignored in a build without SIMD. */
 SURGE_API surge_status surge_world_set_simd_enabled(surge_world_id world, bool enabled);
+/** Whether the SIMD kernels run (false in a build without SIMD). */
 SURGE_API surge_status surge_world_get_simd_enabled(surge_world_id world, bool* out);
 /** The particle system's parameters now (the def it was created with and later changes). */
 SURGE_API surge_status surge_world_get_particle_system_def(surge_world_id world, surge_particle_system_def* out);
@@ -346,7 +354,9 @@ SURGE_API surge_status surge_recommended_particle_iterations(surge_vec2 gravity,
 
 /** Live particles (zombies included until the next step removes them). */
 SURGE_API surge_status surge_world_get_particle_count(surge_world_id world, uint32_t* out);
+/** Live particle groups. */
 SURGE_API surge_status surge_world_get_group_count(surge_world_id world, uint32_t* out);
+/** Bodies in the world. */
 SURGE_API surge_status surge_world_get_body_count(surge_world_id world, uint32_t* out);
 
 /** The fingerprint the determinism tests use (`surge run` prints it as state_hash): FNV-1a
@@ -376,6 +386,7 @@ typedef struct surge_stage_figures {
   uint32_t runs;       /**< Times it ran (0 for a stage the scene did not need). */
 } surge_stage_figures;
 
+/** Totals of the last step (all zero before the first). */
 SURGE_API surge_status surge_world_get_profile(surge_world_id world, surge_step_profile* out);
 
 /** The number of stages of a step. Stages are added as the engine grows: look them up by
@@ -406,6 +417,7 @@ typedef struct surge_particle_def {
   int32_t internal_value; /**< Cookie set by surge_default_particle_def(); do not change. */
 } surge_particle_def;
 
+/** A particle def with the C++ API's defaults (water at the origin, at rest, forever). Thread-safe. */
 SURGE_API surge_particle_def surge_default_particle_def(void);
 
 /** Creates one particle; writes its handle to *out (may be NULL). Errors: INVALID_HANDLE
@@ -427,6 +439,7 @@ typedef struct surge_particle_batch_def {
   int32_t internal_value; /**< Cookie set by surge_default_particle_batch_def(). */
 } surge_particle_batch_def;
 
+/** A batch def with no positions yet. Thread-safe. */
 SURGE_API surge_particle_batch_def surge_default_particle_batch_def(void);
 
 /** Creates def->count particles at once, all or nothing. `ids_out` is NULL or has room for
@@ -454,18 +467,23 @@ SURGE_API surge_status surge_particle_get_index(surge_world_id world, surge_part
  *  index >= particle count. */
 SURGE_API surge_status surge_particle_at_index(surge_world_id world, uint32_t index, surge_particle_id* out);
 
+/** A particle's position (metre). */
 SURGE_API surge_status surge_particle_get_position(surge_world_id world, surge_particle_id particle, surge_vec2* out);
 /** Moves a particle (metre, finite). */
 SURGE_API surge_status surge_particle_set_position(surge_world_id world, surge_particle_id particle,
                                                    surge_vec2 position);
+/** A particle's velocity (m/s). */
 SURGE_API surge_status surge_particle_get_velocity(surge_world_id world, surge_particle_id particle, surge_vec2* out);
 /** Sets a particle's velocity (m/s, finite). */
 SURGE_API surge_status surge_particle_set_velocity(surge_world_id world, surge_particle_id particle,
                                                    surge_vec2 velocity);
+/** A particle's SURGE_PARTICLE_* flags (SURGE_PARTICLE_ZOMBIE once destroyed, until the next step). */
 SURGE_API surge_status surge_particle_get_flags(surge_world_id world, surge_particle_id particle, uint32_t* out);
 /** Replaces a particle's flags. Errors: INVALID_ARGUMENT for unknown bits. */
 SURGE_API surge_status surge_particle_set_flags(surge_world_id world, surge_particle_id particle, uint32_t flags);
+/** A particle's colour (it changes only through SURGE_PARTICLE_COLOR_MIXING). */
 SURGE_API surge_status surge_particle_get_color(surge_world_id world, surge_particle_id particle, surge_color* out);
+/** The user data the particle was created with. */
 SURGE_API surge_status surge_particle_get_user_data(surge_world_id world, surge_particle_id particle, uintptr_t* out);
 /** Lifetime left (second); 0 for a particle that lives forever. */
 SURGE_API surge_status surge_particle_get_lifetime(surge_world_id world, surge_particle_id particle, float* out);
@@ -505,10 +523,13 @@ typedef struct surge_color_array {
 SURGE_API surge_status surge_particles_get_positions(surge_world_id world, surge_float_array* x, surge_float_array* y);
 /** Velocities (m/s) as two arrays. Either output may be NULL. */
 SURGE_API surge_status surge_particles_get_velocities(surge_world_id world, surge_float_array* x, surge_float_array* y);
+/** SURGE_PARTICLE_* flags of each particle. */
 SURGE_API surge_status surge_particles_get_flags(surge_world_id world, surge_uint32_array* out);
+/** Colour of each particle. */
 SURGE_API surge_status surge_particles_get_colors(surge_world_id world, surge_color_array* out);
 /** Sum of each particle's contact weights in the last substep (dimensionless). */
 SURGE_API surge_status surge_particles_get_weights(surge_world_id world, surge_float_array* out);
+/** User data of each particle. */
 SURGE_API surge_status surge_particles_get_user_data(surge_world_id world, surge_uintptr_array* out);
 /** Group slot of each particle (surge_group_id.slot), or -1 for none. */
 SURGE_API surge_status surge_particles_get_group_slots(surge_world_id world, surge_int32_array* out);
@@ -525,6 +546,8 @@ typedef struct surge_particle_contacts {
   uint32_t count;
 } surge_particle_contacts;
 
+/** Copies the last substep's contacts into the world and points *out at them (valid until the next call that changes
+ * the particles, or the next surge_world_get_particle_contacts). */
 SURGE_API surge_status surge_world_get_particle_contacts(surge_world_id world, surge_particle_contacts* out);
 
 /** Spring pairs (made for groups with SURGE_PARTICLE_SPRING), zero copy. */
@@ -536,6 +559,7 @@ typedef struct surge_particle_pairs {
   uint32_t count;
 } surge_particle_pairs;
 
+/** The spring pairs, zero copy (valid like the particle arrays). */
 SURGE_API surge_status surge_world_get_particle_pairs(surge_world_id world, surge_particle_pairs* out);
 
 /** Elastic triads (made for groups with SURGE_PARTICLE_ELASTIC), zero copy. */
@@ -547,6 +571,7 @@ typedef struct surge_particle_triads {
   uint32_t count;
 } surge_particle_triads;
 
+/** The elastic triads, zero copy (valid like the particle arrays). */
 SURGE_API surge_status surge_world_get_particle_triads(surge_world_id world, surge_particle_triads* out);
 
 /* ==== Particle groups ==================================================================== */
@@ -572,6 +597,7 @@ typedef struct surge_group_def {
   int32_t internal_value; /**< Cookie set by surge_default_group_def(). */
 } surge_group_def;
 
+/** A group def with the C++ API's defaults and no shape yet. Thread-safe. */
 SURGE_API surge_group_def surge_default_group_def(void);
 
 /** Creates a group, all or nothing. Errors: INVALID_SHAPE, INVALID_ARGUMENT,
@@ -596,6 +622,7 @@ typedef struct surge_group_info {
   float angular_velocity;     /**< rad/s. */
 } surge_group_info;
 
+/** A group's summary (count, mass, centre, inertia, velocities), computed now. */
 SURGE_API surge_status surge_group_get_info(surge_world_id world, surge_group_id group, surge_group_info* out);
 /** The group's particles in creation order: writes min(count, capacity) handles to `out`
  *  (may be NULL when capacity is 0) and the group's particle count to *count. */
@@ -629,6 +656,7 @@ typedef struct surge_body_def {
   int32_t internal_value; /**< Cookie set by surge_default_body_def(). */
 } surge_body_def;
 
+/** A body def with Box2D's defaults (a static body at the origin). Thread-safe. */
 SURGE_API surge_body_def surge_default_body_def(void);
 
 /** Creates a body (no fixtures yet). Errors: INVALID_ARGUMENT, INVALID_HANDLE, INVALID_STATE. */
@@ -644,6 +672,7 @@ SURGE_API bool surge_body_is_valid(surge_world_id world, surge_body_id body);
 SURGE_API surge_status surge_world_get_bodies(surge_world_id world, surge_body_id* out, uint32_t capacity,
                                               uint32_t* count);
 
+/** The body's type. */
 SURGE_API surge_status surge_body_get_type(surge_world_id world, surge_body_id body, surge_body_type* out);
 /** The body origin's position (metre) and angle (radian). */
 SURGE_API surge_status surge_body_get_transform(surge_world_id world, surge_body_id body, surge_transform* out);
@@ -653,7 +682,9 @@ SURGE_API surge_status surge_body_set_transform(surge_world_id world, surge_body
 SURGE_API surge_status surge_body_get_linear_velocity(surge_world_id world, surge_body_id body, surge_vec2* out);
 /** Ignored by static bodies (Box2D's rule). Finite. */
 SURGE_API surge_status surge_body_set_linear_velocity(surge_world_id world, surge_body_id body, surge_vec2 velocity);
+/** Angular velocity (rad/s). */
 SURGE_API surge_status surge_body_get_angular_velocity(surge_world_id world, surge_body_id body, float* out);
+/** Sets the angular velocity (rad/s, finite); ignored by static bodies. */
 SURGE_API surge_status surge_body_set_angular_velocity(surge_world_id world, surge_body_id body, float velocity);
 /** Centre of mass in world coordinates (metre). */
 SURGE_API surge_status surge_body_get_world_center(surge_world_id world, surge_body_id body, surge_vec2* out);
@@ -661,21 +692,29 @@ SURGE_API surge_status surge_body_get_world_center(surge_world_id world, surge_b
 SURGE_API surge_status surge_body_get_mass(surge_world_id world, surge_body_id body, float* out);
 /** Rotational inertia about the centre of mass (kg m^2). */
 SURGE_API surge_status surge_body_get_inertia(surge_world_id world, surge_body_id body, float* out);
+/** The user data the body was created with (0 for a scene file's bodies). */
 SURGE_API surge_status surge_body_get_user_data(surge_world_id world, surge_body_id body, uintptr_t* out);
+/** Whether Box2D has the body awake. */
 SURGE_API surge_status surge_body_is_awake(surge_world_id world, surge_body_id body, bool* out);
+/** Wakes the body or puts it to sleep. */
 SURGE_API surge_status surge_body_set_awake(surge_world_id world, surge_body_id body, bool awake);
 
 /* Forces (N) and impulses (N s) at world points (metre); torques in N m. All finite. Only
  * dynamic bodies respond (Box2D's rule); `wake` wakes a sleeping body first. */
 SURGE_API surge_status surge_body_apply_force(surge_world_id world, surge_body_id body, surge_vec2 force,
                                               surge_vec2 point, bool wake);
+/** A force at the centre of mass (no torque). */
 SURGE_API surge_status surge_body_apply_force_to_center(surge_world_id world, surge_body_id body, surge_vec2 force,
                                                         bool wake);
+/** A torque (N m). */
 SURGE_API surge_status surge_body_apply_torque(surge_world_id world, surge_body_id body, float torque, bool wake);
+/** An impulse (N s) at a world point: changes the velocity now. */
 SURGE_API surge_status surge_body_apply_linear_impulse(surge_world_id world, surge_body_id body, surge_vec2 impulse,
                                                        surge_vec2 point, bool wake);
+/** An impulse at the centre of mass. */
 SURGE_API surge_status surge_body_apply_linear_impulse_to_center(surge_world_id world, surge_body_id body,
                                                                  surge_vec2 impulse, bool wake);
+/** An angular impulse (N m s). */
 SURGE_API surge_status surge_body_apply_angular_impulse(surge_world_id world, surge_body_id body, float impulse,
                                                         bool wake);
 
@@ -696,6 +735,7 @@ typedef struct surge_fixture_def {
   int32_t internal_value;      /**< Cookie set by surge_default_fixture_def(). */
 } surge_fixture_def;
 
+/** A fixture def with Box2D's defaults. Thread-safe. */
 SURGE_API surge_fixture_def surge_default_fixture_def(void);
 
 /** Attaches a fixture of `shape` (body-local coordinates) to `body`. Shapes Box2D would
@@ -710,10 +750,14 @@ SURGE_API surge_status surge_fixture_create(surge_world_id world, surge_body_id 
 SURGE_API surge_status surge_fixture_destroy(surge_world_id world, surge_fixture_id fixture);
 /** True while `fixture` names a live fixture of `world`. Never fails. */
 SURGE_API bool surge_fixture_is_valid(surge_world_id world, surge_fixture_id fixture);
+/** The body a fixture is attached to. */
 SURGE_API surge_status surge_fixture_get_body(surge_world_id world, surge_fixture_id fixture, surge_body_id* out);
+/** The Box2D shape type: a box is a SURGE_SHAPE_POLYGON. */
 SURGE_API surge_status surge_fixture_get_shape_type(surge_world_id world, surge_fixture_id fixture,
                                                     surge_shape_type* out);
+/** The user data the fixture was created with (0 for a scene file's fixtures). */
 SURGE_API surge_status surge_fixture_get_user_data(surge_world_id world, surge_fixture_id fixture, uintptr_t* out);
+/** The fixture's collision filter. */
 SURGE_API surge_status surge_fixture_get_filter(surge_world_id world, surge_fixture_id fixture, surge_filter* out);
 /** Changes the filter from the next step (bodies and particles). */
 SURGE_API surge_status surge_fixture_set_filter(surge_world_id world, surge_fixture_id fixture, surge_filter filter);
@@ -784,6 +828,7 @@ typedef struct surge_scene_def {
   int32_t internal_value; /**< Cookie set by surge_default_scene_def(). */
 } surge_scene_def;
 
+/** A scene def that keeps the file's thread count and has no overrides. Thread-safe. */
 SURGE_API surge_scene_def surge_default_scene_def(void);
 
 /** Loads the scene file at `path` (UTF-8) into a new world: its particle system, groups,
