@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -54,6 +55,43 @@ TEST(CApiSceneFile, EveryBundledSceneGivesTheCppHash) {
     EXPECT_EQ(hash, scenes::sceneStateHash(*cpp.particles, *cpp.world));
     EXPECT_EQ(surge_world_destroy(world), SURGE_OK);
   }
+}
+
+// The loader's bridge options (here strictContactCheck) survive into the C API world. The
+// scene has water on a floor where six more edges meet, so particles there touch more than
+// the 4 fixtures the strict check keeps.
+TEST(CApiSceneFile, KeepsTheLoadersBridgeOptions) {
+  const auto sceneText = [](bool strict) {
+    std::string edges = R"({"shape": {"type": "edge", "vertices": [[-1, 0], [1, 0]]}})";
+    for (const int degrees : {200, 225, 250, 290, 315, 340}) {
+      const double a = degrees * 3.14159265358979 / 180.0;
+      edges += R"(, {"shape": {"type": "edge", "vertices": [[0, 0], [)" + std::to_string(0.5 * std::cos(a)) + ", " +
+               std::to_string(0.5 * std::sin(a)) + "]]}}";
+    }
+    return std::string(R"({"format": "surge-scene-1", "name": "junction", "particleSystem": {"radius": 0.05, )") +
+           R"("strictContactCheck": )" + (strict ? "true" : "false") +
+           R"(}, "groups": [{"shape": {"type": "box", "halfWidth": 0.3, "halfHeight": 0.2, "center": [0, 0.25]}}],)" +
+           R"( "bodies": [{"type": "static", "fixtures": [)" + edges + "]}]}";
+  };
+  const std::string strict = sceneText(true), loose = sceneText(false);
+  scenes::LoadedScene cpp = scenes::parseScene(strict, "strict.json");
+  scenes::LoadedScene cppLoose = scenes::parseScene(loose, "loose.json");
+  ASSERT_TRUE(cpp.bridge->options().strictContactCheck);
+  const surge_scene_def def = surge_default_scene_def();
+  surge_world_id world{};
+  ASSERT_EQ(surge_scene_parse(strict.data(), strict.size(), "strict.json", &def, &world), SURGE_OK)
+      << surge_last_error();
+  for (int k = 0; k < kSteps; ++k) {
+    cpp.step();
+    cppLoose.step();
+    ASSERT_EQ(surge_world_step_scene(world), SURGE_OK) << surge_last_error();
+  }
+  uint64_t hash = 0;
+  ASSERT_EQ(surge_world_get_state_hash(world, &hash), SURGE_OK);
+  EXPECT_EQ(hash, scenes::sceneStateHash(*cpp.particles, *cpp.world));
+  // The option makes a difference in this scene, so a world that dropped it would differ.
+  EXPECT_NE(hash, scenes::sceneStateHash(*cppLoose.particles, *cppLoose.world));
+  EXPECT_EQ(surge_world_destroy(world), SURGE_OK);
 }
 
 TEST(CApiSceneFile, OverridesAndParsedText) {
