@@ -486,3 +486,49 @@ TEST(CApi, SameHashForEveryThreadCountAndKernel) {
 
 }  // namespace
 }  // namespace surge::capi_test
+
+namespace surge::capi_test {
+namespace {
+
+// surge_world_def.particle_filter is matched against fixtures' filters with Box2D's rule.
+TEST(CApi, ParticleFilterAgainstFixtureFilters) {
+  for (const bool masked : {false, true}) {
+    surge_world_def def = surge_default_world_def();
+    def.particle_system.radius = 0.05f;
+    def.particle_filter.category_bits = 0x0002;
+    surge_world_id world{};
+    SURGE_OK_OR_FAIL(surge_world_create(&def, &world));
+    const surge_body_def floorDef = surge_default_body_def();
+    surge_body_id floor{};
+    SURGE_OK_OR_FAIL(surge_body_create(world, &floorDef, &floor));
+    surge_fixture_def fixtureDef = surge_default_fixture_def();
+    if (masked) fixtureDef.filter.mask_bits = 0xFFFD;  // Everything but the particles' category.
+    surge_shape slab{};
+    slab.type = SURGE_SHAPE_BOX;
+    slab.half_width = 2.0f;
+    slab.half_height = 0.1f;
+    slab.center = {0.0f, -0.1f};
+    SURGE_OK_OR_FAIL(surge_fixture_create(world, floor, &fixtureDef, &slab, nullptr));
+    surge_group_def water = surge_default_group_def();
+    surge_shape block{};
+    block.type = SURGE_SHAPE_BOX;
+    block.half_width = 0.3f;
+    block.half_height = 0.2f;
+    block.center = {0.0f, 0.3f};
+    water.shape = &block;
+    SURGE_OK_OR_FAIL(surge_group_create(world, &water, nullptr));
+    for (int k = 0; k < 60; ++k) SURGE_OK_OR_FAIL(surge_world_step(world, 1.0f / 60.0f));
+    surge_float_array y;
+    SURGE_OK_OR_FAIL(surge_particles_get_positions(world, nullptr, &y));
+    const float lowest = *std::min_element(y.data, y.data + y.count);
+    if (masked) {
+      EXPECT_LT(lowest, -1.0f);
+    } else {
+      EXPECT_GT(lowest, -0.1f);
+    }
+    SURGE_EXPECT_OK(surge_world_destroy(world));
+  }
+}
+
+}  // namespace
+}  // namespace surge::capi_test
