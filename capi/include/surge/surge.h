@@ -600,8 +600,8 @@ typedef struct surge_group_def {
 /** A group def with the C++ API's defaults and no shape yet. Thread-safe. */
 SURGE_API surge_group_def surge_default_group_def(void);
 
-/** Creates a group, all or nothing. Errors: INVALID_SHAPE, INVALID_ARGUMENT,
- *  CAPACITY_EXCEEDED, INVALID_HANDLE, INVALID_STATE. */
+/** Creates a group, all or nothing; writes its handle to *out (may be NULL). Errors:
+ *  INVALID_SHAPE, INVALID_ARGUMENT, CAPACITY_EXCEEDED, INVALID_HANDLE, INVALID_STATE. */
 SURGE_API surge_status surge_group_create(surge_world_id world, const surge_group_def* def, surge_group_id* out);
 /** Removes now every particle of the group, and the group. */
 SURGE_API surge_status surge_group_destroy(surge_world_id world, surge_group_id group);
@@ -659,7 +659,8 @@ typedef struct surge_body_def {
 /** A body def with Box2D's defaults (a static body at the origin). Thread-safe. */
 SURGE_API surge_body_def surge_default_body_def(void);
 
-/** Creates a body (no fixtures yet). Errors: INVALID_ARGUMENT, INVALID_HANDLE, INVALID_STATE. */
+/** Creates a body (no fixtures yet); writes its handle to *out (may be NULL). Errors:
+ *  INVALID_ARGUMENT, INVALID_HANDLE, INVALID_STATE. */
 SURGE_API surge_status surge_body_create(surge_world_id world, const surge_body_def* def, surge_body_id* out);
 /** Destroys a body and its fixtures (their handles go stale). A scene body's scripted motion
  *  goes with it. */
@@ -738,11 +739,11 @@ typedef struct surge_fixture_def {
 /** A fixture def with Box2D's defaults. Thread-safe. */
 SURGE_API surge_fixture_def surge_default_fixture_def(void);
 
-/** Attaches a fixture of `shape` (body-local coordinates) to `body`. Shapes Box2D would
- *  assert on are refused first: polygons with more than 8 vertices, vertices or box sides
- *  closer than 0.005 m, zero or near-zero area, non-convex outlines, zero-length edges, a
- *  polygon too far from the body origin for its size, a dynamic body whose rotational
- *  inertia would round away. Errors: INVALID_SHAPE, INVALID_ARGUMENT, INVALID_HANDLE,
+/** Attaches a fixture of `shape` (body-local coordinates) to `body`; writes its handle to *out
+ *  (may be NULL). Shapes Box2D would assert on are refused first: polygons with more than 8
+ *  vertices, vertices or box sides closer than 0.005 m, zero or near-zero area, non-convex
+ *  outlines, zero-length edges, a polygon too far from the body origin for its size, a
+ *  dynamic body whose rotational inertia would round away. Errors: INVALID_SHAPE, INVALID_ARGUMENT, INVALID_HANDLE,
  *  INVALID_STATE. */
 SURGE_API surge_status surge_fixture_create(surge_world_id world, surge_body_id body, const surge_fixture_def* def,
                                             const surge_shape* shape, surge_fixture_id* out);
