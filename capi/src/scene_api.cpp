@@ -84,7 +84,8 @@ surge_status surge_scene_load_with_version(const char* path, const surge_scene_d
     requirePointer(path, "path");
     const SceneRequest request = readSceneDef(def);
     requirePointer(out, "out");
-    *out = adopt(scenes::loadScene(std::filesystem::u8path(path), request.overrides, request.threads), *def);
+    const std::filesystem::path file(reinterpret_cast<const char8_t*>(path));  // UTF-8.
+    *out = adopt(scenes::loadScene(file, request.overrides, request.threads), *def);
   });
 }
 
