@@ -79,9 +79,9 @@ surge_status surge_body_create(surge_world_id world, const surge_body_def* def, 
   return guard("surge_body_create", [&] {
     World& w = changeable(world);
     const surge_body_def& d = requireDef(def, "def", "surge_default_body_def");
-    if (d.type != SURGE_BODY_STATIC && d.type != SURGE_BODY_KINEMATIC && d.type != SURGE_BODY_DYNAMIC)
-      refuse(SURGE_ERROR_INVALID_ARGUMENT,
-             "def.type: " + std::to_string(static_cast<int>(d.type)) + " is not a surge_body_type");
+    const long long type = rawEnum(d.type);
+    if (type != SURGE_BODY_STATIC && type != SURGE_BODY_KINEMATIC && type != SURGE_BODY_DYNAMIC)
+      refuse(SURGE_ERROR_INVALID_ARGUMENT, "def.type: " + std::to_string(type) + " is not a surge_body_type");
     requireFinite(d.position, "def.position");
     requireFinite(d.angle, "def.angle");
     requireFinite(d.linear_velocity, "def.linear_velocity");
@@ -90,7 +90,7 @@ surge_status surge_body_create(surge_world_id world, const surge_body_def* def, 
     requireNonNegative(d.angular_damping, "def.angular_damping");
     requireFinite(d.gravity_scale, "def.gravity_scale");
     b2BodyDef b;
-    b.type = static_cast<b2BodyType>(d.type);
+    b.type = static_cast<b2BodyType>(type);
     b.position = toBox2D(d.position);
     b.angle = d.angle;
     b.linearVelocity = toBox2D(d.linear_velocity);

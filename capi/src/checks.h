@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "errors.h"
 #include "surge/math.h"
@@ -50,6 +52,15 @@ inline void requireNonNegative(float value, const std::string& argument) {
 }
 void requireParticleFlags(std::uint32_t flags, const std::string& argument);
 void requireGroupFlags(std::uint32_t flags, const std::string& argument);
+
+/// The integer a C caller stored in an enum field. A C enum holds any int, but reading a
+/// value outside the enumerators' range through the C++ enum type is undefined behaviour.
+template <class Enum>
+long long rawEnum(const Enum& field) {
+  std::underlying_type_t<Enum> value;
+  std::memcpy(&value, &field, sizeof value);
+  return static_cast<long long>(value);
+}
 
 inline Vec2 toSurge(surge_vec2 v) { return {v.x, v.y}; }
 inline surge_vec2 toC(Vec2 v) { return {v.x, v.y}; }

@@ -4,6 +4,7 @@
 #include <exception>
 #include <new>
 
+#include "checks.h"
 #include "scene_file.h"
 
 namespace surge::capi {
@@ -75,7 +76,7 @@ extern "C" {
 const char* surge_last_error(void) { return surge::capi::lastError; }
 
 const char* surge_status_name(surge_status status) {
-  switch (status) {
+  switch (surge::capi::rawEnum(status)) {
     case SURGE_OK:
       return "SURGE_OK";
     case SURGE_ERROR_INVALID_ARGUMENT:

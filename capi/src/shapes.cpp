@@ -36,9 +36,9 @@ void requireFiniteShape(surge_vec2 v, const std::string& argument) {
 
 const surge_shape& requireShape(const surge_shape* shape, const std::string& argument) {
   requirePointer(shape, argument.c_str());
-  if (shape->type < SURGE_SHAPE_CIRCLE || shape->type > SURGE_SHAPE_CHAIN)
-    refuse(SURGE_ERROR_INVALID_ARGUMENT,
-           argument + ".type: " + std::to_string(static_cast<int>(shape->type)) + " is not a surge_shape_type");
+  const long long type = rawEnum(shape->type);
+  if (type < SURGE_SHAPE_CIRCLE || type > SURGE_SHAPE_CHAIN)
+    refuse(SURGE_ERROR_INVALID_ARGUMENT, argument + ".type: " + std::to_string(type) + " is not a surge_shape_type");
   return *shape;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <string>
@@ -38,6 +39,7 @@ void expectRefused(const TestWorld& tw, const std::function<surge_status()>& cal
         tw, [&] { return (call); }, status, text); \
   } while (false)
 
+// The shape refers to `vertices`, which must outlive it.
 surge_shape polygon(const std::vector<surge_vec2>& vertices) {
   surge_shape s{};
   s.type = SURGE_SHAPE_POLYGON;
@@ -302,7 +304,9 @@ TEST(CApiErrors, NonFiniteAndOutOfRangeNumbers) {
     def.angular_velocity = kInf;
     EXPECT_REFUSED(surge_body_create(tw.world, &def, nullptr), SURGE_ERROR_INVALID_ARGUMENT, "def.angular_velocity");
     def = surge_default_body_def();
-    def.type = static_cast<surge_body_type>(7);
+    const int seven = 7;  // Any int, as C allows; stored bytewise (a C++ enum cast would be out of range).
+    static_assert(sizeof def.type == sizeof seven);
+    std::memcpy(&def.type, &seven, sizeof seven);
     EXPECT_REFUSED(surge_body_create(tw.world, &def, nullptr), SURGE_ERROR_INVALID_ARGUMENT, "def.type");
   }
   {
@@ -431,7 +435,8 @@ TEST(CApiErrors, DegenerateShapes) {
 
   // Particle groups.
   surge_group_def group = surge_default_group_def();
-  const surge_shape flat = polygon({{0, 0}, {1, 0}, {2, 0}});
+  const std::vector<surge_vec2> collinear = {{0, 0}, {1, 0}, {2, 0}};
+  const surge_shape flat = polygon(collinear);
   group.shape = &flat;
   EXPECT_REFUSED(surge_group_create(tw.world, &group, nullptr), SURGE_ERROR_INVALID_SHAPE, "def.shape");
   const surge_shape negative = circle(-1.0f);
