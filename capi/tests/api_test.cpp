@@ -532,3 +532,64 @@ TEST(CApi, ParticleFilterAgainstFixtureFilters) {
 
 }  // namespace
 }  // namespace surge::capi_test
+
+namespace surge::capi_test {
+namespace {
+
+// Groups of every shape type give the particles the C++ API gives for the same shape.
+TEST(CApi, GroupsOfEveryShape) {
+  const std::vector<surge_vec2> points = {{-0.4f, 0.0f}, {0.0f, 0.3f}, {0.4f, 0.0f}, {0.2f, -0.3f}};
+  const std::vector<Vec2> cppPoints = {{-0.4f, 0.0f}, {0.0f, 0.3f}, {0.4f, 0.0f}, {0.2f, -0.3f}};
+  std::vector<std::pair<surge_shape, Shape>> cases;
+  surge_shape s{};
+  s.type = SURGE_SHAPE_CIRCLE, s.radius = 0.3f, s.center = {0.1f, 0.0f};
+  cases.emplace_back(s, Shape::circle({0.1f, 0.0f}, 0.3f));
+  s = {}, s.type = SURGE_SHAPE_BOX, s.half_width = 0.3f, s.half_height = 0.2f, s.angle = 0.4f;
+  cases.emplace_back(s, Shape::box(0.3f, 0.2f, {}, 0.4f));
+  s = {}, s.type = SURGE_SHAPE_POLYGON, s.vertices = points.data(), s.vertex_count = 4;
+  cases.emplace_back(s, Shape::polygon(cppPoints));
+  s = {}, s.type = SURGE_SHAPE_EDGE, s.vertices = points.data(), s.vertex_count = 2;
+  cases.emplace_back(s, Shape::edge(cppPoints[0], cppPoints[1]));
+  s = {}, s.type = SURGE_SHAPE_CHAIN, s.vertices = points.data(), s.vertex_count = 4, s.loop = true;
+  cases.emplace_back(s, Shape::chain(cppPoints, true));
+  for (const auto& [shape, cppShape] : cases) {
+    SCOPED_TRACE(static_cast<int>(shape.type));
+    TestWorld tw;
+    surge_group_def def = surge_default_group_def();
+    def.shape = &shape;
+    def.position = {0.0f, 3.0f};
+    def.stride = 0.07f;
+    def.lifetime = 2.0f;
+    def.color = {9, 8, 7, 6};
+    surge_group_id group{};
+    SURGE_OK_OR_FAIL(surge_group_create(tw.world, &def, &group));
+    surge_group_info info;
+    SURGE_OK_OR_FAIL(surge_group_get_info(tw.world, group, &info));
+
+    ParticleSystemDef cppDef;
+    cppDef.radius = 0.05f;
+    ParticleSystem cpp(cppDef);
+    ParticleGroupDef g;
+    g.shape = &cppShape;
+    g.position = {0.0f, 3.0f};
+    g.stride = 0.07f;
+    g.lifetime = 2.0f;
+    const ParticleGroupInfo expected = cpp.groupInfo(cpp.createGroup(g));
+    EXPECT_EQ(info.count, expected.count);
+    EXPECT_EQ(info.center.x, expected.center.x);
+    EXPECT_EQ(info.center.y, expected.center.y);
+    EXPECT_GT(info.count, 3u);
+    std::vector<surge_particle_id> members(info.count);
+    uint32_t count = 0;
+    SURGE_OK_OR_FAIL(surge_group_get_particles(tw.world, group, members.data(), info.count, &count));
+    float lifetime = 0.0f;
+    SURGE_OK_OR_FAIL(surge_particle_get_lifetime(tw.world, members[0], &lifetime));
+    EXPECT_NEAR(lifetime, 2.0f, 1.0f / 60.0f);
+    surge_color color;
+    SURGE_OK_OR_FAIL(surge_particle_get_color(tw.world, members[0], &color));
+    EXPECT_EQ(color.r, 9);
+  }
+}
+
+}  // namespace
+}  // namespace surge::capi_test
