@@ -18,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "surge/export.h"
 #include "surge/math.h"
 
 namespace surge {
@@ -30,7 +31,7 @@ struct SubstepParticlesAccess;  // Core's constructor of SubstepParticles (core/
 /// Rigid bodies as the particle solver sees them during one step (SoA, indexed by the
 /// coupling's own body numbering). Filled by BodyCoupling::beginStep; particle impulses
 /// change the velocities in place.
-struct CoupledBodies {
+struct SURGE_API CoupledBodies {
   std::vector<float> centerX, centerY;      ///< Centre of mass (m), fixed during the step.
   std::vector<float> velocityX, velocityY;  ///< Linear velocity of the centre (m/s).
   std::vector<float> angularVelocity;       ///< rad/s.
@@ -47,7 +48,7 @@ struct CoupledBodies {
 
 /// Particle-body contacts of one substep (SoA), in the order the coupling emits them (that
 /// order is the order the solver applies them in).
-struct BodyContacts {
+struct SURGE_API BodyContacts {
   std::vector<std::uint32_t> particle;  ///< Particle index in this substep's sorted order.
   std::vector<std::uint32_t> body;      ///< Index into CoupledBodies.
   std::vector<float> weight;            ///< 1 - d / D (above 1 when the centre is inside).
@@ -69,7 +70,7 @@ struct IndexRange {
 
 /// The particles during one substep, as a coupling sees them: sorted order (indices are
 /// valid for this substep only), positions before this substep's move.
-class SubstepParticles {
+class SURGE_API SubstepParticles {
  public:
   std::span<const float> positionX, positionY;  ///< m.
   std::span<float> velocityX, velocityY;        ///< m/s; collide may change them.
@@ -93,7 +94,7 @@ class SubstepParticles {
 /// Called from inside the step, on the system's worker threads: an implementation may use
 /// surge::parallel helpers, and must write its results in an order that does not depend
 /// on the thread count.
-class BodyCoupling {
+class SURGE_API BodyCoupling {
  public:
   virtual ~BodyCoupling() = default;
   /// Before the substeps: fill `bodies` (resize and set every field). May throw

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "surge/export.h"
+
 namespace surge {
 
 /// Stable error codes, shared with the C API.
@@ -20,7 +22,7 @@ enum class ErrorCode : int {
 };
 
 /// The exception thrown for every bad input.
-class Error : public std::invalid_argument {
+class SURGE_API Error : public std::invalid_argument {
  public:
   Error(ErrorCode code, const std::string& message) : std::invalid_argument(message), code_(code) {}
   /// The stable code of this error.

@@ -18,6 +18,7 @@
 
 #include "surge/body_coupling.h"
 #include "surge/error.h"
+#include "surge/export.h"
 #include "surge/handles.h"
 #include "surge/math.h"
 #include "surge/particle_defs.h"
@@ -47,7 +48,7 @@ struct ParticleGroupInfo {
   float angularVelocity = 0.0f;  ///< Angular momentum over inertia (unit: rad/s).
 };
 
-class ParticleSystem {
+class SURGE_API ParticleSystem {
  public:
   /// Creates a system; throws surge::Error(kInvalidArgument) for an invalid def.
   explicit ParticleSystem(const ParticleSystemDef& def = {});

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "surge/export.h"
 #include "surge/math.h"
 
 namespace surge {
@@ -45,10 +46,10 @@ struct ParticleSystemDef {
 };
 
 /// Throws surge::Error(kInvalidArgument) naming the first invalid field.
-void validate(const ParticleSystemDef& def);
+SURGE_API void validate(const ParticleSystemDef& def);
 
 /// LiquidFun's recommended particle iterations for a step:
 /// clamp(ceil(sqrt(|g| / (0.01 r)) * dt), 1, 8).
-std::int32_t recommendedParticleIterations(Vec2 gravity, float radius, float timeStep);
+SURGE_API std::int32_t recommendedParticleIterations(Vec2 gravity, float radius, float timeStep);
 
 }  // namespace surge

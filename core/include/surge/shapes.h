@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "surge/export.h"
 #include "surge/math.h"
 
 namespace surge {
@@ -23,7 +24,7 @@ enum class ShapeType {
 /// A shape in local coordinates (metres). Value type. Build it with the factories, which
 /// validate and normalise; a Shape built by hand (aggregate initialisation) can be checked
 /// with validateShape(). Fields not used by `type` are ignored.
-struct Shape {
+struct SURGE_API Shape {
   ShapeType type = ShapeType::kCircle;  ///< Which of the fields below are meaningful.
   Vec2 center;                          ///< Circle centre (metre).
   float radius = 0;                     ///< Circle radius (metre), > 0.
@@ -87,21 +88,21 @@ inline constexpr double kMaxLatticeIndex = 4194304.0;
 
 /// The boundary tolerance (metre) that fillShape() uses for `stride` (metre):
 /// kFillToleranceFactor * stride.
-float fillTolerance(float stride);
+SURGE_API float fillTolerance(float stride);
 
 /// Checks every invariant the factories establish (see their documentation); for a
 /// polygon also that it is stored counter-clockwise.
 /// @throws Error(kInvalidShape) with a message naming the problem.
-void validateShape(const Shape& shape);
+SURGE_API void validateShape(const Shape& shape);
 
 /// True for shapes that enclose an area (circle, polygon); false for edges and chains.
-bool isFilled(const Shape& shape);
+SURGE_API bool isFilled(const Shape& shape);
 
 /// The tight world-space bounding box (metre) of `shape` placed by `xf`. Rounded outwards
 /// to float, so it always contains the exact transformed shape.
 /// @throws Error(kInvalidShape) if the shape is invalid, Error(kInvalidArgument) if `xf`
 ///         is not finite.
-Aabb shapeAabb(const Shape& shape, const Transform& xf);
+SURGE_API Aabb shapeAabb(const Shape& shape, const Transform& xf);
 
 /// Whether `worldPoint` (metre) lies in `shape` placed by `xf`, boundary included: points
 /// at most `tolerance` (metre, finite, >= 0) outside still count (for a polygon: at most
@@ -111,8 +112,8 @@ Aabb shapeAabb(const Shape& shape, const Transform& xf);
 /// fillShape() applies to each lattice point.
 /// @throws Error(kInvalidShape) if the shape is invalid, Error(kInvalidArgument) if `xf`
 ///         is not finite or `tolerance` is negative or not finite.
-bool shapeContains(const Shape& shape, const Transform& xf, Vec2 worldPoint,
-                   float tolerance = kDefaultContainsTolerance);
+SURGE_API bool shapeContains(const Shape& shape, const Transform& xf, Vec2 worldPoint,
+                             float tolerance = kDefaultContainsTolerance);
 
 /// Appends particle positions (world, metre) for `shape` placed by `xf` to `out`.
 ///
@@ -134,6 +135,6 @@ bool shapeContains(const Shape& shape, const Transform& xf, Vec2 worldPoint,
 /// @throws Error(kInvalidShape) if the shape is invalid; Error(kInvalidArgument) if
 ///         `stride` or `xf` is not finite, stride <= 0, a lattice index would exceed
 ///         kMaxLatticeIndex, or more than kMaxFillPoints points would be produced.
-void fillShape(const Shape& shape, const Transform& xf, float stride, std::vector<Vec2>& out);
+SURGE_API void fillShape(const Shape& shape, const Transform& xf, float stride, std::vector<Vec2>& out);
 
 }  // namespace surge

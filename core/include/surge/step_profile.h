@@ -7,12 +7,14 @@
 #include <string_view>
 #include <vector>
 
+#include "surge/export.h"
+
 namespace surge {
 
 /// The names of every stage of a step, in pipeline order (e.g. "cellKeys", "sort",
 /// "contacts" ...; docs/architecture.md describes each). Stages are added as the engine
 /// grows: look them up by name, do not store positions.
-std::span<const std::string_view> stageNames();
+SURGE_API std::span<const std::string_view> stageNames();
 
 /// One stage's figures in the last step.
 struct StageFigures {
@@ -22,7 +24,7 @@ struct StageFigures {
 };
 
 /// Figures of the last step.
-struct StepProfile {
+struct SURGE_API StepProfile {
   std::vector<StageFigures> stages;  ///< Every stage, in the order of stageNames().
   double totalMilliseconds = 0.0;    ///< Whole step (ms).
   std::uint32_t substeps = 0;

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "surge/body_coupling.h"
+#include "surge/export.h"
 #include "surge/particle_system.h"
 
 namespace surge::box2d {
@@ -61,7 +62,7 @@ struct BridgeOptions {
   bool strictContactCheck = false;
 };
 
-class Bridge final : public BodyCoupling {
+class SURGE_API Bridge final : public BodyCoupling {
  public:
   /// Joins `particles` and `world` (both must outlive the bridge) and attaches the bridge
   /// to the particle system (ParticleSystem::setBodyCoupling).

@@ -8,6 +8,8 @@
 #include <box2d/b2_shape.h>
 #include <box2d/b2_types.h>
 
+#include "surge/export.h"
+
 namespace surge::box2d {
 
 /// Result of distanceToShape().
@@ -39,6 +41,6 @@ struct ShapeDistance {
 /// @throws std::out_of_range if `childIndex` is not in [0, shape.GetChildCount()).
 /// @throws std::invalid_argument on a shape type other than the four above, or a polygon
 ///         whose m_count is not in [3, b2_maxPolygonVertices] (e.g. one never Set).
-ShapeDistance distanceToShape(const b2Shape& shape, const b2Transform& xf, int32 childIndex, b2Vec2 p);
+SURGE_API ShapeDistance distanceToShape(const b2Shape& shape, const b2Transform& xf, int32 childIndex, b2Vec2 p);
 
 }  // namespace surge::box2d
