@@ -2,8 +2,35 @@ cmake_minimum_required(VERSION 3.25)
 project(surge VERSION 0.1.0 LANGUAGES CXX)
 
 option(SURGE_SIMD "Build the xsimd kernels (OFF builds the scalar path of the same source)" ON)
+# Which libsurge to build; surge::surge is the shared one when it is built. BUILD_SHARED_LIBS,
+# when set, gives SURGE_BUILD_SHARED's default as CMake users expect.
+if(DEFINED BUILD_SHARED_LIBS)
+  set(SURGE_BUILD_SHARED_DEFAULT ${BUILD_SHARED_LIBS})
+else()
+  set(SURGE_BUILD_SHARED_DEFAULT ON)
+endif()
+option(SURGE_BUILD_SHARED "Build libsurge.so" ${SURGE_BUILD_SHARED_DEFAULT})
+option(SURGE_BUILD_STATIC "Build libsurge.a" ON)
 set(SURGE_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address' (address+undefined) or 'thread'")
-set(SURGE_MARCH "native" CACHE STRING "Value for -march (the SIMD width follows it)")
+# SURGE_PORTABLE is for packages and installs: the library must run on any x86-64, so it is
+# compiled for baseline x86-64 instead of this machine's CPU (-march=native); the wider
+# kernels of such a build are chosen at run time (kernel dispatch).
+option(SURGE_PORTABLE "Build for any x86-64 CPU (packages, installs) instead of this machine's" OFF)
+if(SURGE_PORTABLE)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    set(SURGE_MARCH_DEFAULT "x86-64")
+  else()
+    set(SURGE_MARCH_DEFAULT "")
+  endif()
+else()
+  set(SURGE_MARCH_DEFAULT "native")
+endif()
+set(SURGE_MARCH "${SURGE_MARCH_DEFAULT}" CACHE STRING "Value for -march (the SIMD width follows it); empty: none")
+if(SURGE_PORTABLE AND SURGE_MARCH STREQUAL "native")
+  # The cache keeps SURGE_MARCH from an earlier configure of this build directory.
+  message(FATAL_ERROR "SURGE_PORTABLE=ON with SURGE_MARCH=native: pass -DSURGE_MARCH=${SURGE_MARCH_DEFAULT} "
+                      "too, or use a fresh build directory")
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -44,15 +71,26 @@ elseif(NOT SURGE_SANITIZE STREQUAL "")
   message(FATAL_ERROR "SURGE_SANITIZE must be empty, 'address' or 'thread'")
 endif()
 
+include(package/library_parts.cmake)
 add_subdirectory(simd)
 add_subdirectory(parallel)
 add_subdirectory(core)
 add_subdirectory(box2d_bridge)
+# The public headers need neither simd/ nor parallel/ headers, so only core's and the
+# bridge's are installed.
+surge_library_part(surge_parallel)
+surge_library_part(surge_core INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/core/include)
+surge_library_part(surge_box2d_bridge INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/box2d_bridge/include)
 
-# The composed library users link against.
-add_library(surge INTERFACE)
-target_link_libraries(surge INTERFACE surge_core surge_parallel surge_simd surge_box2d_bridge)
-add_library(surge::surge ALIAS surge)
+# The component libraries with their internals visible, for this project's own tools, tests
+# and benchmarks (they reach into core/src and parallel/): statically linked, so nothing is
+# hidden from them.
+add_library(surge_parts INTERFACE)
+target_link_libraries(surge_parts INTERFACE surge_core surge_parallel surge_simd surge_box2d_bridge)
+
+# The library users link against: libsurge.so and libsurge.a (surge::surge), its install
+# rules, CMake package and pkg-config file.
+add_subdirectory(package)
 
 if(PROJECT_IS_TOP_LEVEL)
   enable_testing()
