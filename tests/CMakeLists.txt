@@ -5,7 +5,7 @@ include(GoogleTest)
 # headers (core/src, parallel/src) on purpose.
 file(GLOB SURGE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(surge_tests ${SURGE_TEST_SOURCES})
-target_link_libraries(surge_tests PRIVATE surge::surge surge_scenes surge_scene_file surge_render surge_bench_compare
+target_link_libraries(surge_tests PRIVATE surge_parts surge_scenes surge_scene_file surge_render surge_bench_compare
                                           surge_cli_commands surge_validation
                                           GTest::gtest GTest::gtest_main)
 target_include_directories(surge_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/parallel/src)
@@ -13,3 +13,5 @@ target_compile_definitions(surge_tests PRIVATE SURGE_TEST_DATA_DIR="${CMAKE_CURR
                                                SURGE_SCENE_DIR="${PROJECT_SOURCE_DIR}/tools/scenes"
                                                SURGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(surge_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(consumer)
