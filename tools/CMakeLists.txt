@@ -44,8 +44,8 @@ target_include_directories(surge_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rende
 # PNG::PNG is public so users (tests) can read the pictures back with libpng.
 target_link_libraries(surge_render PUBLIC surge_parts PNG::PNG)
 
-# The `surge` command-line program. The target is surge_cli so that `surge` stays free for
-# the library (libsurge, package/); the executable is still called surge.
+# The `surge` command-line program. The target is surge_cli, not surge, so that no target
+# shares the library's name (libsurge, surge::surge); the executable is still called surge.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # The commands as a library, so the tests can run them; the executable is main.cpp.

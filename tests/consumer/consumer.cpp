@@ -13,7 +13,7 @@
 #include "surge/particle_system.h"
 
 int main() {
-  // A surge::Error thrown inside libsurge is caught here: its typeinfo is exported.
+  // A surge::Error thrown inside libsurge.so must be caught here, across the library boundary.
   bool refused = false;
   try {
     surge::ParticleSystemDef bad;

@@ -3,7 +3,7 @@
  * SURGE_API marks the declarations libsurge.so exports. The library's objects are compiled
  * with hidden visibility (-fvisibility=hidden -fvisibility-inlines-hidden), so the internals
  * (core/src, simd/, parallel/) stay out of its dynamic symbol table and only what is marked
- * here is its ABI: the public C++ API in these headers, and the C API. Classes are marked
+ * is its ABI: the public API declared in the installed headers. Classes are marked
  * whole, so their typeinfo and vtables are shared with user code (a surge::Error thrown by
  * the library is caught by `catch (const surge::Error&)` in the program). The static
  * library is built from the same objects; there the attribute changes nothing.
