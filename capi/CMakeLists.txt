@@ -11,7 +11,7 @@ file(GLOB SURGE_CAPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 add_library(surge_capi OBJECT ${SURGE_CAPI_SOURCES})
 target_include_directories(surge_capi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(surge_capi PUBLIC surge::surge surge_scenes surge_scene_file surge_options)
+target_link_libraries(surge_capi PUBLIC surge_parts surge_scenes surge_scene_file surge_options)
 target_compile_definitions(surge_capi PRIVATE SURGE_C_BUILDING)
 set_target_properties(surge_capi PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

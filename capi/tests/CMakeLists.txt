@@ -10,7 +10,7 @@ add_test(NAME capi_hello_surge COMMAND hello_surge)
 # a user would be, plus the C++ API for the reference runs.
 file(GLOB SURGE_CAPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(surge_capi_tests ${SURGE_CAPI_TEST_SOURCES})
-target_link_libraries(surge_capi_tests PRIVATE surge_c surge::surge surge_scenes surge_scene_file
+target_link_libraries(surge_capi_tests PRIVATE surge_c surge_parts surge_scenes surge_scene_file
                                                GTest::gtest GTest::gtest_main)
 target_compile_definitions(surge_capi_tests PRIVATE SURGE_CAPI_SCENE_PROGRAM="$<TARGET_FILE:capi_scene>"
                                                     SURGE_SCENE_DIR="${PROJECT_SOURCE_DIR}/tools/scenes")
