@@ -24,6 +24,12 @@ target_link_options(surge_c PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_
 set_target_properties(surge_c PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map
                                          VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
+# Installed beside libsurge: the C library and its two headers (surge.h, surge_version.h).
+include(GNUInstallDirs)
+install(TARGETS surge_c LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime NAMELINK_COMPONENT Development)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/surge/surge.h ${CMAKE_CURRENT_BINARY_DIR}/include/surge/surge_version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/surge COMPONENT Development)
+
 # C programs are held to C11 with every warning an error: the header must stay clean C.
 function(surge_c_program target)
   add_executable(${target} ${ARGN})

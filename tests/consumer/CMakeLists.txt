@@ -33,6 +33,15 @@ add_test(NAME Package.FindPackage
                  -DMODE=find_package -P ${script})
 set_tests_properties(Package.FindPackage PROPERTIES FIXTURES_REQUIRED surge_package)
 
+# A C program built against the installed C library prints what the in-tree one does.
+if(TARGET surge_c AND TARGET hello_surge)
+  add_dependencies(surge_tests surge_c hello_surge)
+  add_test(NAME Package.CApi
+           COMMAND ${CMAKE_COMMAND} ${common} -DCC=${CMAKE_C_COMPILER} -DC_REFERENCE=$<TARGET_FILE:hello_surge>
+                   -DC_SOURCE=${PROJECT_SOURCE_DIR}/tools/examples/hello_surge.c -DMODE=c_api -P ${script})
+  set_tests_properties(Package.CApi PROPERTIES FIXTURES_REQUIRED surge_package)
+endif()
+
 if(SURGE_BUILD_SHARED)
   add_test(NAME Package.Exports COMMAND ${CMAKE_COMMAND} ${common} -DNM=${CMAKE_NM} -DMODE=exports -P ${script})
   set_tests_properties(Package.Exports PROPERTIES FIXTURES_REQUIRED surge_package)

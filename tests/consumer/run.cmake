@@ -2,6 +2,8 @@
 #   install       installs the build tree into a fresh PREFIX (cmake --install)
 #   find_package  configures, builds and runs find_package/ against PREFIX
 #   pkg_config    compiles consumer.cpp with `pkg-config --cflags --libs surge` from PREFIX
+#   c_api         compiles hello_surge.c (C11) against the installed surge.h and libsurge_c.so
+#                 and compares what it prints with the in-tree hello_surge (C_REFERENCE)
 #   exports       checks that libsurge.so in PREFIX exports only what the installed headers
 #                 mark SURGE_API (nm -D), so no internal symbol leaks into its ABI
 # Each consumer must print exactly what REFERENCE (consumer.cpp linked in the tree) prints.
@@ -34,6 +36,23 @@ if(MODE STREQUAL "install")
   file(REMOVE_RECURSE ${PREFIX})
   run_checked("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX})
   message(STATUS "${run_output}${run_errors}")
+
+elseif(MODE STREQUAL "c_api")
+  set(work ${WORK_DIR}/c_api)
+  file(REMOVE_RECURSE ${work})
+  file(MAKE_DIRECTORY ${work})
+  run_checked("cc hello_surge.c" ${CC} -std=c11 -Wall -Wextra -pedantic -Werror ${C_SOURCE} -I${PREFIX}/include
+              -L${PREFIX}/${LIBDIR} -lsurge_c -lm -o ${work}/hello_surge)
+  run_checked("the in-tree hello_surge" ${C_REFERENCE})
+  set(expected "${run_output}")
+  if(NOT expected MATCHES "box")
+    message(FATAL_ERROR "the in-tree hello_surge printed no box height:\n${expected}")
+  endif()
+  run_checked("hello_surge" ${CMAKE_COMMAND} -E env "LD_LIBRARY_PATH=${PREFIX}/${LIBDIR}" ${work}/hello_surge)
+  if(NOT run_output STREQUAL expected)
+    message(FATAL_ERROR "hello_surge printed\n${run_output}\nthe in-tree one printed\n${expected}")
+  endif()
+  message(STATUS "hello_surge:\n${run_output}")
 
 elseif(MODE STREQUAL "find_package")
   set(work ${WORK_DIR}/find_package)
