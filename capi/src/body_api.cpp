@@ -18,11 +18,6 @@ using namespace surge::capi;
 
 namespace {
 
-template <class T>
-T& out(T* pointer, const char* argument = "out") {
-  requirePointer(pointer, argument);
-  return *pointer;
-}
 
 surge_shape_type shapeTypeOf(b2Shape::Type type) {
   switch (type) {
@@ -143,13 +138,13 @@ surge_status surge_world_get_bodies(surge_world_id world, surge_body_id* out, ui
 
 surge_status surge_body_get_type(surge_world_id world, surge_body_id body, surge_body_type* out) {
   return guard("surge_body_get_type",
-               [&] { ::out(out) = static_cast<surge_body_type>(readable(world).body(body).GetType()); });
+               [&] { capi::out(out) = static_cast<surge_body_type>(readable(world).body(body).GetType()); });
 }
 
 surge_status surge_body_get_transform(surge_world_id world, surge_body_id body, surge_transform* out) {
   return guard("surge_body_get_transform", [&] {
     const b2Body& b = readable(world).body(body);
-    ::out(out) = {capi::toC(b.GetPosition()), b.GetAngle()};
+    capi::out(out) = {capi::toC(b.GetPosition()), b.GetAngle()};
   });
 }
 
@@ -164,7 +159,7 @@ surge_status surge_body_set_transform(surge_world_id world, surge_body_id body, 
 
 surge_status surge_body_get_linear_velocity(surge_world_id world, surge_body_id body, surge_vec2* out) {
   return guard("surge_body_get_linear_velocity",
-               [&] { ::out(out) = capi::toC(readable(world).body(body).GetLinearVelocity()); });
+               [&] { capi::out(out) = capi::toC(readable(world).body(body).GetLinearVelocity()); });
 }
 
 surge_status surge_body_set_linear_velocity(surge_world_id world, surge_body_id body, surge_vec2 velocity) {
@@ -177,7 +172,7 @@ surge_status surge_body_set_linear_velocity(surge_world_id world, surge_body_id 
 
 surge_status surge_body_get_angular_velocity(surge_world_id world, surge_body_id body, float* out) {
   return guard("surge_body_get_angular_velocity",
-               [&] { ::out(out) = readable(world).body(body).GetAngularVelocity(); });
+               [&] { capi::out(out) = readable(world).body(body).GetAngularVelocity(); });
 }
 
 surge_status surge_body_set_angular_velocity(surge_world_id world, surge_body_id body, float velocity) {
@@ -190,11 +185,11 @@ surge_status surge_body_set_angular_velocity(surge_world_id world, surge_body_id
 
 surge_status surge_body_get_world_center(surge_world_id world, surge_body_id body, surge_vec2* out) {
   return guard("surge_body_get_world_center",
-               [&] { ::out(out) = capi::toC(readable(world).body(body).GetWorldCenter()); });
+               [&] { capi::out(out) = capi::toC(readable(world).body(body).GetWorldCenter()); });
 }
 
 surge_status surge_body_get_mass(surge_world_id world, surge_body_id body, float* out) {
-  return guard("surge_body_get_mass", [&] { ::out(out) = readable(world).body(body).GetMass(); });
+  return guard("surge_body_get_mass", [&] { capi::out(out) = readable(world).body(body).GetMass(); });
 }
 
 surge_status surge_body_get_inertia(surge_world_id world, surge_body_id body, float* out) {
@@ -202,19 +197,19 @@ surge_status surge_body_get_inertia(surge_world_id world, surge_body_id body, fl
     const b2Body& b = readable(world).body(body);
     // b2Body::GetInertia is about the body origin; this API's is about the centre of mass.
     const b2Vec2 c = b.GetLocalCenter();
-    ::out(out) = b.GetInertia() - b.GetMass() * b2Dot(c, c);
+    capi::out(out) = b.GetInertia() - b.GetMass() * b2Dot(c, c);
   });
 }
 
 surge_status surge_body_get_user_data(surge_world_id world, surge_body_id body, uintptr_t* out) {
   return guard("surge_body_get_user_data", [&] {
     World& w = readable(world);
-    ::out(out) = w.bodies.userData(&w.body(body));
+    capi::out(out) = w.bodies.userData(&w.body(body));
   });
 }
 
 surge_status surge_body_is_awake(surge_world_id world, surge_body_id body, bool* out) {
-  return guard("surge_body_is_awake", [&] { ::out(out) = readable(world).body(body).IsAwake(); });
+  return guard("surge_body_is_awake", [&] { capi::out(out) = readable(world).body(body).IsAwake(); });
 }
 
 surge_status surge_body_set_awake(surge_world_id world, surge_body_id body, bool awake) {
@@ -348,26 +343,26 @@ bool surge_fixture_is_valid(surge_world_id world, surge_fixture_id fixture) {
 surge_status surge_fixture_get_body(surge_world_id world, surge_fixture_id fixture, surge_body_id* out) {
   return guard("surge_fixture_get_body", [&] {
     World& w = readable(world);
-    ::out(out) = w.idOf(w.fixture(fixture).GetBody());
+    capi::out(out) = w.idOf(w.fixture(fixture).GetBody());
   });
 }
 
 surge_status surge_fixture_get_shape_type(surge_world_id world, surge_fixture_id fixture, surge_shape_type* out) {
   return guard("surge_fixture_get_shape_type",
-               [&] { ::out(out) = shapeTypeOf(readable(world).fixture(fixture).GetType()); });
+               [&] { capi::out(out) = shapeTypeOf(readable(world).fixture(fixture).GetType()); });
 }
 
 surge_status surge_fixture_get_user_data(surge_world_id world, surge_fixture_id fixture, uintptr_t* out) {
   return guard("surge_fixture_get_user_data", [&] {
     World& w = readable(world);
-    ::out(out) = w.fixtures.userData(&w.fixture(fixture));
+    capi::out(out) = w.fixtures.userData(&w.fixture(fixture));
   });
 }
 
 surge_status surge_fixture_get_filter(surge_world_id world, surge_fixture_id fixture, surge_filter* out) {
   return guard("surge_fixture_get_filter", [&] {
     const b2Filter& f = readable(world).fixture(fixture).GetFilterData();
-    ::out(out) = {f.categoryBits, f.maskBits, f.groupIndex};
+    capi::out(out) = {f.categoryBits, f.maskBits, f.groupIndex};
   });
 }
 

@@ -25,6 +25,13 @@ void requirePointer(T* pointer, const char* argument) {
   if (pointer == nullptr) refuse(SURGE_ERROR_INVALID_ARGUMENT, std::string(argument) + ": must not be NULL");
 }
 
+/// The output argument `pointer` points at; refuses a null one.
+template <class T>
+T& out(T* pointer, const char* argument = "out") {
+  requirePointer(pointer, argument);
+  return *pointer;
+}
+
 /// A def pointer: not NULL and made by its surge_default_*_def().
 template <class Def>
 const Def& requireDef(const Def* def, const char* argument, const char* maker) {

@@ -13,11 +13,6 @@ using namespace surge::capi;
 
 namespace {
 
-template <class T>
-T& out(T* pointer, const char* argument = "out") {
-  requirePointer(pointer, argument);
-  return *pointer;
-}
 
 ParticleHandle requireParticle(const ParticleSystem& system, surge_particle_id id, const char* argument = "particle") {
   const ParticleHandle handle = toSurge(id);
@@ -156,7 +151,7 @@ bool surge_particle_is_valid(surge_world_id world, surge_particle_id particle) {
 surge_status surge_particle_get_index(surge_world_id world, surge_particle_id particle, uint32_t* out) {
   return guard("surge_particle_get_index", [&] {
     const ParticleSystem& system = readable(world).particles();
-    ::out(out) = system.indexOf(requireParticle(system, particle));
+    capi::out(out) = system.indexOf(requireParticle(system, particle));
   });
 }
 
@@ -174,7 +169,7 @@ surge_status surge_particle_at_index(surge_world_id world, uint32_t index, surge
 surge_status surge_particle_get_position(surge_world_id world, surge_particle_id particle, surge_vec2* out) {
   return guard("surge_particle_get_position", [&] {
     const ParticleSystem& system = readable(world).particles();
-    ::out(out) = capi::toC(system.position(requireParticle(system, particle)));
+    capi::out(out) = capi::toC(system.position(requireParticle(system, particle)));
   });
 }
 
@@ -190,7 +185,7 @@ surge_status surge_particle_set_position(surge_world_id world, surge_particle_id
 surge_status surge_particle_get_velocity(surge_world_id world, surge_particle_id particle, surge_vec2* out) {
   return guard("surge_particle_get_velocity", [&] {
     const ParticleSystem& system = readable(world).particles();
-    ::out(out) = capi::toC(system.velocity(requireParticle(system, particle)));
+    capi::out(out) = capi::toC(system.velocity(requireParticle(system, particle)));
   });
 }
 
@@ -206,7 +201,7 @@ surge_status surge_particle_set_velocity(surge_world_id world, surge_particle_id
 surge_status surge_particle_get_flags(surge_world_id world, surge_particle_id particle, uint32_t* out) {
   return guard("surge_particle_get_flags", [&] {
     const ParticleSystem& system = readable(world).particles();
-    ::out(out) = system.flags()[system.indexOf(requireParticle(system, particle))];
+    capi::out(out) = system.flags()[system.indexOf(requireParticle(system, particle))];
   });
 }
 
@@ -222,21 +217,21 @@ surge_status surge_particle_set_flags(surge_world_id world, surge_particle_id pa
 surge_status surge_particle_get_color(surge_world_id world, surge_particle_id particle, surge_color* out) {
   return guard("surge_particle_get_color", [&] {
     const ParticleSystem& system = readable(world).particles();
-    ::out(out) = capi::toC(system.colors()[system.indexOf(requireParticle(system, particle))]);
+    capi::out(out) = capi::toC(system.colors()[system.indexOf(requireParticle(system, particle))]);
   });
 }
 
 surge_status surge_particle_get_user_data(surge_world_id world, surge_particle_id particle, uintptr_t* out) {
   return guard("surge_particle_get_user_data", [&] {
     const ParticleSystem& system = readable(world).particles();
-    ::out(out) = system.userData()[system.indexOf(requireParticle(system, particle))];
+    capi::out(out) = system.userData()[system.indexOf(requireParticle(system, particle))];
   });
 }
 
 surge_status surge_particle_get_lifetime(surge_world_id world, surge_particle_id particle, float* out) {
   return guard("surge_particle_get_lifetime", [&] {
     const ParticleSystem& system = readable(world).particles();
-    ::out(out) = system.lifetime(requireParticle(system, particle));
+    capi::out(out) = system.lifetime(requireParticle(system, particle));
   });
 }
 
@@ -259,7 +254,7 @@ surge_status surge_particles_get_velocities(surge_world_id world, surge_float_ar
 surge_status surge_particles_get_flags(surge_world_id world, surge_uint32_array* out) {
   return guard("surge_particles_get_flags", [&] {
     const ParticleSystem& system = readable(world).particles();
-    surge_uint32_array& o = ::out(out);
+    surge_uint32_array& o = capi::out(out);
     view(system.flags(), o.data, o.count);
   });
 }
@@ -268,7 +263,7 @@ surge_status surge_particles_get_colors(surge_world_id world, surge_color_array*
   static_assert(sizeof(surge_color) == sizeof(Color) && alignof(surge_color) == alignof(Color));
   return guard("surge_particles_get_colors", [&] {
     const ParticleSystem& system = readable(world).particles();
-    surge_color_array& o = ::out(out);
+    surge_color_array& o = capi::out(out);
     const std::span<const Color> colors = system.colors();
     // surge_color and surge::Color are both four uint8_t r, g, b, a: the same bytes.
     o.data = colors.empty() ? nullptr : reinterpret_cast<const surge_color*>(colors.data());
@@ -279,7 +274,7 @@ surge_status surge_particles_get_colors(surge_world_id world, surge_color_array*
 surge_status surge_particles_get_weights(surge_world_id world, surge_float_array* out) {
   return guard("surge_particles_get_weights", [&] {
     const ParticleSystem& system = readable(world).particles();
-    surge_float_array& o = ::out(out);
+    surge_float_array& o = capi::out(out);
     view(system.weights(), o.data, o.count);
   });
 }
@@ -287,7 +282,7 @@ surge_status surge_particles_get_weights(surge_world_id world, surge_float_array
 surge_status surge_particles_get_user_data(surge_world_id world, surge_uintptr_array* out) {
   return guard("surge_particles_get_user_data", [&] {
     const ParticleSystem& system = readable(world).particles();
-    surge_uintptr_array& o = ::out(out);
+    surge_uintptr_array& o = capi::out(out);
     view(system.userData(), o.data, o.count);
   });
 }
@@ -295,7 +290,7 @@ surge_status surge_particles_get_user_data(surge_world_id world, surge_uintptr_a
 surge_status surge_particles_get_group_slots(surge_world_id world, surge_int32_array* out) {
   return guard("surge_particles_get_group_slots", [&] {
     const ParticleSystem& system = readable(world).particles();
-    surge_int32_array& o = ::out(out);
+    surge_int32_array& o = capi::out(out);
     view(system.groupSlots(), o.data, o.count);
   });
 }

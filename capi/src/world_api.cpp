@@ -101,11 +101,6 @@ void requireIterations(std::int32_t velocity, std::int32_t position, std::int32_
     refuse(SURGE_ERROR_INVALID_ARGUMENT, p + "particle_iterations: must be in [0, 1024]");
 }
 
-template <class T>
-T& out(T* pointer, const char* argument = "out") {
-  requirePointer(pointer, argument);
-  return *pointer;
-}
 
 }  // namespace
 
@@ -202,7 +197,7 @@ surge_status surge_world_set_gravity(surge_world_id world, surge_vec2 gravity) {
 }
 
 surge_status surge_world_get_gravity(surge_world_id world, surge_vec2* out) {
-  return guard("surge_world_get_gravity", [&] { ::out(out) = capi::toC(readable(world).box2d().GetGravity()); });
+  return guard("surge_world_get_gravity", [&] { capi::out(out) = capi::toC(readable(world).box2d().GetGravity()); });
 }
 
 surge_status surge_world_set_iterations(surge_world_id world, int32_t velocity_iterations, int32_t position_iterations,
@@ -236,7 +231,7 @@ surge_status surge_world_set_thread_count(surge_world_id world, int32_t thread_c
 }
 
 surge_status surge_world_get_thread_count(surge_world_id world, int32_t* out) {
-  return guard("surge_world_get_thread_count", [&] { ::out(out) = readable(world).particles().threadCount(); });
+  return guard("surge_world_get_thread_count", [&] { capi::out(out) = readable(world).particles().threadCount(); });
 }
 
 surge_status surge_world_set_particle_radius(surge_world_id world, float radius) {
@@ -269,15 +264,15 @@ surge_status surge_world_set_simd_enabled(surge_world_id world, bool enabled) {
 }
 
 surge_status surge_world_get_simd_enabled(surge_world_id world, bool* out) {
-  return guard("surge_world_get_simd_enabled", [&] { ::out(out) = readable(world).particles().simdEnabled(); });
+  return guard("surge_world_get_simd_enabled", [&] { capi::out(out) = readable(world).particles().simdEnabled(); });
 }
 
 surge_status surge_world_get_particle_system_def(surge_world_id world, surge_particle_system_def* out) {
-  return guard("surge_world_get_particle_system_def", [&] { ::out(out) = ::toC(readable(world).particles().def()); });
+  return guard("surge_world_get_particle_system_def", [&] { capi::out(out) = ::toC(readable(world).particles().def()); });
 }
 
 surge_status surge_world_get_time(surge_world_id world, double* out) {
-  return guard("surge_world_get_time", [&] { ::out(out) = readable(world).particles().time(); });
+  return guard("surge_world_get_time", [&] { capi::out(out) = readable(world).particles().time(); });
 }
 
 surge_status surge_recommended_particle_iterations(surge_vec2 gravity, float radius, float time_step, int32_t* out) {
@@ -286,33 +281,33 @@ surge_status surge_recommended_particle_iterations(surge_vec2 gravity, float rad
     if (!std::isfinite(radius) || !(radius > 0.0f))
       refuse(SURGE_ERROR_INVALID_ARGUMENT, "radius: must be finite and > 0, not " + describe(radius));
     requireNonNegative(time_step, "time_step");
-    ::out(out) = recommendedParticleIterations(capi::toSurge(gravity), radius, time_step);
+    capi::out(out) = recommendedParticleIterations(capi::toSurge(gravity), radius, time_step);
   });
 }
 
 surge_status surge_world_get_particle_count(surge_world_id world, uint32_t* out) {
-  return guard("surge_world_get_particle_count", [&] { ::out(out) = readable(world).particles().particleCount(); });
+  return guard("surge_world_get_particle_count", [&] { capi::out(out) = readable(world).particles().particleCount(); });
 }
 
 surge_status surge_world_get_group_count(surge_world_id world, uint32_t* out) {
-  return guard("surge_world_get_group_count", [&] { ::out(out) = readable(world).particles().groupCount(); });
+  return guard("surge_world_get_group_count", [&] { capi::out(out) = readable(world).particles().groupCount(); });
 }
 
 surge_status surge_world_get_body_count(surge_world_id world, uint32_t* out) {
   return guard("surge_world_get_body_count",
-               [&] { ::out(out) = static_cast<uint32_t>(readable(world).box2d().GetBodyCount()); });
+               [&] { capi::out(out) = static_cast<uint32_t>(readable(world).box2d().GetBodyCount()); });
 }
 
 surge_status surge_world_get_state_hash(surge_world_id world, uint64_t* out) {
   return guard("surge_world_get_state_hash", [&] {
     World& w = readable(world);
-    ::out(out) = scenes::sceneStateHash(w.particles(), w.box2d());
+    capi::out(out) = scenes::sceneStateHash(w.particles(), w.box2d());
   });
 }
 
 surge_status surge_world_get_particle_state_hash(surge_world_id world, uint64_t* out) {
   return guard("surge_world_get_particle_state_hash",
-               [&] { ::out(out) = scenes::particleStateHash(readable(world).particles()); });
+               [&] { capi::out(out) = scenes::particleStateHash(readable(world).particles()); });
 }
 
 }  // extern "C"
