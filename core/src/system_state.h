@@ -91,8 +91,8 @@ enum class Change : std::uint8_t {
   kPositionsSet,      // A particle moved by the API.
   kFlagsSet,          // A particle's flags replaced.
   kSettingsSet,       // Radius, damping, gravity ... (the def).
-  kNoWallsThisStep,   // A step without wall particles: staticWeight was not kept in order.
-  kNoStaticPressureThisStep,  // A step without the flag: staticPressure was not kept in order.
+  kNoWallsThisStep,   // A step without wall particles: such a step does not reorder staticWeight.
+  kNoStaticPressureThisStep,  // A step without the flag: such a step does not reorder staticPressure.
 };
 
 /// Per-step tables of the solid and rigid groups, by group slot.
