@@ -45,30 +45,35 @@ find_package(TBB 2021 REQUIRED)
 find_package(xsimd 8.1 REQUIRED)
 find_package(box2d REQUIRED)
 
-# Common flags for every Surge target: warnings, fixed floating-point semantics
-# (no FMA contraction, so SIMD and scalar kernels give the same bits), the SIMD arch.
-add_library(surge_options INTERFACE)
-target_compile_options(surge_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-math-errno)
+# Flags for every Surge object: warnings, fixed floating-point semantics (no FMA
+# contraction, so SIMD and scalar kernels give the same bits), sanitizers.
+add_library(surge_base_options INTERFACE)
+target_compile_options(surge_base_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-math-errno)
 # gcc 12 false positives: -Wmaybe-uninitialized inside its own avx512fintrin.h when xsimd
 # inlines _mm512_undefined_*, -Wrestrict in std::string concatenation (GCC PR 105329), and
 # -Wfree-nonheap-object on an inlined std::vector destructor (seen in tests/kernels_test.cpp).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(surge_options INTERFACE -Wno-maybe-uninitialized -Wno-restrict -Wno-free-nonheap-object)
-endif()
-if(SURGE_MARCH)
-  target_compile_options(surge_options INTERFACE -march=${SURGE_MARCH})
+  target_compile_options(surge_base_options INTERFACE -Wno-maybe-uninitialized -Wno-restrict -Wno-free-nonheap-object)
 endif()
 if(SURGE_SANITIZE STREQUAL "address")
   # vptr is off: it fails inside TBB's own flow-graph header (a type check across the
   # uninstrumented libtbb), not in Surge.
-  target_compile_options(surge_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
+  target_compile_options(surge_base_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(surge_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
+  target_link_options(surge_base_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 elseif(SURGE_SANITIZE STREQUAL "thread")
-  target_compile_options(surge_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
-  target_link_options(surge_options INTERFACE -fsanitize=thread)
+  target_compile_options(surge_base_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(surge_base_options INTERFACE -fsanitize=thread)
 elseif(NOT SURGE_SANITIZE STREQUAL "")
   message(FATAL_ERROR "SURGE_SANITIZE must be empty, 'address' or 'thread'")
+endif()
+
+# surge_options: the base flags and -march, for everything but the kernel sets
+# (core/kernel_sets.cmake), which choose their own instruction set.
+add_library(surge_options INTERFACE)
+target_link_libraries(surge_options INTERFACE surge_base_options)
+if(SURGE_MARCH)
+  target_compile_options(surge_options INTERFACE -march=${SURGE_MARCH})
 endif()
 
 include(package/library_parts.cmake)

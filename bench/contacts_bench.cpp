@@ -8,6 +8,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "contacts.h"
+#include "kernels/contact_search.h"
 #include "surge/parallel/executor.h"
 #include "surge/parallel/parallel_for.h"
 #include "system_state.h"

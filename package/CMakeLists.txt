@@ -14,6 +14,8 @@ set(SURGE_OBJECTS "")
 foreach(part IN LISTS SURGE_PARTS)
   list(APPEND SURGE_OBJECTS $<TARGET_OBJECTS:${part}>)
 endforeach()
+get_property(SURGE_EXTRA_OBJECTS GLOBAL PROPERTY SURGE_LIBRARY_OBJECTS)
+list(APPEND SURGE_OBJECTS ${SURGE_EXTRA_OBJECTS})
 
 # What a user of libsurge links besides it: Box2D always (the public headers name its
 # types); the static library also needs what libsurge.so links privately.

@@ -18,3 +18,9 @@ function(surge_library_part part)
   set_property(GLOBAL APPEND PROPERTY SURGE_LIBRARY_PARTS ${part})
   set_property(GLOBAL APPEND PROPERTY SURGE_PUBLIC_INCLUDE_DIRS ${arg_INCLUDE_DIRS})
 endfunction()
+
+# Object files made by a custom command (not compiled by a target) that belong to libsurge;
+# the part that makes them also lists them among its sources.
+function(surge_library_objects)
+  set_property(GLOBAL APPEND PROPERTY SURGE_LIBRARY_OBJECTS ${ARGN})
+endfunction()

@@ -15,3 +15,12 @@ target_compile_definitions(surge_tests PRIVATE SURGE_SCENE_DIR="${PROJECT_SOURCE
 gtest_discover_tests(surge_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(consumer)
+
+# The instruction-set kernel objects export nothing but their tables.
+get_property(SURGE_KERNEL_OBJECTS GLOBAL PROPERTY SURGE_LIBRARY_OBJECTS)
+if(SURGE_KERNEL_OBJECTS)
+  string(REPLACE ";" "|" SURGE_KERNEL_OBJECT_LIST "${SURGE_KERNEL_OBJECTS}")
+  add_test(NAME DispatchIsolation.KernelObjectsDefineOnlyTheirTableGlobally
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECTS=${SURGE_KERNEL_OBJECT_LIST}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/dispatch_isolation.cmake)
+endif()

@@ -1,5 +1,6 @@
 // Contact generation against brute force, and the scalar against the SIMD kernel.
 #include "contacts.h"
+#include "kernels/contact_search.h"
 
 #include <gtest/gtest.h>
 

@@ -16,6 +16,10 @@
 #include "contact_buffer.h"
 #include "contacts.h"
 #include "integrate.h"
+#include "kernels/contact_search.h"
+#include "kernels/integrate_kernels.h"
+#include "kernels/kernel_table.h"
+#include "kernels/pressure_kernels.h"
 #include "pressure.h"
 #include "surge/particle_flags.h"
 #include "surge/particle_system.h"
@@ -278,7 +282,7 @@ TEST(Kernels, CellKeysByHandScalar) {
   EXPECT_EQ(grid.rowStride, 6u);
   ASSERT_TRUE(grid.narrowKeys);
   CellKeys keys;
-  EXPECT_FALSE(computeCellKeys<ScalarLanes>(grid, x, y, keys));
+  EXPECT_FALSE(computeCellKeys(detail::scalarKernels(), grid, x, y, keys));
   // key = (row + 1) * 6 + (column + 2 + 1)
   const std::vector<std::uint32_t> expected{0 * 6 + 1, 3 * 6 + 4, 1 * 6 + 2, 0 * 6 + 3, 3 * 6 + 4};
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -436,11 +440,11 @@ struct KeyResult {
   bool sorted = false;
 };
 
-template <class Lanes>
-KeyResult keysOf(const CellGrid& grid, const std::vector<float>& x, const std::vector<float>& y) {
+KeyResult keysOf(const detail::KernelTable& kernels, const CellGrid& grid, const std::vector<float>& x,
+                 const std::vector<float>& y) {
   CellKeys keys;
   KeyResult r;
-  r.sorted = computeCellKeys<Lanes>(grid, x, y, keys);
+  r.sorted = computeCellKeys(kernels, grid, x, y, keys);
   const std::size_t n = x.size();
   if (grid.narrowKeys)
     r.narrow.assign(keys.narrow.data(), keys.narrow.data() + n + 1);
@@ -450,10 +454,22 @@ KeyResult keysOf(const CellGrid& grid, const std::vector<float>& x, const std::v
   return r;
 }
 
+void expectSameKeysAs(const KeyResult& s, const KeyResult& w, const CellGrid& grid, const std::vector<float>& x,
+                      const std::vector<float>& y, const char* what, int expectSorted);
+
 void expectSameKeys(const std::vector<float>& x, const std::vector<float>& y, float cell, const char* what,
                     int expectSorted = -1) {
   const CellGrid grid = computeCellGrid(x, y, cell);
-  const KeyResult s = keysOf<ScalarLanes>(grid, x, y), w = keysOf<WideLanes>(grid, x, y);
+  const KeyResult s = keysOf(detail::scalarKernels(), grid, x, y);
+  // Every width the build and CPU have against the scalar path.
+  for (const detail::KernelTable* table : detail::availableKernels()) {
+    SCOPED_TRACE(table->name);
+    expectSameKeysAs(s, keysOf(*table, grid, x, y), grid, x, y, what, expectSorted);
+  }
+}
+
+void expectSameKeysAs(const KeyResult& s, const KeyResult& w, const CellGrid& grid, const std::vector<float>& x,
+                      const std::vector<float>& y, const char* what, int expectSorted) {
   EXPECT_EQ(s.sorted, w.sorted) << what;
   if (expectSorted >= 0) {
     EXPECT_EQ(w.sorted, expectSorted == 1) << what;

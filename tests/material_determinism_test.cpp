@@ -80,7 +80,8 @@ b2Body* addBody(b2World& world, b2BodyType type, b2Vec2 position, const b2Shape&
 // contacts to get wrong. Loose particles above the surface, and Box2D bodies: three dynamic
 // ones falling in, a kinematic paddle turning in the water and a static obstacle on the
 // floor. About 18,900 particles.
-MixedScene mixedScene(std::int32_t threads, bool simd) {
+// The scene on `threads` threads with the kernels of `simdWidth` lanes (0: the widest).
+MixedScene mixedScene(std::int32_t threads, bool simd, std::size_t simdWidth = 0) {
   MixedScene scene;
   ParticleSystemDef def;
   def.radius = kRadius;
@@ -88,6 +89,7 @@ MixedScene mixedScene(std::int32_t threads, bool simd) {
   scene.particles = std::make_unique<ParticleSystem>(def);
   ParticleSystem& p = *scene.particles;
   p.setSimdEnabled(simd);
+  if (simdWidth != 0) p.setSimdWidth(simdWidth);
   constexpr float kWidth = 8.4f, kDepth = 2.8f, kWall = 0.1f;
   // Four layers at a pitch of one radius (scenes::makeWaterBox's walls).
   testing::addWallBin(p, kRadius, kWidth, 1.2f * kDepth, kWall, {90, 90, 100, 255});
@@ -282,6 +284,34 @@ TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar)
   EXPECT_FALSE(reference.isValid(scenes[0].lifetime)) << "the group whose lifetime ran out is still there";
   EXPECT_FALSE(scenes[0].events->empty());
   EXPECT_LT(reference.particleCount(), initialCount);
+}
+
+// Each kernel width the build and CPU have (on x86-64: SSE2, AVX2, AVX-512, each its own
+// object, see core/kernel_sets.cmake) against the scalar path, on 2 threads: the whole
+// state after every step of every material and the bodies.
+TEST(Dispatch, EveryMaterialAndBodyBitIdenticalAtEveryKernelWidth) {
+  const std::vector<std::size_t> widths = simdWidths();
+  ASSERT_EQ(widths.front(), 1u);
+#if SURGE_SIMD && (defined(__x86_64__) || defined(_M_X64))
+  ASSERT_GE(widths.size(), 2u) << "an x86-64 SIMD build always has the SSE2 kernels";
+  EXPECT_EQ(widths[1], 4u);
+#endif
+  std::vector<MixedScene> scenes;
+  for (const std::size_t width : widths) {
+    scenes.push_back(mixedScene(2, true, width));
+    ASSERT_EQ(scenes.back().particles->simdWidth(), width);
+  }
+  for (int step = 1; step <= kSteps; ++step) {
+    for (MixedScene& scene : scenes) {
+      changeBetweenSteps(scene, step);
+      scene.step();
+    }
+    for (std::size_t k = 1; k < scenes.size(); ++k) {
+      const std::string diff = firstDifference(scenes[0], scenes[k]);
+      ASSERT_TRUE(diff.empty()) << widths[k] << " lanes diverge from the scalar path at step " << step << ": "
+                                << diff;
+    }
+  }
 }
 
 }  // namespace

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "kernels/kernel_table.h"
 #include "water_box.h"
 #include "surge/parallel/executor.h"
 #include "surge/particle_system.h"
-#include "surge/simd/wide.h"
 
 namespace surge::detail {
 namespace {
@@ -54,8 +54,7 @@ struct Result {
   std::vector<std::uint32_t> keys, order;
 };
 
-template <class Lanes>
-Result run(const Case& c, std::size_t maxMovedFraction, int threads) {
+Result run(const detail::KernelTable& kernels, const Case& c, std::size_t maxMovedFraction, int threads) {
   const std::size_t n = c.now.size();
   AlignedArray<std::uint32_t> keys;
   keys.resize(n + 1);
@@ -69,7 +68,7 @@ Result run(const Case& c, std::size_t maxMovedFraction, int threads) {
   Executor executor(threads);
   Result r;
   r.resorted = executor.run([&] {
-    return resortChangedKeys<Lanes>(keys, c.previous, order.span(), 32, maxMovedFraction, sorter, scratch);
+    return resortChangedKeys(kernels, keys, c.previous, order.span(), 32, maxMovedFraction, sorter, scratch);
   });
   EXPECT_EQ(keys.size(), n + 1);
   EXPECT_EQ(keys[n], 0xFFFFFFFFu) << "the sentinel is kept";
@@ -87,21 +86,19 @@ Result stableSorted(const std::vector<std::uint32_t>& keys) {
   return r;
 }
 
-template <class Lanes>
-void expectStableSort(const Case& c, const std::string& what) {
+void expectStableSort(const detail::KernelTable& kernels, const Case& c, const std::string& what) {
   const Result expected = stableSorted(c.now);
   // TBB caps workers at the hardware concurrency: raise it so 3 threads are 3 threads.
   const tbb::global_control allowThree(tbb::global_control::max_allowed_parallelism, 3);
   for (int threads : {1, 2, 3}) {
-    const Result r = run<Lanes>(c, 1, threads);
+    const Result r = run(kernels, c, 1, threads);
     ASSERT_TRUE(r.resorted) << what;
     EXPECT_EQ(r.keys, expected.keys) << what << ", " << threads << " threads";
     EXPECT_EQ(r.order, expected.order) << what << ", " << threads << " threads";
   }
 }
 
-template <class Lanes>
-void matchesStableSort() {
+void matchesStableSort(const detail::KernelTable& kernels) {
   // Sizes around the chunk (16384) and the vector width; few and many changed keys; keys
   // above 2^31 (unsigned order); changes that reach far (whole chunks away).
   for (std::size_t n : {1u, 5u, 17u, 1000u, 16384u, 16385u, 40000u, 100003u}) {
@@ -109,7 +106,7 @@ void matchesStableSort() {
       for (std::uint32_t base : {0u, 0x7FFFFF00u}) {
         for (std::uint32_t reach : {3u, 400u, 100000u}) {
           const Case c = nearlySorted(n, changed, reach, base, static_cast<unsigned>(n + changed + reach));
-          expectStableSort<Lanes>(c, "n " + std::to_string(n) + ", changed " + std::to_string(changed) + ", base " +
+          expectStableSort(kernels, c, "n " + std::to_string(n) + ", changed " + std::to_string(changed) + ", base " +
                                          std::to_string(base) + ", reach " + std::to_string(reach));
         }
       }
@@ -118,19 +115,21 @@ void matchesStableSort() {
   // Every key changed (no unchanged key in any chunk), and none.
   Case all = nearlySorted(40000, 0, 1, 0, 3);
   for (std::uint32_t& k : all.now) k = 40000u - k;
-  expectStableSort<Lanes>(all, "all changed");
+  expectStableSort(kernels, all, "all changed");
 }
 
-TEST(Resort, MatchesStableSortScalar) { matchesStableSort<simd::ScalarLanes>(); }
-#if SURGE_SIMD
-TEST(Resort, MatchesStableSortSimd) { matchesStableSort<simd::WideLanes>(); }
-#endif
+// Every kernel width the build and CPU have (scalar first).
+TEST(Resort, MatchesStableSortEveryWidth) {
+  for (const detail::KernelTable* table : detail::availableKernels()) {
+    SCOPED_TRACE(table->name);
+    matchesStableSort(*table);
+  }
+}
 
-template <class Lanes>
-void refusesAndChangesNothing() {
+void refusesAndChangesNothing(const detail::KernelTable& kernels) {
   // More changed keys than allowed (1 in 4).
   const Case many = nearlySorted(20000, 6000, 5, 0, 7);
-  Result r = run<Lanes>(many, 4, 2);
+  Result r = run(kernels, many, 4, 2);
   EXPECT_FALSE(r.resorted);
   EXPECT_EQ(r.keys, many.now);
   std::vector<std::uint32_t> identity(many.now.size());
@@ -140,16 +139,18 @@ void refusesAndChangesNothing() {
   Case unsorted = nearlySorted(20000, 100, 5, 0, 8);
   std::swap(unsorted.previous[10], unsorted.previous[19000]);
   std::swap(unsorted.now[10], unsorted.now[19000]);
-  r = run<Lanes>(unsorted, 4, 2);
+  r = run(kernels, unsorted, 4, 2);
   EXPECT_FALSE(r.resorted);
   EXPECT_EQ(r.keys, unsorted.now);
   EXPECT_EQ(r.order, identity);
 }
 
-TEST(Resort, RefusesAndChangesNothingScalar) { refusesAndChangesNothing<simd::ScalarLanes>(); }
-#if SURGE_SIMD
-TEST(Resort, RefusesAndChangesNothingSimd) { refusesAndChangesNothing<simd::WideLanes>(); }
-#endif
+TEST(Resort, RefusesAndChangesNothingEveryWidth) {
+  for (const detail::KernelTable* table : detail::availableKernels()) {
+    SCOPED_TRACE(table->name);
+    refusesAndChangesNothing(*table);
+  }
+}
 
 // In a running water box most substeps take the incremental path (the bundled scenes'
 // hashes and the golden hashes, recorded with full sorts, show it gives the same bits).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contacts.h"
+#include "kernels/pressure_kernels.h"
 #include "pressure.h"
 #include "surge/simd/wide.h"
 #include "water_box.h"

@@ -1,9 +1,11 @@
 // World: defs, creation and destruction, stepping, settings, counts and the state hash.
 #include <box2d/b2_world.h>
 
+#include <algorithm>
 #include <cctype>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "checks.h"
 #include "errors.h"
@@ -265,6 +267,29 @@ surge_status surge_world_set_simd_enabled(surge_world_id world, bool enabled) {
 
 surge_status surge_world_get_simd_enabled(surge_world_id world, bool* out) {
   return guard("surge_world_get_simd_enabled", [&] { capi::out(out) = readable(world).particles().simdEnabled(); });
+}
+
+surge_status surge_simd_widths(uint32_t* out, uint32_t capacity, uint32_t* count) {
+  return guard("surge_simd_widths", [&] {
+    const std::vector<std::size_t> widths = simdWidths();
+    requirePointer(count, "count");
+    if (capacity > 0) requirePointer(out, "out");
+    const std::size_t n = std::min<std::size_t>(capacity, widths.size());
+    for (std::size_t k = 0; k < n; ++k) out[k] = static_cast<uint32_t>(widths[k]);
+    *count = static_cast<uint32_t>(widths.size());
+  });
+}
+
+surge_status surge_world_set_simd_width(surge_world_id world, uint32_t lanes) {
+  return guard("surge_world_set_simd_width", [&] {
+    World& w = changeable(world);
+    about("lanes", [&] { w.particles().setSimdWidth(lanes); });
+  });
+}
+
+surge_status surge_world_get_simd_width(surge_world_id world, uint32_t* out) {
+  return guard("surge_world_get_simd_width",
+               [&] { capi::out(out) = static_cast<uint32_t>(readable(world).particles().simdWidth()); });
 }
 
 surge_status surge_world_get_particle_system_def(surge_world_id world, surge_particle_system_def* out) {

@@ -484,6 +484,42 @@ TEST(CApi, SameHashForEveryThreadCountAndKernel) {
   EXPECT_EQ(hashes[0], hashes[2]);
 }
 
+// Every kernel width the library offers, chosen through the C API, gives the same bits.
+TEST(CApi, SimdWidthsAreOfferedChosenAndGiveTheSameHash) {
+  uint32_t count = 0;
+  SURGE_OK_OR_FAIL(surge_simd_widths(nullptr, 0, &count));
+  ASSERT_GE(count, 1u);
+  std::vector<uint32_t> widths(count);
+  uint32_t again = 0;
+  SURGE_OK_OR_FAIL(surge_simd_widths(widths.data(), count, &again));
+  EXPECT_EQ(again, count);
+  std::vector<uint32_t> expected;
+  for (const std::size_t w : simdWidths()) expected.push_back(static_cast<uint32_t>(w));
+  EXPECT_EQ(widths, expected);
+  EXPECT_EQ(surge_simd_widths(nullptr, 2, &again), SURGE_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(surge_simd_widths(widths.data(), count, nullptr), SURGE_ERROR_INVALID_ARGUMENT);
+  std::vector<std::uint64_t> hashes;
+  for (const uint32_t width : widths) {
+    TestWorld tw;
+    SURGE_OK_OR_FAIL(surge_world_set_simd_width(tw.world, width));
+    uint32_t chosen = 0;
+    SURGE_OK_OR_FAIL(surge_world_get_simd_width(tw.world, &chosen));
+    EXPECT_EQ(chosen, width);
+    for (int k = 0; k < 30; ++k) SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+    hashes.push_back(tw.snapshot().hash);
+  }
+  for (std::size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[k], hashes[0]) << widths[k] << " lanes";
+  TestWorld tw;
+  uint32_t before = 0;
+  SURGE_OK_OR_FAIL(surge_world_get_simd_width(tw.world, &before));
+  EXPECT_EQ(surge_world_set_simd_width(tw.world, 3), SURGE_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(surge_last_error()).find("lanes"), std::string::npos) << surge_last_error();
+  uint32_t after = 0;
+  SURGE_OK_OR_FAIL(surge_world_get_simd_width(tw.world, &after));
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(surge_world_get_simd_width(tw.world, nullptr), SURGE_ERROR_INVALID_ARGUMENT);
+}
+
 }  // namespace
 }  // namespace surge::capi_test
 

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "surge/parallel/parallel_for.h"
-#include "surge/simd/wide.h"
+#include "kernels/kernel_table.h"
 
 namespace surge::detail {
 namespace {
@@ -70,8 +70,8 @@ std::uint64_t cellKeyOf(const CellGrid& grid, float x, float y) {
          static_cast<std::uint64_t>(column - grid.minColumn + 1);
 }
 
-template <class Lanes>
-bool computeCellKeys(const CellGrid& grid, std::span<const float> x, std::span<const float> y, CellKeys& keys) {
+bool computeCellKeys(const KernelTable& kernels, const CellGrid& grid, std::span<const float> x,
+                     std::span<const float> y, CellKeys& keys) {
   const std::size_t n = x.size();
   keys.order.resize(n);
   std::uint32_t* order = keys.order.data();
@@ -91,24 +91,7 @@ bool computeCellKeys(const CellGrid& grid, std::span<const float> x, std::span<c
         int chunkSorted = 1;
         if (grid.narrowKeys) {
           std::uint32_t* out = keys.narrow.data();
-          using F = typename Lanes::F;
-          using I = typename Lanes::I;
-          const F scale = Lanes::splat(grid.inverseCellSize);
-          const F lo = Lanes::splat(-kMaxCellCoordinate), hi = Lanes::splat(kMaxCellCoordinate);
-          // In narrow mode every key and offset fits int32 arithmetic modulo 2^32.
-          const I stride = Lanes::splatInt(static_cast<std::int32_t>(grid.rowStride));
-          const I rowBase = Lanes::splatInt(grid.minRow);
-          const I columnBase = Lanes::splatInt(grid.minColumn - 1);
-          std::size_t i = begin;
-          alignas(simd::kAlignment) std::int32_t lanes[Lanes::width];
-          for (; i + Lanes::width <= end; i += Lanes::width) {
-            const F cx = Lanes::min(Lanes::max(Lanes::floor(Lanes::loadUnaligned(x.data() + i) * scale), lo), hi);
-            const F cy = Lanes::min(Lanes::max(Lanes::floor(Lanes::loadUnaligned(y.data() + i) * scale), lo), hi);
-            const I key = (Lanes::toInt(cy) - rowBase) * stride + (Lanes::toInt(cx) - columnBase);
-            Lanes::storeAligned(lanes, key);
-            for (std::size_t k = 0; k < Lanes::width; ++k) out[i + k] = static_cast<std::uint32_t>(lanes[k]);
-          }
-          for (; i < end; ++i) out[i] = static_cast<std::uint32_t>(cellKeyOf(grid, x[i], y[i]));
+          kernels.narrowCellKeys(grid, x.data(), y.data(), begin, end, out);
           for (std::size_t j = begin + 1; j < end; ++j) chunkSorted &= out[j - 1] <= out[j];
         } else {
           std::uint64_t* out = keys.wide.data();
@@ -127,12 +110,5 @@ bool computeCellKeys(const CellGrid& grid, std::span<const float> x, std::span<c
   }
   return true;
 }
-
-template bool computeCellKeys<simd::ScalarLanes>(const CellGrid&, std::span<const float>, std::span<const float>,
-                                                 CellKeys&);
-#if SURGE_SIMD
-template bool computeCellKeys<simd::WideLanes>(const CellGrid&, std::span<const float>, std::span<const float>,
-                                               CellKeys&);
-#endif
 
 }  // namespace surge::detail

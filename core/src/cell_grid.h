@@ -37,10 +37,19 @@ struct CellKeys {
 /// Bounding box of the positions -> grid. Deterministic (fixed-chunk reduction).
 CellGrid computeCellGrid(std::span<const float> x, std::span<const float> y, float cellSize);
 
+struct KernelTable;
+
 /// Writes every particle's key (narrow or wide as the grid says) and resets `order` to the
-/// identity. Returns true when the keys are already in non-decreasing order.
+/// identity, with the narrow-key kernel of `kernels`. Returns true when the keys are already
+/// in non-decreasing order.
+bool computeCellKeys(const KernelTable& kernels, const CellGrid& grid, std::span<const float> x,
+                     std::span<const float> y, CellKeys& keys);
+
+/// Narrow keys of particles [begin, end) into out[begin, end) (grid.narrowKeys): the vector
+/// kernel of computeCellKeys (kernels/cell_keys.h).
 template <class Lanes>
-bool computeCellKeys(const CellGrid& grid, std::span<const float> x, std::span<const float> y, CellKeys& keys);
+void computeNarrowCellKeys(const CellGrid& grid, const float* x, const float* y, std::size_t begin, std::size_t end,
+                           std::uint32_t* out);
 
 /// Key of one position (the reference for the vector kernel).
 std::uint64_t cellKeyOf(const CellGrid& grid, float x, float y);

@@ -497,12 +497,33 @@ void ParticleSystem::setGravity(Vec2 gravity) {
   updateDef(*state_, [&](ParticleSystemDef& d) { d.gravity = gravity; });
 }
 
-void ParticleSystem::setSimdEnabled(bool enabled) {
-  checkNotStepping(*state_);
-  state_->useSimd = enabled && simd::kSimdEnabled;
+std::vector<std::size_t> simdWidths() {
+  std::vector<std::size_t> widths;
+  for (const detail::KernelTable* table : detail::availableKernels()) widths.push_back(table->width);
+  return widths;
 }
 
-bool ParticleSystem::simdEnabled() const { return state_->useSimd; }
+void ParticleSystem::setSimdWidth(std::size_t lanes) {
+  checkNotStepping(*state_);
+  const detail::KernelTable* table = detail::kernelsOfWidth(lanes);
+  if (table == nullptr) {
+    std::string available;
+    for (const std::size_t width : simdWidths()) available += (available.empty() ? "" : ", ") + std::to_string(width);
+    fail(ErrorCode::kInvalidArgument,
+         "setSimdWidth: " + std::to_string(lanes) + " lanes is not a kernel width of this build and CPU (available: " +
+             available + ")");
+  }
+  state_->kernels = table;
+}
+
+std::size_t ParticleSystem::simdWidth() const { return state_->kernels->width; }
+
+void ParticleSystem::setSimdEnabled(bool enabled) {
+  checkNotStepping(*state_);
+  state_->kernels = enabled ? &detail::widestKernels() : &detail::scalarKernels();
+}
+
+bool ParticleSystem::simdEnabled() const { return state_->kernels->width > 1; }
 
 double ParticleSystem::time() const { return state_->time; }
 

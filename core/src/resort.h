@@ -18,17 +18,21 @@
 
 namespace surge::detail {
 
+struct KernelTable;
+
+/// One chunk of resortChangedKeys' input.
+struct ResortChunk {
+  std::size_t stay = 0, moved = 0;         // Counts in this chunk of the input.
+  std::size_t stayBefore = 0;              // Unchanged keys in the chunks before.
+  std::size_t movedFrom = 0, movedTo = 0;  // Changed keys (sorted) merged by this chunk.
+};
+
 /// Working memory of resortChangedKeys, reused across calls (grows only).
 struct ResortScratch {
   AlignedArray<std::uint32_t> stayKeys, stayIndices;    // Unchanged keys, per chunk of the input.
   AlignedArray<std::uint32_t> movedKeys, movedIndices;  // Changed keys (per chunk, then joined).
   AlignedArray<std::uint32_t> sortedKeys;               // Output, then swapped with the keys.
-  struct Chunk {
-    std::size_t stay = 0, moved = 0;         // Counts in this chunk of the input.
-    std::size_t stayBefore = 0;              // Unchanged keys in the chunks before.
-    std::size_t movedFrom = 0, movedTo = 0;  // Changed keys (sorted) merged by this chunk.
-  };
-  std::vector<Chunk> chunks;
+  std::vector<ResortChunk> chunks;
 };
 
 /// Keys per chunk of the scan and the merge: fixed, so the work never depends on the thread
@@ -40,10 +44,21 @@ inline constexpr std::size_t kResortChunk = 16384;
 /// at most n / maxMovedFraction of the positions and those unchanged keys are in
 /// non-decreasing order (as the previous sort left them). Returns false, changing nothing,
 /// when more keys changed; the caller then sorts them all. `keys` is swapped with
-/// scratch.sortedKeys. previous.size() must be n (or more: only [0, n) is read).
-template <class Lanes>
-bool resortChangedKeys(AlignedArray<std::uint32_t>& keys, std::span<const std::uint32_t> previous,
+/// scratch.sortedKeys. previous.size() must be n (or more: only [0, n) is read). The vector
+/// work is done by the chunk kernels of `kernels` (below).
+bool resortChangedKeys(const KernelTable& kernels, AlignedArray<std::uint32_t>& keys, std::span<const std::uint32_t> previous,
                        std::span<std::uint32_t> order, int keyBits, std::size_t maxMovedFraction,
                        parallel::RadixSorter& sorter, ResortScratch& scratch);
+
+/// Chunk [begin, end) of the split: its unchanged (key, position) pairs to the stay lists
+/// and the changed ones to the moved lists, from `begin` on, in input order.
+template <class Lanes>
+void splitResortChunk(const std::uint32_t* keys, const std::uint32_t* previous, std::size_t begin, std::size_t end,
+                      ResortScratch& scratch, ResortChunk& chunk);
+
+/// The merge of one chunk (starting at input position `begin`) into sortedKeys and order.
+template <class Lanes>
+void mergeResortChunk(std::size_t begin, const ResortChunk& chunk, ResortScratch& scratch,
+                      std::uint32_t* order);
 
 }  // namespace surge::detail

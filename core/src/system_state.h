@@ -10,6 +10,7 @@
 #include "cell_grid.h"
 #include "contact_buffer.h"
 #include "handle_table.h"
+#include "kernels/kernel_table.h"
 #include "material_forces.h"
 #include "pairs_triads.h"
 #include "particle_store.h"
@@ -161,7 +162,7 @@ struct SystemState {
 
   parallel::Executor executor;
   parallel::JobGraph substepGraph;
-  bool useSimd = simd::kSimdEnabled;  // Runtime switch to the scalar instantiation.
+  const KernelTable* kernels = &defaultKernels();  // The lane set the stages run (kernels/kernel_table.h).
 
   // Rigid-body coupling (not owned); its bodies and this substep's contacts with them.
   BodyCoupling* coupling = nullptr;

@@ -150,7 +150,7 @@ int runCommand(const RunOptions& o, const std::string& searchPath, std::ostream&
   return 0;
 }
 
-// Summary: scene, file, particles, bodies, steps, dt, threads, simd, ms_per_step {median,
+// Summary: scene, file, particles, bodies, steps, dt, threads, simd, simd_width, ms_per_step {median,
 // p10, p90} (wall time of Bridge::step over the steps after the first 10 %),
 // particle_substeps_per_s, stages {name: median ms}, simulated_time_s, state_hash (particles
 // and bodies, see state_hash.h), escaped (outside the scene's bounds), nan_count, max_speed,
@@ -160,6 +160,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   if (!o.frames.empty() && !std::filesystem::is_directory(o.frames))
     throw std::runtime_error("frames directory '" + o.frames + "' does not exist");
   scenes::LoadedScene scene = scenes::loadScene(o.scene, o.set, o.threads);
+  if (o.simdWidth != 0) scene.particles->setSimdWidth(o.simdWidth);
   if (o.scalar) scene.particles->setSimdEnabled(false);
   const double seconds = o.seconds > 0.0 ? o.seconds : scene.duration;
   const long steps = o.steps > 0 ? o.steps : std::max(1L, std::lround(seconds / scene.dt));
@@ -222,6 +223,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
       {"dt", scene.dt},
       {"threads", p.threadCount()},
       {"simd", p.simdEnabled()},
+      {"simd_width", p.simdWidth()},
       {"ms_per_step", {{"median", tidy(perStep.median)}, {"p10", tidy(perStep.p10)}, {"p90", tidy(perStep.p90)}}},
       {"particle_substeps_per_s", std::round(substepsPerSecond)},
       {"stages", stages},
@@ -255,6 +257,8 @@ Command addRunCommand(CLI::App& app) {
       ->excludes(steps);
   run->add_option("--threads", options->threads, "Worker threads (default: the scene's)")->check(CLI::Range(1, 1024));
   run->add_flag("--scalar", options->scalar, "Run the scalar kernels instead of SIMD");
+  run->add_option("--simd-width", options->simdWidth,
+                  "Run the kernels of this many lanes (1 = scalar; 4, 8, 16 as the CPU has SSE2, AVX2, AVX-512)");
   run->add_option("--metrics", options->metrics, "Write one JSON line per step to this file");
   auto* frames = run->add_option("--frames", options->frames, "Write PNG frames into this directory");
   run->add_option("--every", options->every, "A frame every this many steps")

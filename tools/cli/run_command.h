@@ -2,6 +2,7 @@
 /// @file run_command.h
 /// `surge run SCENE`: loads a scene file, runs it, prints one JSON summary on stdout.
 
+#include <cstddef>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -19,6 +20,7 @@ struct RunOptions {
   double seconds = 0.0;               ///< Simulated seconds to run; 0: the scene's duration.
   int threads = 0;                    ///< 0: the scene's.
   bool scalar = false;                ///< Scalar kernels instead of SIMD.
+  std::size_t simdWidth = 0;          ///< Kernel lanes (0: the system's default).
   std::string metrics;                ///< JSON-lines file, one line per step; empty: none.
   std::string frames;                 ///< Directory for PNG frames; empty: none.
   long every = 10;                    ///< A frame every this many steps.

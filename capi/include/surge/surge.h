@@ -334,11 +334,20 @@ SURGE_API surge_status surge_world_set_particle_radius(surge_world_id world, flo
 SURGE_API surge_status surge_world_set_particle_damping(surge_world_id world, float damping_strength);
 /** Multiplier of gravity for the particles (finite). */
 SURGE_API surge_status surge_world_set_particle_gravity_scale(surge_world_id world, float gravity_scale);
-/** SIMD kernels (true, the default in a SIMD build) or their scalar instantiation (false);
- *  both give bit-identical results. Ignored in a build without SIMD. */
+/** The widest SIMD kernels (true, the default) or their scalar instantiation (false); both
+ *  give bit-identical results. Ignored in a build without SIMD. */
 SURGE_API surge_status surge_world_set_simd_enabled(surge_world_id world, bool enabled);
-/** Whether the SIMD kernels run (false in a build without SIMD). */
+/** Whether SIMD kernels run (false in a build without SIMD). */
 SURGE_API surge_status surge_world_get_simd_enabled(surge_world_id world, bool* out);
+/** The kernel widths (float lanes) this library and CPU can run, 1 (scalar) first, rising:
+ *  on x86-64 4 (SSE2), 8 (AVX2), 16 (AVX-512) as the CPU has them. Writes min(count,
+ *  capacity) widths to `out` (may be NULL when capacity is 0) and their number to *count. */
+SURGE_API surge_status surge_simd_widths(uint32_t* out, uint32_t capacity, uint32_t* count);
+/** Runs the kernels of `lanes` lanes, one of surge_simd_widths() (ParticleSystem::
+ *  setSimdWidth); every width gives the same bits. A new world runs the widest, or the
+ *  width in the environment variable SURGE_SIMD_WIDTH when it is set. */
+SURGE_API surge_status surge_world_set_simd_width(surge_world_id world, uint32_t lanes);
+SURGE_API surge_status surge_world_get_simd_width(surge_world_id world, uint32_t* out);
 /** The particle system's parameters now (the def it was created with and later changes). */
 SURGE_API surge_status surge_world_get_particle_system_def(surge_world_id world, surge_particle_system_def* out);
 /** Simulated time (second) of the particle system. */

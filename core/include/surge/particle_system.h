@@ -34,6 +34,11 @@ struct SystemState;
 struct TestAccess;  // Internals for tests and benchmarks (core/src/test_access.h).
 }
 
+/// The kernel widths (float lanes) this build and CPU can run, 1 (the scalar path) first:
+/// on x86-64, 4 (SSE2), 8 (AVX2) and 16 (AVX-512) as the CPU has them; {1} in a build with
+/// SURGE_SIMD off. See ParticleSystem::setSimdWidth.
+SURGE_API std::vector<std::size_t> simdWidths();
+
 /// A group's summary, computed on request.
 struct ParticleGroupInfo {
   std::uint32_t flags = 0;       ///< OR of ParticleFlag bits its particles were created with.
@@ -160,10 +165,15 @@ class SURGE_API ParticleSystem {
   void setDamping(float dampingStrength);
   void setGravityScale(float gravityScale);
   void setGravity(Vec2 gravity);
-  /// Runs the SIMD kernels (true, the default in a SIMD build) or their scalar
-  /// instantiation (false). Both give bit-identical results; the switch is for measuring
-  /// and testing. Ignored (always scalar) in a build with SURGE_SIMD off.
+  /// Runs the kernels of `lanes` float lanes: 1 (the scalar path) or a width of
+  /// simdWidths(). Every width gives bit-identical results; the choice is for measuring and
+  /// testing. A new system runs the widest (or SURGE_SIMD_WIDTH's, when that environment
+  /// variable is set). Throws InvalidArgument for a width this build and CPU do not have.
+  void setSimdWidth(std::size_t lanes);
+  std::size_t simdWidth() const;
+  /// setSimdWidth(the widest width) for true, setSimdWidth(1) for false.
   void setSimdEnabled(bool enabled);
+  /// simdWidth() > 1.
   bool simdEnabled() const;
   /// Joins a rigid-body engine to the step (see body_coupling.h), or detaches it with
   /// nullptr. Not owned: it must outlive its use. Takes effect from the next step.

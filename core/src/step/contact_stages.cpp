@@ -30,14 +30,12 @@ bool stageContacts(SystemState& s) {
   // The search output is scratch: one buffer per worker is enough, and which worker
   // searches a tile does not change the tile's result.
   reserveWorkerScratch(s.workers.search, static_cast<std::size_t>(s.executor.threadCount()), largestTileRoom);
-  withLanes(s.useSimd, [&](auto lanes) {
-    parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
-      SearchHits& scratch = s.workers.search[currentWorker()];
-      const parallel::TsanSlotScratch slotScratch(&scratch);
-      s.tileContacts[t].reserve(largestTileRoom);
-      if (wallFlags != nullptr) s.tileContacts[t].reserveWallBits(largestTileRoom);
-      findTileContacts<decltype(lanes)>(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
-    });
+  parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
+    SearchHits& scratch = s.workers.search[currentWorker()];
+    const parallel::TsanSlotScratch slotScratch(&scratch);
+    s.tileContacts[t].reserve(largestTileRoom);
+    if (wallFlags != nullptr) s.tileContacts[t].reserveWallBits(largestTileRoom);
+    s.kernels->findTileContacts(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
   });
   std::uint64_t total = 0;
   for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileContacts[t].realCount;

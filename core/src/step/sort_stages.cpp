@@ -31,10 +31,7 @@ bool stageCellKeys(SystemState& s) {
   cache.usableThisSubstep = cache.keysMatchParticles && s.grid.narrowKeys && sameGrid(lastGrid, s.grid) &&
                             s.keys.narrow.size() == p.size() + 1;
   if (cache.usableThisSubstep) s.keys.narrow.swap(cache.previousKeys);
-  withLanes(s.useSimd, [&](auto lanes) {
-    s.keysAlreadySorted =
-        computeCellKeys<decltype(lanes)>(s.grid, p.positionX.span(), p.positionY.span(), s.keys);
-  });
+  s.keysAlreadySorted = computeCellKeys(*s.kernels, s.grid, p.positionX.span(), p.positionY.span(), s.keys);
   return true;
 }
 
@@ -44,12 +41,9 @@ bool stageSort(SystemState& s) {
   if (s.keysAlreadySorted) return false;
   const std::size_t n = s.particles.size();
   if (s.sortCache.usableThisSubstep) {
-    bool resorted = false;
-    withLanes(s.useSimd, [&](auto lanes) {
-      resorted = resortChangedKeys<decltype(lanes)>(s.keys.narrow, s.sortCache.previousKeys.span(),
-                                                     std::span(s.keys.order.data(), n), s.grid.keyBits,
-                                                     kResortMaxMovedFraction, s.sorter, s.sortCache.scratch);
-    });
+    const bool resorted =
+        resortChangedKeys(*s.kernels, s.keys.narrow, s.sortCache.previousKeys.span(), std::span(s.keys.order.data(), n),
+                          s.grid.keyBits, kResortMaxMovedFraction, s.sorter, s.sortCache.scratch);
     if (resorted) {
       ++s.profile.incrementalSorts;
       return true;

@@ -1,5 +1,5 @@
 #pragma once
-// What the stage functions share: the lane set, the particle chunking, the tile parity
+// What the stage functions share: the particle chunking, the tile parity
 // loop and per-worker scratch sizing. Every loop uses fixed chunks or tiles that depend on
 // the data only, and every sum runs in a fixed order, so a step gives the same bits for
 // any thread count.
@@ -10,27 +10,12 @@
 #include <cstddef>
 
 #include "surge/parallel/parallel_for.h"
-#include "surge/simd/wide.h"
 #include "system_state.h"
 
 namespace surge::detail {
 
 /// Particles per chunk of the per-particle loops (fixed, never from the thread count).
 inline constexpr std::size_t kParticleChunk = 16384;
-
-/// Runs f with the lane set the state selects (SIMD, or the scalar instantiation).
-template <class F>
-void withLanes(bool useSimd, F&& f) {
-#if SURGE_SIMD
-  if (useSimd) {
-    f(simd::WideLanes{});
-    return;
-  }
-#else
-  (void)useSimd;
-#endif
-  f(simd::ScalarLanes{});
-}
 
 /// f(begin, end) over the particles [0, count) in chunks of kParticleChunk.
 template <class F>

@@ -53,11 +53,9 @@ bool stagePressureField(SystemState& s) {
   params.gravityVelocityY = c.dt * s.def.gravityScale * s.def.gravity.y;
   params.pressurePerWeight = s.def.pressureStrength * c.criticalPressure;
   params.maxPressure = c.maxPressure;
-  withLanes(s.useSimd, [&](auto lanes) {
-    forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
-      computePressureField<decltype(lanes)>(begin, end, p.weight.data(), s.pressure.data(), p.velocityX.data(),
-                                            p.velocityY.data(), params);
-    });
+  forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
+    s.kernels->computePressureField(begin, end, p.weight.data(), s.pressure.data(), p.velocityX.data(),
+                                    p.velocityY.data(), params);
   });
   // LiquidFun: powder and tensile particles have no weight-based pressure, and static
   // pressure adds to it.
@@ -95,13 +93,10 @@ bool stagePressureDamping(SystemState& s) {
   forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
     packVelocityPairs(begin, end, p.velocityX.data(), p.velocityY.data(), pairs);
   });
-  withLanes(s.useSimd, [&](auto lanes) {
-    forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
-      AlignedArray<float>& scratch = s.workers.solve[currentWorker()];
-      const parallel::TsanSlotScratch slotScratch(&scratch);
-      solvePressureAndDampingPairs<decltype(lanes)>(s.tileContacts[t], s.pressure.data(), pairs, params, wallShares,
-                                                    scratch);
-    });
+  forEachTileByParity(s.tiles.size(), [&](std::size_t t) {
+    AlignedArray<float>& scratch = s.workers.solve[currentWorker()];
+    const parallel::TsanSlotScratch slotScratch(&scratch);
+    s.kernels->solvePressureAndDampingPairs(s.tileContacts[t], s.pressure.data(), pairs, params, wallShares, scratch);
   });
   forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
     unpackVelocityPairs(begin, end, pairs, p.velocityX.data(), p.velocityY.data());
@@ -121,10 +116,8 @@ bool stageWall(SystemState& s) {
 // then at most D per substep, which is what bounds the coupling's search boxes.
 bool stageLimitVelocity(SystemState& s) {
   ParticleStore& p = s.particles;
-  withLanes(s.useSimd, [&](auto lanes) {
-    forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
-      limitVelocity<decltype(lanes)>(begin, end, p.velocityX.data(), p.velocityY.data(), s.substep.criticalVelocity);
-    });
+  forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
+    s.kernels->limitVelocity(begin, end, p.velocityX.data(), p.velocityY.data(), s.substep.criticalVelocity);
   });
   return true;
 }
@@ -137,16 +130,13 @@ bool stageIntegrate(SystemState& s) {
   const SubstepConstants& c = s.substep;
   // Without a separate limit stage, the limit and the move are one pass.
   const bool limited = stageNeeded(kLimitStage, s.features);
-  withLanes(s.useSimd, [&](auto lanes) {
-    forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
-      if (limited) {
-        move<decltype(lanes)>(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
-                              p.velocityY.data(), c.dt);
-      } else {
-        limitVelocityAndMove<decltype(lanes)>(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
-                                              p.velocityY.data(), c.dt, c.criticalVelocity);
-      }
-    });
+  forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
+    if (limited) {
+      s.kernels->move(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), c.dt);
+    } else {
+      s.kernels->limitVelocityAndMove(begin, end, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
+                                      p.velocityY.data(), c.dt, c.criticalVelocity);
+    }
   });
   return true;
 }

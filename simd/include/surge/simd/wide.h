@@ -186,7 +186,8 @@ struct WideLanes {
 #else
     alignas(kAlignment) std::int32_t lanes[width];
     v.store_aligned(lanes);
-    for (std::size_t k = 0; k < count; ++k) dst[k] = lanes[k];
+    // The bound in the loop tells gcc what the contract does (count <= width).
+    for (std::size_t k = 0; k < count && k < width; ++k) dst[k] = lanes[k];
 #endif
   }
   /// Writes the lanes selected by m to dst[0 ..) in lane order; returns how many. Writes a
