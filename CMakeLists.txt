@@ -13,8 +13,8 @@ option(SURGE_BUILD_SHARED "Build libsurge.so" ${SURGE_BUILD_SHARED_DEFAULT})
 option(SURGE_BUILD_STATIC "Build libsurge.a" ON)
 set(SURGE_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address' (address+undefined) or 'thread'")
 # SURGE_PORTABLE is for packages and installs: the library must run on any x86-64, so it is
-# compiled for baseline x86-64 instead of this machine's CPU (-march=native), with SSE2
-# kernels (the lane-width-independent kernels give the same bits at any width).
+# compiled for baseline x86-64 instead of this machine's CPU (-march=native). The kernels
+# have their own instruction sets either way (core/kernel_sets.cmake).
 option(SURGE_PORTABLE "Build for any x86-64 CPU (packages, installs) instead of this machine's" OFF)
 if(SURGE_PORTABLE)
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")

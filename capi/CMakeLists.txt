@@ -29,6 +29,7 @@ include(GNUInstallDirs)
 install(TARGETS surge_c LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime NAMELINK_COMPONENT Development)
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/surge/surge.h ${CMAKE_CURRENT_BINARY_DIR}/include/surge/surge_version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/surge COMPONENT Development)
+surge_install_pkg_config(surge_c ${CMAKE_CURRENT_SOURCE_DIR}/surge_c.pc.in)
 
 # C programs are held to C11 with every warning an error: the header must stay clean C.
 function(surge_c_program target)

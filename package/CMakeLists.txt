@@ -99,23 +99,28 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/surgeConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/surgeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/surgeConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surge COMPONENT Development)
 
-# The pkg-config file is written at install time, so that its prefix is the one installed
-# to (`cmake --install build --prefix DIR` may differ from CMAKE_INSTALL_PREFIX).
-foreach(dir LIBDIR INCLUDEDIR)
-  if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
-    set(SURGE_PC_${dir} "${CMAKE_INSTALL_${dir}}")
-  else()
-    set(SURGE_PC_${dir} "\${prefix}/${CMAKE_INSTALL_${dir}}")
-  endif()
-endforeach()
-install(CODE "
-  set(SURGE_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
-  set(SURGE_PC_LIBDIR [[${SURGE_PC_LIBDIR}]])
-  set(SURGE_PC_INCLUDEDIR [[${SURGE_PC_INCLUDEDIR}]])
-  set(PROJECT_VERSION ${PROJECT_VERSION})
-  configure_file([[${CMAKE_CURRENT_SOURCE_DIR}/surge.pc.in]] [[${CMAKE_CURRENT_BINARY_DIR}/surge.pc]] @ONLY)
-  file(INSTALL [[${CMAKE_CURRENT_BINARY_DIR}/surge.pc]] DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig\")
-" COMPONENT Development)
+# A pkg-config file (<name>.pc from <template>, with @SURGE_PC_PREFIX@, @SURGE_PC_LIBDIR@,
+# @SURGE_PC_INCLUDEDIR@ and @PROJECT_VERSION@), written at install time so that its prefix
+# is the one installed to (`cmake --install build --prefix DIR` may differ from
+# CMAKE_INSTALL_PREFIX). capi/ installs surge_c.pc with it too.
+function(surge_install_pkg_config name template)
+  foreach(dir LIBDIR INCLUDEDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
+      set(pc_${dir} "${CMAKE_INSTALL_${dir}}")
+    else()
+      set(pc_${dir} "\${prefix}/${CMAKE_INSTALL_${dir}}")
+    endif()
+  endforeach()
+  install(CODE "
+    set(SURGE_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
+    set(SURGE_PC_LIBDIR [[${pc_LIBDIR}]])
+    set(SURGE_PC_INCLUDEDIR [[${pc_INCLUDEDIR}]])
+    set(PROJECT_VERSION ${PROJECT_VERSION})
+    configure_file([[${template}]] [[${CMAKE_CURRENT_BINARY_DIR}/${name}.pc]] @ONLY)
+    file(INSTALL [[${CMAKE_CURRENT_BINARY_DIR}/${name}.pc]] DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig\")
+  " COMPONENT Development)
+endfunction()
+surge_install_pkg_config(surge ${CMAKE_CURRENT_SOURCE_DIR}/surge.pc.in)
 
 if(SURGE_MARCH STREQUAL "native")
   install(CODE "message(WARNING \"This Surge is built with -march=native: the installed library runs only on \"

@@ -33,12 +33,15 @@ add_test(NAME Package.FindPackage
                  -DMODE=find_package -P ${script})
 set_tests_properties(Package.FindPackage PROPERTIES FIXTURES_REQUIRED surge_package)
 
+find_program(SURGE_PKG_CONFIG pkg-config)
+
 # A C program built against the installed C library prints what the in-tree one does.
 if(TARGET surge_c AND TARGET hello_surge)
   add_dependencies(surge_tests surge_c hello_surge)
   add_test(NAME Package.CApi
            COMMAND ${CMAKE_COMMAND} ${common} -DCC=${CMAKE_C_COMPILER} -DC_REFERENCE=$<TARGET_FILE:hello_surge>
-                   -DC_SOURCE=${PROJECT_SOURCE_DIR}/tools/examples/hello_surge.c -DMODE=c_api -P ${script})
+                   -DC_SOURCE=${PROJECT_SOURCE_DIR}/tools/examples/hello_surge.c -DPKG_CONFIG=${SURGE_PKG_CONFIG}
+                   -DMODE=c_api -P ${script})
   set_tests_properties(Package.CApi PROPERTIES FIXTURES_REQUIRED surge_package)
 endif()
 
@@ -47,7 +50,6 @@ if(SURGE_BUILD_SHARED)
   set_tests_properties(Package.Exports PROPERTIES FIXTURES_REQUIRED surge_package)
 endif()
 
-find_program(SURGE_PKG_CONFIG pkg-config)
 if(SURGE_PKG_CONFIG AND SURGE_BUILD_SHARED)
   add_test(NAME Package.PkgConfig COMMAND ${CMAKE_COMMAND} ${common} -DPKG_CONFIG=${SURGE_PKG_CONFIG} -DMODE=pkg_config
                                           -P ${script})

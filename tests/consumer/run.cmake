@@ -3,7 +3,8 @@
 #   find_package  configures, builds and runs find_package/ against PREFIX
 #   pkg_config    compiles consumer.cpp with `pkg-config --cflags --libs surge` from PREFIX
 #   c_api         compiles hello_surge.c (C11) against the installed surge.h and libsurge_c.so
-#                 and compares what it prints with the in-tree hello_surge (C_REFERENCE)
+#                 (with `pkg-config --cflags --libs surge_c` when PKG_CONFIG is given) and
+#                 compares what it prints with the in-tree hello_surge (C_REFERENCE)
 #   exports       checks that libsurge.so in PREFIX exports only what the installed headers
 #                 mark SURGE_API (nm -D), so no internal symbol leaks into its ABI
 # Each consumer must print exactly what REFERENCE (consumer.cpp linked in the tree) prints.
@@ -41,8 +42,17 @@ elseif(MODE STREQUAL "c_api")
   set(work ${WORK_DIR}/c_api)
   file(REMOVE_RECURSE ${work})
   file(MAKE_DIRECTORY ${work})
-  run_checked("cc hello_surge.c" ${CC} -std=c11 -Wall -Wextra -pedantic -Werror ${C_SOURCE} -I${PREFIX}/include
-              -L${PREFIX}/${LIBDIR} -lsurge_c -lm -o ${work}/hello_surge)
+  if(PKG_CONFIG)
+    set(ENV{PKG_CONFIG_PATH} ${PREFIX}/${LIBDIR}/pkgconfig)
+    run_checked("pkg-config" ${PKG_CONFIG} --cflags --libs surge_c)
+    string(STRIP "${run_output}" flags)
+    message(STATUS "pkg-config --cflags --libs surge_c: ${flags}")
+    separate_arguments(flags UNIX_COMMAND "${flags}")
+  else()
+    set(flags -I${PREFIX}/include -L${PREFIX}/${LIBDIR} -lsurge_c)
+  endif()
+  run_checked("cc hello_surge.c" ${CC} -std=c11 -Wall -Wextra -pedantic -Werror ${C_SOURCE} ${flags} -lm
+              -o ${work}/hello_surge)
   run_checked("the in-tree hello_surge" ${C_REFERENCE})
   set(expected "${run_output}")
   if(NOT expected MATCHES "box")
