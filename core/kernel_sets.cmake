@@ -23,6 +23,15 @@ if(SURGE_SIMD)
   endif()
 endif()
 
+# The instruction sets are the sets' own; the tuning follows the build: a native build tunes
+# them for this machine, as the rest of the library (measured in bench/README.md, "Kernel
+# dispatch"), and a portable one for the generic CPU.
+if(SURGE_MARCH STREQUAL "native")
+  set(SURGE_KERNEL_TUNE -mtune=native)
+else()
+  set(SURGE_KERNEL_TUNE "")
+endif()
+
 get_target_property(SURGE_TBB_INCLUDES TBB::tbb INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(SURGE_XSIMD_INCLUDES xsimd INTERFACE_INCLUDE_DIRECTORIES)
 set(SURGE_KERNEL_OBJECTS "")
@@ -34,7 +43,7 @@ foreach(set IN LISTS SURGE_KERNEL_SETS)
   target_compile_definitions(${target} PRIVATE SURGE_SIMD=1 SURGE_KERNEL_SET=${set})
   # -fno-gnu-unique: static data of inline functions as weak symbols, which objcopy can make
   # local (it leaves GNU-unique ones global).
-  target_compile_options(${target} PRIVATE ${SURGE_KERNEL_FLAGS_${set}} -fno-gnu-unique)
+  target_compile_options(${target} PRIVATE ${SURGE_KERNEL_FLAGS_${set}} ${SURGE_KERNEL_TUNE} -fno-gnu-unique)
   # surge_base_options, not surge_options: this object's instruction set is its own.
   target_link_libraries(${target} PRIVATE surge_base_options)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
