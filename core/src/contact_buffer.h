@@ -24,10 +24,13 @@ struct ContactBuffer {
   // memory of two float shares per contact that every momentum-exchanging pass would stream.
   AlignedArray<std::uint32_t> wallBits;
   std::size_t realCount = 0;  // Solve layout: contacts other than padding.
+  // Particles whose search hit a bound of contacts.h (kMaxContactsPerParticle).
+  std::size_t cappedParticles = 0;
 
   std::size_t size() const { return a.size(); }
   void clear() {
-    a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(), wallBits.clear(), realCount = 0;
+    a.clear(), b.clear(), weight.clear(), normalX.clear(), normalY.clear(), wallBits.clear();
+    realCount = 0, cappedParticles = 0;
   }
   void reserve(std::size_t n) { a.reserve(n), b.reserve(n), weight.reserve(n), normalX.reserve(n), normalY.reserve(n); }
   void reserveWallBits(std::size_t n) { wallBits.reserve(batchCount(n)); }

@@ -20,6 +20,17 @@ namespace surge::detail {
 /// Particles per tile the splitter aims for (tiles hold whole rows, so they vary).
 inline constexpr std::uint32_t kTileTargetParticles = 2048;
 
+/// Bounds on one particle's contact search, so that memory and time grow with the particle
+/// count, not its square, when particles pile up (thousands created on one point would
+/// otherwise make every pair a contact). A particle scans at most kMaxCandidatesPerRange
+/// candidates in each of its two ranges (its cell and the next, the three cells below) and
+/// keeps at most kMaxContactsPerParticle of the contacts it finds (in search order, so the
+/// same ones for every kernel width and thread count); the particles of a pile still push
+/// each other apart and it spreads out. No ordinary scene comes near: settled water has about
+/// 4 contacts per particle (~500k on the 117k-particle water box), each found once.
+inline constexpr std::uint32_t kMaxCandidatesPerRange = 256;
+inline constexpr std::uint32_t kMaxContactsPerParticle = 64;
+
 /// Splits sorted particles into tiles of whole grid rows, about `target` particles each.
 /// Depends only on the keys, never on the thread count.
 void buildTiles(const CellGrid& grid, const CellKeys& keys, std::size_t count, std::uint32_t target,

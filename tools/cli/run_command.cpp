@@ -154,7 +154,8 @@ int runCommand(const RunOptions& o, const std::string& searchPath, std::ostream&
 // p10, p90} (wall time of Bridge::step over the steps after the first 10 %),
 // particle_substeps_per_s, stages {name: median ms}, simulated_time_s, state_hash (particles
 // and bodies, see state_hash.h), escaped (outside the scene's bounds), nan_count, max_speed,
-// kinetic_energy, observables {name: value} (docs/scene-format.md); with emitters, emitted
+// kinetic_energy, capped_contact_particles (the most in one substep of the run, see
+// StepProfile::cappedContactParticles), observables {name: value} (docs/scene-format.md); with emitters, emitted
 // and dropped (particles due but beyond maxCount), summed over them.
 nlohmann::ordered_json runScene(const RunOptions& o) {
   if (!o.frames.empty() && !std::filesystem::is_directory(o.frames))
@@ -174,11 +175,13 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   const long warmup = steps / 10;
   std::vector<double> stepMs;
   std::vector<std::vector<double>> stageMs(stageNames().size());
+  std::uint64_t cappedContactParticles = 0;
   Progress progress("run " + scene.name, steps);
   for (long k = 0; k < steps; ++k) {
     const auto start = std::chrono::steady_clock::now();
     scene.step();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    cappedContactParticles = std::max(cappedContactParticles, scene.particles->profile().cappedContactParticles);
     if (k >= warmup) {
       stepMs.push_back(ms);
       for (std::size_t s = 0; s < stageNames().size(); ++s)
@@ -233,6 +236,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
       {"nan_count", health.nanCount},
       {"max_speed", tidy(health.maxSpeed)},
       {"kinetic_energy", tidy(health.kineticEnergy)},
+      {"capped_contact_particles", cappedContactParticles},
       {"observables", observables},
   };
   if (!scene.emitters.empty()) {

@@ -35,6 +35,11 @@ struct SURGE_API StepProfile {
   /// others ran a full radix sort, or none when the keys were already in order).
   std::uint32_t incrementalSorts = 0;
   std::uint32_t particleCount = 0;
+  /// The most particles in one substep of this step whose contact search hit its bound (at
+  /// most 64 contacts found per particle, 256 candidates scanned per neighbour range, so a
+  /// pile of particles on one spot costs memory and time linear in its size; see
+  /// docs/architecture.md, "Cells and contacts"). 0 in every ordinary scene.
+  std::uint64_t cappedContactParticles = 0;
 
   /// The figures of the stage named `name`; throws surge::Error(kInvalidArgument) for a
   /// name that is not in stageNames().

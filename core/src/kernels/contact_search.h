@@ -260,6 +260,7 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
   // keys[count] is a sentinel above every key + 2 rowStride, so the walks stop. The range
   // ends only move forward within a tile; all particles of a cell share them.
   std::uint32_t sameEnd = tile.begin, lowerFrom = tile.begin, lowerTo = tile.begin;
+  std::size_t capped = 0;
   for (std::uint32_t cellBegin = tile.begin; cellBegin < tile.end;) {
     const Key key = keys[cellBegin];
     const auto stride = static_cast<Key>(rowStride);
@@ -270,14 +271,23 @@ void findTileContactsTyped(const Key* keys, std::uint64_t rowStride, const Conta
     if (sameEnd - cellBegin + (lowerTo - lowerFrom) <= Lanes::width) {
       emitCell<Lanes>(cellBegin, cellEnd, sameEnd, lowerFrom, lowerTo, in, diameterSquared, writer);
     } else {
+      // The bounds of contacts.h: the first candidates of each range, the first contacts.
+      const std::uint32_t lowerScanned = std::min(lowerTo, lowerFrom + kMaxCandidatesPerRange);
       for (std::uint32_t a = cellBegin; a < cellEnd; ++a) {
-        emitRange<Lanes>(a, a + 1, sameEnd, in, diameterSquared, writer);
-        emitRange<Lanes>(a, lowerFrom, lowerTo, in, diameterSquared, writer);
+        const std::size_t before = writer.count;
+        const std::uint32_t sameScanned = std::min(sameEnd, a + 1 + kMaxCandidatesPerRange);
+        emitRange<Lanes>(a, a + 1, sameScanned, in, diameterSquared, writer);
+        emitRange<Lanes>(a, lowerFrom, lowerScanned, in, diameterSquared, writer);
+        const bool scanCut = sameScanned < sameEnd || lowerScanned < lowerTo;
+        const bool tooMany = writer.count - before > kMaxContactsPerParticle;
+        if (tooMany) writer.count = before + kMaxContactsPerParticle;
+        if (scanCut || tooMany) ++capped;
       }
     }
     cellBegin = cellEnd;
   }
   out.resize(writer.count);
+  solveOut.cappedParticles = capped;
   if (writer.count == 0) return;
   finishTileContacts<Lanes>(out, 1.0f / in.diameter, solveOut, tile.begin, in.wallFlags != nullptr);
   solveOut.realCount = writer.count;

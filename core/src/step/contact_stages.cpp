@@ -37,9 +37,13 @@ bool stageContacts(SystemState& s) {
     if (wallFlags != nullptr) s.tileContacts[t].reserveWallBits(largestTileRoom);
     s.kernels->findTileContacts(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
   });
-  std::uint64_t total = 0;
-  for (std::size_t t = 0; t < s.tiles.size(); ++t) total += s.tileContacts[t].realCount;
+  std::uint64_t total = 0, capped = 0;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {
+    total += s.tileContacts[t].realCount;
+    capped += s.tileContacts[t].cappedParticles;
+  }
   s.profile.contactCount = total;
+  s.profile.cappedContactParticles = std::max(s.profile.cappedContactParticles, capped);
   return true;
 }
 
