@@ -279,5 +279,28 @@ TEST(Allocation, EveryMaterialStepsAllocateNothing) {
   expectNoAllocationsInSteadyState(system, 3, 60);
 }
 
+// Creating particles one at a time grows every array geometrically: the allocations grow
+// with the logarithm of the count. (The handle table once reserved exactly one more slot
+// per particle: a reallocation and a copy of every slot per call, 21 s for a scene file of
+// 300k single particles.)
+TEST(Allocation, CreatingParticlesOneByOneAllocatesLogarithmically) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem system(def);
+  constexpr int kCount = 100000;
+  const std::uint64_t count = countAllocations([&] {
+    for (int k = 0; k < kCount; ++k) {
+      ParticleDef particle;
+      particle.position = {0.075f * static_cast<float>(k % 1000), 0.075f * static_cast<float>(k / 1000)};
+      system.createParticle(particle);
+    }
+  });
+  EXPECT_EQ(system.particleCount(), static_cast<std::uint32_t>(kCount));
+  // About 30 arrays, each growing by at least 1.25x from its first allocation: log_1.25(1e5)
+  // is 52 growths each.
+  EXPECT_LT(count, 30u * 60u) << count << " operator new calls for " << kCount << " particles";
+  if (count >= 30u * 60u) printRecords(count);
+}
+
 }  // namespace
 }  // namespace surge

@@ -652,5 +652,32 @@ TEST(SceneFileErrors, InvalidJsonNamesLineAndColumn) {
             "t.json: bodies[1].fixtures[1].density: duplicate field");
 }
 
+// The loader's limits (docs/scene-format.md, "Limits"), each refused up front by name.
+TEST(SceneFileErrors, LimitsAreRefusedByName) {
+  // Nesting: 32 levels are allowed (the file itself is one), 33 are not.
+  auto nested = [](int levels) { return scene(R"("description": )" + std::string(levels, '[') + std::string(levels, ']')); };
+  EXPECT_NE(errorOf(nested(31)).find("description: must be a string"), std::string::npos) << errorOf(nested(31));
+  const std::string deep = errorOf(nested(32));
+  EXPECT_NE(deep.find("nested deeper than 32 levels, the limit of a scene file"), std::string::npos) << deep;
+  EXPECT_TRUE(startsWith(deep, "t.json: description[0][0]")) << deep;
+  // A million levels are refused as fast, without building them.
+  EXPECT_NE(errorOf(nested(1000000)).find("nested deeper than 32 levels"), std::string::npos);
+  // Size: one byte over the limit.
+  const std::string big = scene(R"("description": ")" + std::string(kMaxSceneFileBytes, 'a') + "\"");
+  EXPECT_EQ(errorOf(big), "t.json: " + std::to_string(big.size()) +
+                              " bytes, over the limit of 67108864 bytes (64 MiB) for a scene file");
+  // An emitter's particles per step.
+  const std::string emitter = R"("emitters": [{"position": [0, 0], "shape": {"type": "box", "halfWidth": 0.1,
+      "halfHeight": 0.1}, "rate": RATE}])";
+  auto withRate = [&](const std::string& rate) {
+    std::string fields = emitter;
+    fields.replace(fields.find("RATE"), 4, rate);
+    return scene(R"("world": {"dt": 0.01}, )" + fields);
+  };
+  EXPECT_EQ(errorOf(withRate("1e7")), "no error");
+  EXPECT_EQ(errorOf(withRate("2e7")), "t.json: emitters[0].rate: 20000000 particles per second is 200000 per step of "
+                                      "0.01 s, over the limit of 100000 per step");
+}
+
 }  // namespace
 }  // namespace surge::scenes

@@ -2,6 +2,7 @@
 // Slot table behind stable handles: slot -> current particle (or group) index, plus a
 // generation that changes when the slot is freed, so stale handles are detected in O(1).
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -43,10 +44,14 @@ class HandleTable {
   void setIndex(std::uint32_t slot, std::uint32_t index) { index_[slot] = index; }
   std::uint32_t* indexData() { return index_.data(); }
   std::size_t slotCount() const { return index_.size(); }
+  /// Room for n slots. Grows geometrically (std::vector::reserve allocates exactly n), so
+  /// creating particles one at a time costs amortised O(1) per particle.
   void reserve(std::size_t n) {
-    index_.reserve(n);
-    generation_.reserve(n);
-    free_.reserve(n);
+    if (n <= index_.capacity()) return;
+    const std::size_t room = std::max(n, 2 * index_.capacity());
+    index_.reserve(room);
+    generation_.reserve(room);
+    free_.reserve(room);
   }
 
  private:

@@ -28,6 +28,17 @@ using detail::Sign;
 constexpr std::string_view kFormat = "surge-scene-1";
 constexpr std::int64_t kInt32Max = std::numeric_limits<std::int32_t>::max();
 constexpr double kMaxEmitterRate = 1e9;  // Particles per second.
+// An emitter may create at most this many particles in one step (rate x dt): beyond it a
+// step's cost and memory would be the emitter's, not the scene's.
+constexpr double kMaxEmittedPerStep = 1e5;
+// Deeper nesting than any scene needs (the format nests 6 levels) is refused: tracking the
+// path of every level would cost time and memory growing with the square of the depth.
+constexpr std::size_t kMaxNesting = 32;
+
+std::string sizeProblem(std::uintmax_t bytes) {
+  return std::to_string(bytes) + " bytes, over the limit of " + std::to_string(kMaxSceneFileBytes) +
+         " bytes (64 MiB) for a scene file";
+}
 
 const std::vector<std::string_view>& observableNames() {
   static const std::vector<std::string_view> names = {
@@ -36,42 +47,43 @@ const std::vector<std::string_view>& observableNames() {
   return names;
 }
 
-// Follows the parse to name the path of each value: refuses duplicate keys (nlohmann would
-// silently keep one of them) and tells where a number overflowed.
-class PathTracker {
+// A first pass over the text, without building it: refuses duplicate keys (nlohmann would
+// silently keep one of them) and nesting deeper than kMaxNesting, and names the path of a
+// number that overflows. Then the text is parsed without a callback: nlohmann's callback
+// parser rescans the parent of every object it ends, quadratic in an array of objects
+// (300k particles took 21 s).
+class SceneTextChecker {
  public:
-  explicit PathTracker(const Context* ctx) : ctx_(ctx), frames_(std::make_shared<std::vector<Frame>>()) {}
+  explicit SceneTextChecker(const Context& ctx) : ctx_(ctx) {}
 
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    std::vector<Frame>& frames = *frames_;
-    switch (event) {
-      case Json::parse_event_t::object_start:
-      case Json::parse_event_t::array_start:
-        frames.push_back({event == Json::parse_event_t::array_start, 0, "", {}, currentPath()});
-        break;
-      case Json::parse_event_t::key: {
-        Frame& frame = frames.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second) ctx_->fail(member(frame.path, frame.key), "duplicate field");
-        break;
-      }
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        frames.pop_back();
-        finishedValue();
-        break;
-      case Json::parse_event_t::value:
-        finishedValue();
-        break;
-    }
+  bool null() { return value(); }
+  bool boolean(bool) { return value(); }
+  bool number_integer(Json::number_integer_t) { return value(); }
+  bool number_unsigned(Json::number_unsigned_t) { return value(); }
+  bool number_float(Json::number_float_t, const Json::string_t&) { return value(); }
+  bool string(Json::string_t&) { return value(); }
+  bool binary(Json::binary_t&) { return value(); }
+  bool start_object(std::size_t) { return open(false); }
+  bool start_array(std::size_t) { return open(true); }
+  bool key(Json::string_t& key) {
+    Frame& frame = frames_.back();
+    frame.key = key;
+    if (!frame.keys.insert(key).second) ctx_.fail(member(frame.path, frame.key), "duplicate field");
     return true;
   }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  // The exception is what the parser would have thrown: parseJson turns it into the message.
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& error) {
+    if (const auto* syntax = dynamic_cast<const Json::parse_error*>(&error)) throw *syntax;
+    if (const auto* range = dynamic_cast<const Json::out_of_range*>(&error)) throw *range;
+    throw Json::other_error::create(501, error.what(), nullptr);
+  }
 
-  /// Path of the value being read now ("" at the top level). Shared by the copies of the
-  /// tracker (the parser keeps its own copy).
+  /// Path of the value being read now ("" at the top level).
   std::string currentPath() const {
-    if (frames_->empty()) return "";
-    const Frame& f = frames_->back();
+    if (frames_.empty()) return "";
+    const Frame& f = frames_.back();
     return f.array ? element(f.path, f.index) : member(f.path, f.key);
   }
 
@@ -83,18 +95,34 @@ class PathTracker {
     std::set<std::string> keys;
     std::string path;
   };
-  void finishedValue() {
-    if (!frames_->empty() && frames_->back().array) ++frames_->back().index;
+  bool open(bool array) {
+    if (frames_.size() >= kMaxNesting) {
+      const std::string path = currentPath();
+      ctx_.fail(path.empty() ? "(top level)" : path,
+                "nested deeper than " + std::to_string(kMaxNesting) + " levels, the limit of a scene file");
+    }
+    frames_.push_back({array, 0, "", {}, currentPath()});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return value();
+  }
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
   }
 
-  const Context* ctx_;
-  std::shared_ptr<std::vector<Frame>> frames_;
+  const Context& ctx_;
+  std::vector<Frame> frames_;
 };
 
 Json parseJson(const Context& ctx, std::string_view text) {
-  const PathTracker tracker(&ctx);
+  SceneTextChecker checker(ctx);
   try {
-    return Json::parse(text.begin(), text.end(), tracker, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+    Json::sax_parse(text.begin(), text.end(), &checker, nlohmann::detail::input_format_t::json, /*strict=*/true,
+                    /*ignore_comments=*/false);
+    return Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/false);
   } catch (const Json::parse_error& e) {
     // "[json.exception.parse_error.101] parse error at line 3, column 7: syntax error ..."
     const std::string message = e.what();
@@ -109,7 +137,7 @@ Json parseJson(const Context& ctx, std::string_view text) {
     std::string message = e.what();
     const auto bracket = message.find("] ");
     if (message.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) message.erase(0, bracket + 2);
-    const std::string path = tracker.currentPath();
+    const std::string path = checker.currentPath();
     ctx.fail(path.empty() ? "(top level)" : path, "invalid JSON: " + message);
   }
 }
@@ -280,7 +308,7 @@ void createParticles(const Context& ctx, const ObjectReader& top, ParticleSystem
 }
 
 // "emitters": checked now, run by LoadedScene::step().
-std::vector<Emitter> readEmitters(const Context& ctx, const ObjectReader& top) {
+std::vector<Emitter> readEmitters(const Context& ctx, const ObjectReader& top, float dt) {
   std::vector<Emitter> emitters;
   const Json* list = &top.getArray("emitters");
   for (std::size_t i = 0; i < list->size(); ++i) {
@@ -314,6 +342,12 @@ std::vector<Emitter> readEmitters(const Context& ctx, const ObjectReader& top) {
       char value[32];
       std::snprintf(value, sizeof value, "%.9g", def.rate);
       ctx.fail(e.path("rate"), std::string("must be at most 1e9 particles per second, not ") + value);
+    }
+    if (def.rate * dt > kMaxEmittedPerStep) {
+      char value[96];
+      std::snprintf(value, sizeof value, "%.9g particles per second is %.0f per step of %.6g s", def.rate,
+                    def.rate * dt, double{dt});
+      ctx.fail(e.path("rate"), std::string(value) + ", over the limit of 100000 per step");
     }
     def.flags = e.getFlags("flags", detail::particleFlagTable(), "particle flag");
     def.color = e.getColor("color", {});
@@ -386,6 +420,7 @@ namespace {
 // parseScene, and when `resolved` is given the resolved form written into it by the readers.
 LoadedScene buildScene(std::string_view json, std::string_view sourceName,
                        const std::map<std::string, double>& overrides, int threads, Json* resolved) {
+  if (json.size() > kMaxSceneFileBytes) throw SceneError(std::string(sourceName) + ": " + sizeProblem(json.size()));
   Context ctx{std::string(sourceName), resolved};
   const Json doc = parseJson(ctx, json);
   if (!doc.is_object()) ctx.fail("(top level)", "must be an object, not " + detail::typeName(doc));
@@ -429,7 +464,7 @@ LoadedScene buildScene(std::string_view json, std::string_view sourceName,
   scene.particles = createParticleSystem(ctx, def, threads > 0);
   createGroups(ctx, top, *scene.particles);
   createParticles(ctx, top, *scene.particles);
-  scene.emitters = readEmitters(ctx, top);
+  scene.emitters = readEmitters(ctx, top, scene.dt);
 
   scene.duration = top.getDouble("duration", 10.0, Sign::kPositive);
   if (const Json* bounds = top.find("bounds")) {
@@ -448,10 +483,14 @@ LoadedScene buildScene(std::string_view json, std::string_view sourceName,
   return scene;
 }
 
+
 std::string readFile(const std::filesystem::path& file) {
   const std::string name = file.filename().string();
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError(name + ": cannot open " + file.string());
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+  if (!error && bytes > kMaxSceneFileBytes) throw SceneError(name + ": " + sizeProblem(bytes));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw SceneError(name + ": cannot read " + file.string());

@@ -10,6 +10,7 @@
 
 #include <box2d/b2_world.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -66,6 +67,10 @@ struct LoadedScene {
   /// Throws SceneError if a motion expression is not finite at t0 (nothing has changed then).
   void step();
 };
+
+/// The largest scene text the loader reads (64 MiB): larger is refused before it is read.
+/// A scene file loads at about 3 MB/s (docs/scene-format.md, "Limits").
+inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{64} << 20;
 
 /// Parses and builds. `sourceName` is used in messages (the file name). `overrides` replace
 /// values of declared "parameters" (an override of an undeclared name is a SceneError).
