@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "state_compare.h"
@@ -229,6 +230,20 @@ std::string firstDifference(const MixedScene& a, const MixedScene& b) {
   return diff;
 }
 
+// Steps every scene once, with the changes between steps of `step`. Returns the first
+// scene k > 0 whose state then differs from scenes[0], with the difference, or {0, ""}.
+std::pair<std::size_t, std::string> stepAllAndCompare(std::vector<MixedScene>& scenes, int step) {
+  for (MixedScene& scene : scenes) {
+    changeBetweenSteps(scene, step);
+    scene.step();
+  }
+  for (std::size_t k = 1; k < scenes.size(); ++k) {
+    std::string diff = firstDifference(scenes[0], scenes[k]);
+    if (!diff.empty()) return {k, std::move(diff)};
+  }
+  return {0, ""};
+}
+
 constexpr std::string_view kMaterialStages[] = {
     "viscous",      "repulsive",      "powder",      "tensile",      "ejection",
     "colorMixing",  "staticPressure", "elastic",     "spring",       "rigid",
@@ -256,14 +271,8 @@ TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar)
   std::uint32_t fewestTiles = ~0u, fewestParticles = ~0u;
   std::uint64_t bodyContacts = 0;
   for (int step = 1; step <= kSteps; ++step) {
-    for (MixedScene& scene : scenes) {
-      changeBetweenSteps(scene, step);
-      scene.step();
-    }
-    for (std::size_t k = 1; k < scenes.size(); ++k) {
-      const std::string diff = firstDifference(scenes[0], scenes[k]);
-      ASSERT_TRUE(diff.empty()) << name(k) << " diverges from " << name(0) << " at step " << step << ": " << diff;
-    }
+    const auto [k, diff] = stepAllAndCompare(scenes, step);
+    ASSERT_TRUE(diff.empty()) << name(k) << " diverges from " << name(0) << " at step " << step << ": " << diff;
     const StepProfile& profile = scenes[0].particles->profile();
     fewestTiles = std::min(fewestTiles, profile.tileCount);
     fewestParticles = std::min(fewestParticles, profile.particleCount);
@@ -302,15 +311,8 @@ TEST(Dispatch, EveryMaterialAndBodyBitIdenticalAtEveryKernelWidth) {
     ASSERT_EQ(scenes.back().particles->simdWidth(), width);
   }
   for (int step = 1; step <= kSteps; ++step) {
-    for (MixedScene& scene : scenes) {
-      changeBetweenSteps(scene, step);
-      scene.step();
-    }
-    for (std::size_t k = 1; k < scenes.size(); ++k) {
-      const std::string diff = firstDifference(scenes[0], scenes[k]);
-      ASSERT_TRUE(diff.empty()) << widths[k] << " lanes diverge from the scalar path at step " << step << ": "
-                                << diff;
-    }
+    const auto [k, diff] = stepAllAndCompare(scenes, step);
+    ASSERT_TRUE(diff.empty()) << widths[k] << " lanes diverge from the scalar path at step " << step << ": " << diff;
   }
 }
 
