@@ -256,7 +256,10 @@ void solveSprings(const ParticlePairs& pairs, const float* x, const float* y, fl
     if (!(r1 > 0.0f)) continue;  // Coincident: no direction to push along.
     // Unit direction first, so a tiny r1 cannot overflow (restLength - r1) / r1.
     const float inverseR = 1.0f / r1;
-    const float k = strengthPerTime * pairs.strength[i];
+    // The pair's length error becomes (1 - 2 strength) of what it was: at most 0.5 (the whole
+    // error in one substep), or a strong spring overshoots without bound. LiquidFun has no
+    // clamp; its default (0.25, group strength 1) stays below it.
+    const float k = std::min(strengthPerTime * pairs.strength[i], 0.5f / dt);
     const float magnitude = k * (pairs.restLength[i] - r1);
     const float fx = magnitude * (dx * inverseR), fy = magnitude * (dy * inverseR);
     vx[a] -= fx;
@@ -291,7 +294,9 @@ void solveElastic(const ParticleTriads& triads, const float* x, const float* y, 
       s = 0.0f;  // Collapsed (or overflowing) triangle: restore the unrotated rest shape.
       co = 1.0f;
     }
-    const float k = strengthPerTime * triads.strength[i];
+    // Each corner goes (strength) of the way to its target: at most 1, the whole way (see
+    // solveSprings).
+    const float k = std::min(strengthPerTime * triads.strength[i], 1.0f / dt);
     vx[a] += k * ((co * oax - s * oay) - pax);
     vy[a] += k * ((s * oax + co * oay) - pay);
     vx[b] += k * ((co * obx - s * oby) - pbx);

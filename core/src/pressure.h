@@ -28,6 +28,13 @@ template <class Lanes>
 void computePressureField(std::size_t begin, std::size_t end, const float* weight, float* pressure, float* vx,
                           float* vy, const PressureFieldParams& p);
 
+/// The damping strength the particle and body solves use: the def's, at most 1 (LiquidFun's
+/// default). A contact's damping factor reaches dampingStrength w (w up to 1 between
+/// particles) and a pair's approach becomes (1 - 2 factor) of what it was: above 1 it grows
+/// without bound (dampingStrength 10 gave NaN within a second, tools/scenes/stress/tank.json
+/// with K = 10). LiquidFun has no such bound; at its default nothing changes.
+inline float stableDampingStrength(float dampingStrength) { return dampingStrength < 1.0f ? dampingStrength : 1.0f; }
+
 struct ContactSolveParams {
   float velocityPerPressure = 0.0f;  // dt / (density * D).
   float linearDamping = 0.0f;        // dampingStrength.

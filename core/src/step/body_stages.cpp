@@ -2,6 +2,7 @@
 // damping, continuous collision). The coupling does the body side.
 
 #include "body_solve.h"
+#include "pressure.h"
 #include "stage_helpers.h"
 #include "stage_table.h"
 
@@ -30,7 +31,7 @@ BodySolveParams bodySolveParams(const SystemState& s) {
   BodySolveParams params;
   params.velocityPerPressure = c.velocityPerPressure;
   params.pressurePerWeight = s.def.pressureStrength * c.criticalPressure;
-  params.linearDamping = s.def.dampingStrength;
+  params.linearDamping = stableDampingStrength(s.def.dampingStrength);
   params.quadraticDamping = 1.0f / c.criticalVelocity;
   params.particleInverseMass = 1.0f / c.particleMass;
   return params;

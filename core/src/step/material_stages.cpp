@@ -18,7 +18,10 @@ MaterialParams materialParams(const SystemState& s) {
   const SubstepConstants& c = s.substep;
   const ParticleSystemDef& d = s.def;
   MaterialParams m;
-  m.viscousStrength = d.viscousStrength;
+  // At most 0.5: a pair's velocity difference becomes (1 - 2 viscousStrength w) of what it
+  // was, so 0.5 equalises it at w = 1 and more would overshoot without bound. LiquidFun's
+  // default (0.25) is below the bound.
+  m.viscousStrength = std::min(d.viscousStrength, 0.5f);
   m.powderImpulse = d.powderStrength * c.criticalVelocity;
   m.repulsiveImpulse = d.repulsiveStrength * c.criticalVelocity;
   m.tensionPressure = d.surfaceTensionPressureStrength * c.criticalVelocity;

@@ -80,7 +80,7 @@ bool stagePressureDamping(SystemState& s) {
   const SubstepConstants& c = s.substep;
   ContactSolveParams params;
   params.velocityPerPressure = c.velocityPerPressure;
-  params.linearDamping = s.def.dampingStrength;
+  params.linearDamping = stableDampingStrength(s.def.dampingStrength);
   params.quadraticDamping = 1.0f / c.criticalVelocity;
   const bool wallShares = (s.features & kWallParticle) != 0;  // Wall bits set by the contact stage.
   std::size_t largestTile = 0;
