@@ -24,3 +24,19 @@ if(SURGE_KERNEL_OBJECTS)
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECTS=${SURGE_KERNEL_OBJECT_LIST}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/dispatch_isolation.cmake)
 endif()
+
+# The stress catalogue (tools/scenes/stress/catalogue.json), one test per case, label
+# "stress" (`ctest -L stress`): the quick cases always, every case with -DSURGE_STRESS_FULL=ON.
+option(SURGE_STRESS_FULL "Register every stress case as a test, not only the quick ones" OFF)
+file(READ ${PROJECT_SOURCE_DIR}/tools/scenes/stress/catalogue.json SURGE_STRESS_CATALOGUE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/scenes/stress/catalogue.json)
+string(JSON SURGE_STRESS_COUNT LENGTH "${SURGE_STRESS_CATALOGUE}" cases)
+math(EXPR SURGE_STRESS_LAST "${SURGE_STRESS_COUNT} - 1")
+foreach(index RANGE ${SURGE_STRESS_LAST})
+  string(JSON name GET "${SURGE_STRESS_CATALOGUE}" cases ${index} name)
+  string(JSON quick GET "${SURGE_STRESS_CATALOGUE}" cases ${index} quick)
+  if(quick OR SURGE_STRESS_FULL)
+    add_test(NAME Stress.${name} COMMAND surge_cli stress --case ${name})
+    set_tests_properties(Stress.${name} PROPERTIES LABELS stress)
+  endif()
+endforeach()

@@ -18,6 +18,7 @@
 #include "demo_command.h"
 #include "resolve_command.h"
 #include "run_command.h"
+#include "stress_command.h"
 #include "surge/error.h"
 #include "sweep_command.h"
 
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<surge::cli::Command> commands = {
       surge::cli::addDemoCommand(app), surge::cli::addRunCommand(app), surge::cli::addResolveCommand(app),
-      surge::cli::addBenchCommand(app), surge::cli::addSweepCommand(app)};
+      surge::cli::addBenchCommand(app), surge::cli::addSweepCommand(app), surge::cli::addStressCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -69,7 +69,7 @@ struct LoadedScene {
 };
 
 /// The largest scene text the loader reads (64 MiB): larger is refused before it is read.
-/// A scene file loads at about 3 MB/s (docs/scene-format.md, "Limits").
+/// Loading is linear in the size (docs/scene-format.md, "Limits", gives measured rates).
 inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{64} << 20;
 
 /// Parses and builds. `sourceName` is used in messages (the file name). `overrides` replace
