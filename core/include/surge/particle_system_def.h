@@ -27,6 +27,10 @@ struct ParticleSystemDef {
 
   // Strengths (dimensionless unless noted); finite and >= 0.
   float pressureStrength = 0.05f;
+  // Where a strength would make an exchange overshoot without bound, the step caps its
+  // effect (LiquidFun does not; its defaults are below every cap): damping acts as at most 1,
+  // viscous as at most 0.5, springStrength x a pair's strength as at most 0.5 and
+  // elasticStrength x a triad's strength as at most 1.
   float dampingStrength = 1.0f;
   float elasticStrength = 0.25f;
   float springStrength = 0.25f;
