@@ -219,6 +219,41 @@ TEST(RunCommand, SummaryAgreesWithTheEngine) {
   EXPECT_GT(summary["ms_per_step"]["median"].get<double>(), 0.0);
 }
 
+// worst_over_run holds the largest figure after any step, not the last; body_poses has
+// every body, static ones too.
+TEST(RunCommand, WorstOverTheRunAndEveryBodysPose) {
+  const cli::RunOptions o = smallRun("bodies.json", 1);
+  const nlohmann::ordered_json summary = cli::runScene(o);
+  scenes::LoadedScene scene = scenes::loadScene(o.scene, o.set, o.threads);
+  cli::SceneHealth worst;
+  for (int k = 0; k < 20; ++k) {
+    scene.step();
+    const cli::SceneHealth now = cli::measureHealth(scene);
+    worst.maxSpeed = std::max(worst.maxSpeed, now.maxSpeed);
+    worst.maxBodyPenetration = std::max(worst.maxBodyPenetration, now.maxBodyPenetration);
+  }
+  EXPECT_NEAR(summary["worst_over_run"]["max_speed"].get<double>(), worst.maxSpeed, 1e-5);
+  EXPECT_GT(summary["worst_over_run"]["max_speed"].get<double>(), summary["max_speed"].get<double>())
+      << "the bodies land in the water early: the fastest moment is not the last";
+  EXPECT_NEAR(summary["worst_over_run"]["body_penetration"].get<double>(), worst.maxBodyPenetration, 1e-5);
+  EXPECT_EQ(summary["worst_over_run"]["nan_count"], 0);
+  ASSERT_EQ(summary["body_poses"].size(), scene.world->GetBodyCount());
+  std::size_t statics = 0;
+  for (const auto& pose : summary["body_poses"]) statics += pose["type"] == "static";
+  EXPECT_GE(statics, 1u);
+}
+
+// A particle centre inside a body's polygon is measured at its depth below the surface.
+TEST(RunCommand, BodyPenetrationIsTheDepthOfTheDeepestParticleCentre) {
+  const std::string text = R"({"format": "surge-scene-1", "name": "inside", "world": {"gravity": [0, 0]},
+    "particleSystem": {"radius": 0.05},
+    "particles": [{"position": [0.3, 0.0]}, {"position": [0.85, 0.0]}, {"position": [3, 3]}],
+    "bodies": [{"type": "static", "fixtures": [{"shape": {"type": "box", "halfWidth": 1, "halfHeight": 1}}]}]})";
+  const scenes::LoadedScene scene = scenes::parseScene(text, "inside.json");
+  // Depths below the nearest face: 0.7 and 0.15 (less the polygon skin b2_polygonRadius).
+  EXPECT_NEAR(cli::measureHealth(scene).maxBodyPenetration, 0.7 + b2_polygonRadius, 1e-5);
+}
+
 TEST(RunCommand, OneAndTwoThreadsPrintTheSameStateHash) {
   for (const char* scene : {"dam_break.json", "bodies.json", "mixed.json"}) {
     SCOPED_TRACE(scene);

@@ -155,7 +155,9 @@ int runCommand(const RunOptions& o, const std::string& searchPath, std::ostream&
 // particle_substeps_per_s, stages {name: median ms}, simulated_time_s, state_hash (particles
 // and bodies, see state_hash.h), escaped (outside the scene's bounds), nan_count, max_speed,
 // kinetic_energy, capped_contact_particles (the most in one substep of the run, see
-// StepProfile::cappedContactParticles), observables {name: value} (docs/scene-format.md); with emitters, emitted
+// StepProfile::cappedContactParticles), worst_over_run (the largest NaN count, escaped
+// count, speed, kinetic energy and body penetration after any step), body_poses (every
+// body, scene_metrics.h), observables {name: value} (docs/scene-format.md); with emitters, emitted
 // and dropped (particles due but beyond maxCount), summed over them.
 nlohmann::ordered_json runScene(const RunOptions& o) {
   if (!o.frames.empty() && !std::filesystem::is_directory(o.frames))
@@ -176,19 +178,32 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   std::vector<double> stepMs;
   std::vector<std::vector<double>> stageMs(stageNames().size());
   std::uint64_t cappedContactParticles = 0;
+  SceneHealth worst;  // The largest of each figure over the run's steps.
   Progress progress("run " + scene.name, steps);
   for (long k = 0; k < steps; ++k) {
     const auto start = std::chrono::steady_clock::now();
     scene.step();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     cappedContactParticles = std::max(cappedContactParticles, scene.particles->profile().cappedContactParticles);
+    const SceneHealth now = measureHealth(scene);  // After the timing: it does not count.
+    worst.nanCount = std::max(worst.nanCount, now.nanCount);
+    worst.escaped = std::max(worst.escaped, now.escaped);
+    worst.maxSpeed = std::max(worst.maxSpeed, now.maxSpeed);
+    worst.kineticEnergy = std::max(worst.kineticEnergy, now.kineticEnergy);
+    worst.maxBodyPenetration = std::max(worst.maxBodyPenetration, now.maxBodyPenetration);
     if (k >= warmup) {
       stepMs.push_back(ms);
       for (std::size_t s = 0; s < stageNames().size(); ++s)
         stageMs[s].push_back(scene.particles->profile().stages[s].milliseconds);
     }
     if (metrics.is_open()) {
-      nlohmann::ordered_json line = {{"step", k + 1}, {"time", tidy(scene.particles->time())}, {"ms", tidy(ms)}};
+      nlohmann::ordered_json line = {{"step", k + 1},
+                                     {"time", tidy(scene.particles->time())},
+                                     {"ms", tidy(ms)},
+                                     {"nan_count", now.nanCount},
+                                     {"escaped", now.escaped},
+                                     {"max_speed", tidy(now.maxSpeed)},
+                                     {"body_penetration", tidy(now.maxBodyPenetration)}};
       for (const std::string& name : scene.observables) line[name] = observe(scene, name, initialSurface);
       metrics << line.dump() << '\n';
     }
@@ -237,6 +252,13 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
       {"max_speed", tidy(health.maxSpeed)},
       {"kinetic_energy", tidy(health.kineticEnergy)},
       {"capped_contact_particles", cappedContactParticles},
+      {"worst_over_run",
+       {{"nan_count", worst.nanCount},
+        {"escaped", worst.escaped},
+        {"max_speed", tidy(worst.maxSpeed)},
+        {"kinetic_energy", tidy(worst.kineticEnergy)},
+        {"body_penetration", tidy(worst.maxBodyPenetration)}}},
+      {"body_poses", bodyPoses(*scene.world)},
       {"observables", observables},
   };
   if (!scene.emitters.empty()) {

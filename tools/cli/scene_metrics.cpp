@@ -2,6 +2,8 @@
 
 #include <box2d/b2_body.h>
 #include <box2d/b2_fixture.h>
+#include <box2d/b2_world.h>
+#include <box2d/b2_world_callbacks.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "rest_compression.h"
+#include "surge/box2d/shape_distance.h"
 
 namespace surge::cli {
 namespace {
@@ -25,7 +28,38 @@ double parameterOr(const scenes::LoadedScene& scene, const char* name, double fa
   return found == scene.parameters.end() ? fallback : found->second;
 }
 
+// Deepest inside any body's circle or polygon fixture (m, >= 0) of the point p.
+class PenetrationQuery : public b2QueryCallback {
+ public:
+  explicit PenetrationQuery(b2Vec2 p) : p_(p) {}
+  bool ReportFixture(b2Fixture* fixture) override {
+    const b2Shape::Type type = fixture->GetType();
+    if (fixture->IsSensor() || (type != b2Shape::e_circle && type != b2Shape::e_polygon)) return true;
+    const box2d::ShapeDistance d = box2d::distanceToShape(*fixture->GetShape(), fixture->GetBody()->GetTransform(), 0, p_);
+    depth_ = std::max(depth_, double(-d.distance));
+    return true;
+  }
+  double depth() const { return depth_; }
+
+ private:
+  b2Vec2 p_;
+  double depth_ = 0.0;
+};
+
 }  // namespace
+
+nlohmann::ordered_json bodyPoses(const b2World& world) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const b2Body* b = world.GetBodyList(); b != nullptr; b = b->GetNext()) {
+    const char* type = b->GetType() == b2_staticBody ? "static" : b->GetType() == b2_kinematicBody ? "kinematic" : "dynamic";
+    list.push_back({{"type", type},
+                    {"position", {b->GetPosition().x, b->GetPosition().y}},
+                    {"angle", b->GetAngle()},
+                    {"linearVelocity", {b->GetLinearVelocity().x, b->GetLinearVelocity().y}},
+                    {"angularVelocity", b->GetAngularVelocity()}});
+  }
+  return list;
+}
 
 double surfaceHeight(const ParticleSystem& particles) { return validation::surfaceHeight(particles); }
 
@@ -45,6 +79,13 @@ SceneHealth measureHealth(const scenes::LoadedScene& scene) {
     const double speedSquared = double(vx) * vx + double(vy) * vy;
     h.maxSpeed = std::max(h.maxSpeed, std::sqrt(speedSquared));
     if (movable(p.flags()[i])) h.kineticEnergy += 0.5 * mass * speedSquared;
+    if (scene.world->GetBodyCount() > 0) {
+      PenetrationQuery query({x, y});
+      b2AABB box;
+      box.lowerBound = {x, y}, box.upperBound = {x, y};
+      scene.world->QueryAABB(&query, box);
+      h.maxBodyPenetration = std::max(h.maxBodyPenetration, query.depth());
+    }
   }
   return h;
 }

@@ -110,7 +110,7 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
   double peak = baseline;
   const auto start = std::chrono::steady_clock::now();
   std::uint32_t nan = 0, escaped = 0, bodiesEscaped = 0;
-  double fastest = 0.0, energy = 0.0, speedLimit = 0.0;
+  double fastest = 0.0, energy = 0.0, speedLimit = 0.0, penetration = 0.0, substep = 0.0;
   std::vector<double> stepMs;
   std::string failure;
   try {
@@ -126,6 +126,7 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
     const double particleLimit = std::max(2.0 * scene.particles->def().radius * iterations / scene.dt,
                                           std::hypot(double(g.x), double(g.y)) * scene.dt);
     const double precision = positionSpacing(scene) * iterations / scene.dt;
+    substep = scene.dt / iterations;
     r["particles_at_start"] = scene.particles->particleCount();
     for (long k = 0; k < steps; ++k) {
       // The bodies as they enter the step push the particles during it.
@@ -141,6 +142,7 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
       const double bodies = std::max(bodiesBefore, fastestBodyPoint(*scene.world));
       speedLimit = std::max(speedLimit, 2.0 * std::max(particleLimit, bodies) + precision);
       energy = std::max(energy, health.kineticEnergy);
+      penetration = std::max(penetration, health.maxBodyPenetration);
       if (k % 16 == 0 || k + 1 == steps) peak = std::max(peak, residentMegabytes());
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (seconds > maxSeconds) {
@@ -158,6 +160,8 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
     if (nan != 0) failure = std::to_string(nan) + " non-finite particles";
     else if (escaped != 0) failure = std::to_string(escaped) + " particles outside the bounds";
     else if (bodiesEscaped != 0) failure = std::to_string(bodiesEscaped) + " bodies outside the bounds";
+    else if (penetration > speedLimit * substep)
+      failure = "a particle " + fixed(penetration, 3) + " m inside a body, deeper than the speed bound moves in a substep";
     else if (fastest > speedLimit) failure = "a particle at " + fixed(fastest, 3) + " m/s, over the limit";
     else if (memory > maxMemory) failure = fixed(memory, 0) + " MB, over " + fixed(maxMemory, 0) + " MB";
   }
@@ -167,6 +171,8 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
   r["max_speed"] = tidy(fastest);
   r["speed_limit"] = tidy(speedLimit);
   r["max_kinetic_energy"] = tidy(energy);
+  r["max_body_penetration"] = tidy(penetration);
+  r["max_body_penetration_allowed"] = tidy(speedLimit * substep);
   r["memory_mb"] = tidy(memory);
   r["max_memory_mb"] = maxMemory;
   r["ms_per_step_median"] = stepMs.empty() ? 0.0 : tidy(spreadOf(stepMs).median);
@@ -182,8 +188,9 @@ int stressCommand(const StressOptions& o, std::ostream& out) {
   const std::string sceneDir = std::filesystem::path(o.catalogue).parent_path().string();
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
   bool found = o.only.empty();
-  out << "| case | what it pushes | NaN | escaped (particles + bodies) | max speed / limit (m/s) | max KE (J) | memory (MB) | ms/step | "
-         "wall (s) | result |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "| case | what it pushes | NaN | escaped (particles + bodies) | max speed / bound (m/s) | max KE (J) | "
+         "body penetration / bound (m) | memory (MB) | ms/step | wall (s) | result |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool allPassed = true;
   for (const nlohmann::json& c : catalogue["cases"]) {
     const std::string name = c.at("name").get<std::string>();
@@ -194,7 +201,8 @@ int stressCommand(const StressOptions& o, std::ostream& out) {
     allPassed = allPassed && pass;
     out << "| " << name << " | " << r["pushes"].get<std::string>() << " | " << r["nan"] << " | " << r["escaped"]
         << " + " << r["bodies_escaped"] << " | " << fixed(r["max_speed"], 2) << " / " << fixed(r["speed_limit"], 2) << " | "
-        << fixed(r["max_kinetic_energy"], 3) << " | " << fixed(r["memory_mb"], 0) << " | "
+        << fixed(r["max_kinetic_energy"], 3) << " | " << fixed(r["max_body_penetration"], 3) << " / "
+        << fixed(r["max_body_penetration_allowed"], 3) << " | " << fixed(r["memory_mb"], 0) << " | "
         << fixed(r["ms_per_step_median"], 3) << " | " << fixed(r["wall_s"], 1) << " | "
         << (pass ? "pass" : "FAIL: " + r["failure"].get<std::string>()) << " |\n";
     out.flush();

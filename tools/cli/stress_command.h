@@ -10,7 +10,8 @@
 /// limit (a diameter per substep), g dt (what gravity adds in a step), the fastest point of
 /// any body (bodies push particles, and push them out of themselves), plus the float
 /// spacing of positions at the scene's bounds per substep (far from the origin positions
-/// are that coarse); with it the kinetic energy is bounded too. Prints one Markdown table.
+/// are that coarse); with it the kinetic energy is bounded too. No particle centre may be
+/// deeper inside a body than that speed moves in a substep. Prints one Markdown table.
 
 #include <nlohmann/json.hpp>
 #include <ostream>
