@@ -104,6 +104,9 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
     for (const auto& [key, value] : c["set"].items()) overrides[key] = value.get<double>();
   const long steps = c.at("steps").get<long>();
   const double maxMemory = c.value("maxMemoryMB", 512.0), maxSeconds = c.value("maxSeconds", 60.0);
+  // A soak: after settleSteps the surface height and the kinetic energy must stay put.
+  const long settleSteps = c.value("settleSteps", 0L);
+  double settledSurface = 0.0, settledEnergy = 0.0, surfaceDrift = 0.0, endEnergy = 0.0;
   nlohmann::ordered_json r = {{"case", name}, {"pushes", c.value("pushes", "")}, {"steps", steps}};
 
   const double baseline = residentMegabytes();
@@ -144,6 +147,14 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
       energy = std::max(energy, health.kineticEnergy);
       penetration = std::max(penetration, health.maxBodyPenetration);
       if (k % 16 == 0 || k + 1 == steps) peak = std::max(peak, residentMegabytes());
+      if (settleSteps > 0 && k + 1 == settleSteps) {
+        settledSurface = surfaceHeight(*scene.particles);
+        settledEnergy = health.kineticEnergy;
+      }
+      if (settleSteps > 0 && k + 1 > settleSteps) {
+        surfaceDrift = std::max(surfaceDrift, std::abs(surfaceHeight(*scene.particles) - settledSurface));
+        endEnergy = health.kineticEnergy;
+      }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (seconds > maxSeconds) {
         failure = "over " + fixed(maxSeconds, 0) + " s after " + std::to_string(k + 1) + " steps";
@@ -163,6 +174,10 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
     else if (penetration > speedLimit * substep)
       failure = "a particle " + fixed(penetration, 3) + " m inside a body, deeper than the speed bound moves in a substep";
     else if (fastest > speedLimit) failure = "a particle at " + fixed(fastest, 3) + " m/s, over the limit";
+    else if (settleSteps > 0 && surfaceDrift > c.at("maxSurfaceDrift").get<double>())
+      failure = "the surface moved " + fixed(surfaceDrift, 4) + " m after settling";
+    else if (settleSteps > 0 && endEnergy > c.at("maxKineticEnergyAtEnd").get<double>())
+      failure = "kinetic energy " + fixed(endEnergy, 4) + " J at the end, settled it was " + fixed(settledEnergy, 4);
     else if (memory > maxMemory) failure = fixed(memory, 0) + " MB, over " + fixed(maxMemory, 0) + " MB";
   }
   r["nan"] = nan;
@@ -173,6 +188,11 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
   r["max_kinetic_energy"] = tidy(energy);
   r["max_body_penetration"] = tidy(penetration);
   r["max_body_penetration_allowed"] = tidy(speedLimit * substep);
+  if (settleSteps > 0) {
+    r["surface_drift_m"] = tidy(surfaceDrift);
+    r["kinetic_energy_settled"] = tidy(settledEnergy);
+    r["kinetic_energy_at_end"] = tidy(endEnergy);
+  }
   r["memory_mb"] = tidy(memory);
   r["max_memory_mb"] = maxMemory;
   r["ms_per_step_median"] = stepMs.empty() ? 0.0 : tidy(spreadOf(stepMs).median);
@@ -204,7 +224,12 @@ int stressCommand(const StressOptions& o, std::ostream& out) {
         << fixed(r["max_kinetic_energy"], 3) << " | " << fixed(r["max_body_penetration"], 3) << " / "
         << fixed(r["max_body_penetration_allowed"], 3) << " | " << fixed(r["memory_mb"], 0) << " | "
         << fixed(r["ms_per_step_median"], 3) << " | " << fixed(r["wall_s"], 1) << " | "
-        << (pass ? "pass" : "FAIL: " + r["failure"].get<std::string>()) << " |\n";
+        << (pass ? "pass" : "FAIL: " + r["failure"].get<std::string>());
+    if (r.contains("surface_drift_m")) {
+      out << " (surface drift " << fixed(r["surface_drift_m"], 4) << " m, kinetic energy " << fixed(r["kinetic_energy_settled"], 4)
+          << " J settled, " << fixed(r["kinetic_energy_at_end"], 4) << " J at the end)";
+    }
+    out << " |\n";
     out.flush();
     results.push_back(r);
   }

@@ -11,7 +11,9 @@
 /// any body (bodies push particles, and push them out of themselves), plus the float
 /// spacing of positions at the scene's bounds per substep (far from the origin positions
 /// are that coarse); with it the kinetic energy is bounded too. No particle centre may be
-/// deeper inside a body than that speed moves in a substep. Prints one Markdown table.
+/// deeper inside a body than that speed moves in a substep. A soak case (settleSteps) also
+/// requires that after settling the surface height moves at most maxSurfaceDrift and the
+/// kinetic energy ends at most maxKineticEnergyAtEnd. Prints one Markdown table.
 
 #include <nlohmann/json.hpp>
 #include <ostream>
