@@ -67,6 +67,14 @@ elseif(SURGE_SANITIZE STREQUAL "thread")
 elseif(NOT SURGE_SANITIZE STREQUAL "")
   message(FATAL_ERROR "SURGE_SANITIZE must be empty, 'address' or 'thread'")
 endif()
+# libFuzzer targets (tests/fuzz/): clang only; every object gets the fuzzer's coverage.
+option(SURGE_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(SURGE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SURGE_FUZZ=ON needs clang (e.g. CC=clang-14 CXX=clang++-14)")
+  endif()
+  target_compile_options(surge_base_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 # surge_options: the base flags and -march, for everything but the kernel sets
 # (core/kernel_sets.cmake), which choose their own instruction set.
@@ -103,4 +111,7 @@ if(PROJECT_IS_TOP_LEVEL)
   add_subdirectory(capi)
   add_subdirectory(tests)
   add_subdirectory(bench)
+  if(SURGE_FUZZ)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()

@@ -43,7 +43,8 @@ foreach(set IN LISTS SURGE_KERNEL_SETS)
   target_compile_definitions(${target} PRIVATE SURGE_SIMD=1 SURGE_KERNEL_SET=${set})
   # -fno-gnu-unique: static data of inline functions as weak symbols, which objcopy can make
   # local (it leaves GNU-unique ones global).
-  target_compile_options(${target} PRIVATE ${SURGE_KERNEL_FLAGS_${set}} ${SURGE_KERNEL_TUNE} -fno-gnu-unique)
+  target_compile_options(${target} PRIVATE ${SURGE_KERNEL_FLAGS_${set}} ${SURGE_KERNEL_TUNE}
+                                           $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   # surge_base_options, not surge_options: this object's instruction set is its own.
   target_link_libraries(${target} PRIVATE surge_base_options)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src

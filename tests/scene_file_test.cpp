@@ -294,7 +294,7 @@ TEST(SceneFileBuild, AbsentFieldsTakeTheDocumentedDefaults) {
   EXPECT_EQ(d.gravity.x, 0.0f);
   EXPECT_EQ(d.gravity.y, -10.0f);
   EXPECT_EQ(d.gravityScale, defaults.gravityScale);
-  EXPECT_EQ(d.maxCount, defaults.maxCount);
+  EXPECT_EQ(d.maxCount, kSceneParticleBudget) << "a scene without maxCount has the loader's budget";
   EXPECT_EQ(s.bridge->options().strictContactCheck, box2d::BridgeOptions{}.strictContactCheck);
   EXPECT_EQ(d.destroyByAge, defaults.destroyByAge);
   EXPECT_EQ(d.lifetimeGranularity, defaults.lifetimeGranularity);
@@ -675,6 +675,14 @@ TEST(SceneFileErrors, LimitsAreRefusedByName) {
     return scene(R"("world": {"dt": 0.01}, )" + fields);
   };
   EXPECT_EQ(errorOf(withRate("1e7")), "no error");
+  // Particles: a file without maxCount has the loader's budget, refused by name before the
+  // group's 28 million points exist; with a maxCount of its own, that is the limit.
+  const std::string huge = R"("groups": [{"shape": {"type": "box", "halfWidth": 200, "halfHeight": 200}}])";
+  EXPECT_EQ(errorOf(scene(R"("particleSystem": {"radius": 0.05}, )" + huge)),
+            "t.json: groups[0]: particle capacity exceeded: 0 + the group's points > 4194304 (the budget of a scene "
+            "file without particleSystem.maxCount; set it for more)");
+  EXPECT_EQ(errorOf(scene(R"("particleSystem": {"radius": 0.05, "maxCount": 5000000}, )" + huge)),
+            "t.json: groups[0]: particle capacity exceeded: 0 + the group's points > 5000000");
   EXPECT_EQ(errorOf(withRate("2e7")), "t.json: emitters[0].rate: 20000000 particles per second is 200000 per step of "
                                       "0.01 s, over the limit of 100000 per step");
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "shape_checks.h"
+#include "shape_fill.h"
 #include "shape_region.h"
 #include "shape_strokes.h"
 #include "surge/shapes.h"
@@ -36,7 +37,9 @@ std::int64_t latticeIndex(double v, const char* axis) {
   return static_cast<std::int64_t>(v);
 }
 
-void fillRegion(const Shape& shape, const Transform& xf, float stride, std::vector<Vec2>& out) {
+// Fills out unless the region has more than maxPoints lattice points; returns false then,
+// `out` untouched.
+bool fillRegion(const Shape& shape, const Transform& xf, float stride, std::size_t maxPoints, std::vector<Vec2>& out) {
   const double s = stride;
   const Region region(shape, xf, fillTolerance(stride));
   double minX, maxX, minY, maxY;
@@ -74,10 +77,7 @@ void fillRegion(const Shape& shape, const Transform& xf, float stride, std::vect
     std::int64_t lo, hi;
     rowRange(y, lo, hi);
     if (hi >= lo) count += static_cast<std::size_t>(hi - lo + 1);
-    if (count > kMaxFillPoints) {
-      failArg("fillShape: more than " + std::to_string(kMaxFillPoints) + " lattice points (stride " + fmt(stride) +
-              " is too small for this shape)");
-    }
+    if (count > maxPoints) return false;
   }
   // Pass 2: emit, row-major (j ascending, then i ascending).
   out.reserve(out.size() + count);
@@ -90,20 +90,29 @@ void fillRegion(const Shape& shape, const Transform& xf, float stride, std::vect
       out.push_back({static_cast<float>(latticeCoord(i, s)), static_cast<float>(y)});
     }
   }
+  return true;
 }
 
 }  // namespace
 
 float fillTolerance(float stride) { return kFillToleranceFactor * stride; }
 
-void fillShape(const Shape& shape, const Transform& xf, float stride, std::vector<Vec2>& out) {
-  detail::checkStride(stride);
-  detail::checkTransform(xf);
+namespace detail {
+
+bool fillShapeAtMost(const Shape& shape, const Transform& xf, float stride, std::size_t maxPoints,
+                     std::vector<Vec2>& out) {
+  checkStride(stride);
+  checkTransform(xf);
   validateShape(shape);
-  if (isFilled(shape)) {
-    fillRegion(shape, xf, stride, out);
-  } else {
-    detail::strokeShape(shape, xf, stride, out);
+  return isFilled(shape) ? fillRegion(shape, xf, stride, maxPoints, out) : strokeShape(shape, xf, stride, maxPoints, out);
+}
+
+}  // namespace detail
+
+void fillShape(const Shape& shape, const Transform& xf, float stride, std::vector<Vec2>& out) {
+  if (!detail::fillShapeAtMost(shape, xf, stride, kMaxFillPoints, out)) {
+    failArg("fillShape: more than " + std::to_string(kMaxFillPoints) + (isFilled(shape) ? " lattice" : " stroke") +
+            " points (stride " + fmt(stride) + " is too small for this shape)");
   }
 }
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "shape_fill.h"
 #include "system_state.h"
 
 namespace surge {
@@ -218,7 +219,15 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   if (def.shape != nullptr) {
     validateShape(*def.shape);
     const float stride = def.stride > 0.0f ? def.stride : 0.75f * 2.0f * s.def.radius;
-    fillShape(*def.shape, xf, stride, points);
+    // Refused before the points exist when they would not fit (a huge shape would otherwise
+    // allocate up to kMaxFillPoints points only to be refused).
+    const std::size_t limit = s.def.maxCount == 0 ? kMaxParticleCount : s.def.maxCount;
+    const std::size_t room = limit > s.particles.size() ? limit - s.particles.size() : 0;
+    if (room < kMaxFillPoints && !detail::fillShapeAtMost(*def.shape, xf, stride, room, points)) {
+      fail(ErrorCode::kCapacityExceeded, "particle capacity exceeded: " + std::to_string(s.particles.size()) +
+                                             " + the group's points > " + std::to_string(limit));
+    }
+    if (room >= kMaxFillPoints) fillShape(*def.shape, xf, stride, points);
   } else {
     points.reserve(def.positions.size());
     for (std::size_t k = 0; k < def.positions.size(); ++k) {

@@ -15,7 +15,7 @@
 
 namespace surge::detail {
 
-void strokeShape(const Shape& shape, const Transform& xf, float stride, std::vector<Vec2>& out) {
+bool strokeShape(const Shape& shape, const Transform& xf, float stride, std::size_t maxPoints, std::vector<Vec2>& out) {
   const auto& v = shape.vertices;
   const std::size_t n = v.size();
   const bool loop = shape.type == ShapeType::kChain && shape.loop;
@@ -38,10 +38,7 @@ void strokeShape(const Shape& shape, const Transform& xf, float stride, std::vec
     intervals[k] = std::max(1.0, std::ceil(len / stride - double{kFillToleranceFactor}));
     total += intervals[k];
   }
-  if (total > static_cast<double>(kMaxFillPoints)) {
-    failArg("fillShape: stroke would have " + fmt(total) + " points, more than " + std::to_string(kMaxFillPoints) +
-            " (stride " + fmt(stride) + " is too small)");
-  }
+  if (total > static_cast<double>(maxPoints)) return false;
   out.reserve(out.size() + static_cast<std::size_t>(total));
   for (std::size_t k = 0; k < segments; ++k) {
     const std::size_t b = (k + 1) % n;
@@ -54,6 +51,7 @@ void strokeShape(const Shape& shape, const Transform& xf, float stride, std::vec
     }
   }
   if (!loop) out.push_back({static_cast<float>(wx[n - 1]), static_cast<float>(wy[n - 1])});
+  return true;
 }
 
 }  // namespace surge::detail

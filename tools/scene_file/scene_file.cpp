@@ -218,6 +218,9 @@ ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& 
   def.gravityScale = ps.getFloat("gravityScale", def.gravityScale);
   def.maxCount =
       static_cast<std::uint32_t>(ps.getInteger("maxCount", def.maxCount, 0, kMaxParticleCount));
+  // Without a maxCount of its own a scene gets the loader's budget, so a mistyped size is
+  // refused before it takes the memory of billions of particles.
+  if (def.maxCount == 0) def.maxCount = kSceneParticleBudget;
   bridgeOptions.strictContactCheck = ps.getBool("strictContactCheck", bridgeOptions.strictContactCheck);
   def.destroyByAge = ps.getBool("destroyByAge", def.destroyByAge);
   def.lifetimeGranularity = ps.getFloat("lifetimeGranularity", def.lifetimeGranularity);
@@ -283,7 +286,9 @@ void createGroups(const Context& ctx, const ObjectReader& top, ParticleSystem& p
     try {
       particles.createGroup(def);
     } catch (const Error& e) {
-      ctx.fail(path, e.what());
+      const bool budget = e.code() == ErrorCode::kCapacityExceeded && particles.def().maxCount == kSceneParticleBudget;
+      ctx.fail(path, std::string(e.what()) +
+                         (budget ? " (the budget of a scene file without particleSystem.maxCount; set it for more)" : ""));
     }
   }
 }

@@ -68,6 +68,10 @@ struct LoadedScene {
   void step();
 };
 
+/// The particle capacity of a scene whose file sets no particleSystem.maxCount (2^22, about
+/// 400 MB of particles): more is refused with an error that names it.
+inline constexpr std::uint32_t kSceneParticleBudget = std::uint32_t{1} << 22;
+
 /// The largest scene text the loader reads (64 MiB): larger is refused before it is read.
 /// Loading is linear in the size (docs/scene-format.md, "Limits", gives measured rates).
 inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{64} << 20;
