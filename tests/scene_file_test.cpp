@@ -405,6 +405,17 @@ TEST(SceneFileExpressions, ParametersDerivedAndOverrides) {
   EXPECT_EQ(s.particles->particleCount(), 21u * 41u);
 }
 
+// muparser refuses names over 100 characters by throwing its own exception type (not a
+// std::exception): the loader refuses them first, by name (found by tests/fuzz).
+TEST(SceneFileExpressions, NamesLongerThanMuparsersLimitAreRefused) {
+  const std::string longest(100, 'n'), tooLong(101, 'n');
+  EXPECT_EQ(errorOf(scene(R"("parameters": {")" + longest + R"(": 1})")), "no error");
+  EXPECT_EQ(errorOf(scene(R"("parameters": {")" + tooLong + R"(": 1})")),
+            "t.json: parameters." + tooLong + ": a name of 101 characters is longer than 100, muparser's limit");
+  EXPECT_EQ(errorOf(scene(R"("derived": {")" + tooLong + R"(": "1"})")),
+            "t.json: derived." + tooLong + ": a name of 101 characters is longer than 100, muparser's limit");
+}
+
 TEST(SceneFileExpressions, MuparserFunctionsAndConstants) {
   const LoadedScene s = parseScene(scene(R"J("parameters": {"a": 3},
       "derived": {"p": "_pi", "q": "2^3 + sqrt(16)", "m": "min(a, 2) + max(a, 5)", "t": "sin(0) + cos(0)",

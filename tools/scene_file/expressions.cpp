@@ -14,6 +14,9 @@
 namespace surge::scenes::detail {
 namespace {
 
+// Longest name muparser accepts (its MaxLenIdentifier); a longer one makes DefineVar throw.
+constexpr std::size_t kMaxNameLength = 100;
+
 std::string number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.9g", value);
@@ -63,6 +66,9 @@ Expressions::~Expressions() = default;
 std::string Expressions::nameProblem(const std::string& name) const {
   if (!isIdentifier(name))
     return "\"" + name + "\" is not a valid name (letters, digits and _, not starting with a digit)";
+  if (name.size() > kMaxNameLength)
+    return "a name of " + std::to_string(name.size()) + " characters is longer than " + std::to_string(kMaxNameLength) +
+           ", muparser's limit";
   if (parser_->GetFunDef().count(name) != 0) return "\"" + name + "\" is the name of a built-in function";
   if (parser_->GetConst().count(name) != 0) return "\"" + name + "\" is the name of a built-in constant";
   if (values_.count(name) != 0) return "\"" + name + "\" is already defined";
@@ -72,7 +78,13 @@ std::string Expressions::nameProblem(const std::string& name) const {
 void Expressions::define(const std::string& name, double value) {
   auto [it, inserted] = values_.emplace(name, value);
   if (!inserted) it->second = value;
-  parser_->DefineVar(name, &it->second);
+  try {
+    parser_->DefineVar(name, &it->second);
+  } catch (const mu::Parser::exception_type& e) {
+    // muparser's exceptions are not std::exceptions: none may leave this file.
+    if (inserted) values_.erase(it);
+    throw std::runtime_error(e.GetMsg());
+  }
 }
 
 double Expressions::evaluate(const std::string& expression, bool requireFinite) const {
