@@ -280,9 +280,8 @@ TEST(Allocation, EveryMaterialStepsAllocateNothing) {
 }
 
 // Creating particles one at a time grows every array geometrically: the allocations grow
-// with the logarithm of the count. (The handle table once reserved exactly one more slot
-// per particle: a reallocation and a copy of every slot per call, 21 s for a scene file of
-// 300k single particles.)
+// with the logarithm of the count. Exact reservations (one more slot per call) would
+// reallocate and copy every slot per particle: quadratic in the count.
 TEST(Allocation, CreatingParticlesOneByOneAllocatesLogarithmically) {
   ParticleSystemDef def;
   def.radius = 0.05f;

@@ -42,7 +42,7 @@ TEST(PileUp, ThousandsOfParticlesOnOnePointCostLinearMemoryAndSpreadWithoutNaN) 
   batch.positions = positions;
   system.createParticles(batch);
   system.step(1.0f / 60.0f, 3);
-  // Every pair is closer than a diameter: 18M contacts (over 600 MB) without the bounds.
+  // Every pair is closer than a diameter: without the bounds, N^2 / 2 contacts.
   const StepProfile& first = system.profile();
   // All but the last ~64 of the pile in search order, which have fewer partners after them.
   EXPECT_GT(first.cappedContactParticles, kCount * 9 / 10);

@@ -406,7 +406,7 @@ TEST(SceneFileExpressions, ParametersDerivedAndOverrides) {
 }
 
 // muparser refuses names over 100 characters by throwing its own exception type (not a
-// std::exception): the loader refuses them first, by name (found by tests/fuzz).
+// std::exception): the loader refuses them first, by name.
 TEST(SceneFileExpressions, NamesLongerThanMuparsersLimitAreRefused) {
   const std::string longest(100, 'n'), tooLong(101, 'n');
   EXPECT_EQ(errorOf(scene(R"("parameters": {")" + longest + R"(": 1})")), "no error");

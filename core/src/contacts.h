@@ -26,8 +26,8 @@ inline constexpr std::uint32_t kTileTargetParticles = 2048;
 /// candidates in each of its two ranges (its cell and the next, the three cells below) and
 /// keeps at most kMaxContactsPerParticle of the contacts it finds (in search order, so the
 /// same ones for every kernel width and thread count); the particles of a pile still push
-/// each other apart and it spreads out. No ordinary scene comes near: settled water has about
-/// 4 contacts per particle (~500k on the 117k-particle water box), each found once.
+/// each other apart and it spreads out. No ordinary scene comes near: settled water has a few
+/// contacts per particle, each found once (PileUp.OrdinaryWaterNeverReachesTheBounds).
 inline constexpr std::uint32_t kMaxCandidatesPerRange = 256;
 inline constexpr std::uint32_t kMaxContactsPerParticle = 64;
 

@@ -49,8 +49,10 @@ std::uint32_t findGroup(const SystemState& s, GroupHandle g) {
   return index;
 }
 
+std::size_t capacityOf(const SystemState& s) { return s.def.maxCount == 0 ? kMaxParticleCount : s.def.maxCount; }
+
 void checkCapacity(const SystemState& s, std::size_t extra) {
-  const std::size_t limit = s.def.maxCount == 0 ? kMaxParticleCount : s.def.maxCount;
+  const std::size_t limit = capacityOf(s);
   if (s.particles.size() + extra > limit)
     fail(ErrorCode::kCapacityExceeded, "particle capacity exceeded: " + std::to_string(s.particles.size()) + " + " +
                                            std::to_string(extra) + " > " + std::to_string(limit));
@@ -221,7 +223,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
     const float stride = def.stride > 0.0f ? def.stride : 0.75f * 2.0f * s.def.radius;
     // Refused before the points exist when they would not fit (a huge shape would otherwise
     // allocate up to kMaxFillPoints points only to be refused).
-    const std::size_t limit = s.def.maxCount == 0 ? kMaxParticleCount : s.def.maxCount;
+    const std::size_t limit = capacityOf(s);
     const std::size_t room = limit > s.particles.size() ? limit - s.particles.size() : 0;
     if (room < kMaxFillPoints && !detail::fillShapeAtMost(*def.shape, xf, stride, room, points)) {
       fail(ErrorCode::kCapacityExceeded, "particle capacity exceeded: " + std::to_string(s.particles.size()) +
@@ -516,11 +518,9 @@ void ParticleSystem::setSimdWidth(std::size_t lanes) {
   checkNotStepping(*state_);
   const detail::KernelTable* table = detail::kernelsOfWidth(lanes);
   if (table == nullptr) {
-    std::string available;
-    for (const std::size_t width : simdWidths()) available += (available.empty() ? "" : ", ") + std::to_string(width);
-    fail(ErrorCode::kInvalidArgument,
-         "setSimdWidth: " + std::to_string(lanes) + " lanes is not a kernel width of this build and CPU (available: " +
-             available + ")");
+    fail(ErrorCode::kInvalidArgument, "setSimdWidth: " + std::to_string(lanes) +
+                                          " lanes is not a kernel width of this build and CPU (available: " +
+                                          detail::kernelWidthList() + ")");
   }
   state_->kernels = table;
 }

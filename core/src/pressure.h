@@ -31,8 +31,8 @@ void computePressureField(std::size_t begin, std::size_t end, const float* weigh
 /// The damping strength the particle and body solves use: the def's, at most 1 (LiquidFun's
 /// default). A contact's damping factor reaches dampingStrength w (w up to 1 between
 /// particles) and a pair's approach becomes (1 - 2 factor) of what it was: above 1 it grows
-/// without bound (dampingStrength 10 gave NaN within a second, tools/scenes/stress/tank.json
-/// with K = 10). LiquidFun has no such bound; at its default nothing changes.
+/// without bound (the stress case strengths_x10 checks it). LiquidFun has no such bound; at
+/// its default nothing changes.
 inline float stableDampingStrength(float dampingStrength) { return dampingStrength < 1.0f ? dampingStrength : 1.0f; }
 
 struct ContactSolveParams {

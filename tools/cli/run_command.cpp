@@ -178,7 +178,8 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   std::vector<double> stepMs;
   std::vector<std::vector<double>> stageMs(stageNames().size());
   std::uint64_t cappedContactParticles = 0;
-  SceneHealth worst;  // The largest of each figure over the run's steps.
+  SceneHealth worst;   // The largest of each figure over the run's steps.
+  SceneHealth latest;  // After the last step (a run has at least one).
   Progress progress("run " + scene.name, steps);
   for (long k = 0; k < steps; ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -191,6 +192,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
     worst.maxSpeed = std::max(worst.maxSpeed, now.maxSpeed);
     worst.kineticEnergy = std::max(worst.kineticEnergy, now.kineticEnergy);
     worst.maxBodyPenetration = std::max(worst.maxBodyPenetration, now.maxBodyPenetration);
+    latest = now;
     if (k >= warmup) {
       stepMs.push_back(ms);
       for (std::size_t s = 0; s < stageNames().size(); ++s)
@@ -222,7 +224,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
 
   const ParticleSystem& p = *scene.particles;
   const Spread perStep = spreadOf(stepMs);
-  const SceneHealth health = measureHealth(scene);
+  const SceneHealth& health = latest;
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (std::size_t s = 0; s < stageNames().size(); ++s) {
     if (p.profile().stages[s].runs == 0) continue;

@@ -50,8 +50,7 @@ const std::vector<std::string_view>& observableNames() {
 // A first pass over the text, without building it: refuses duplicate keys (nlohmann would
 // silently keep one of them) and nesting deeper than kMaxNesting, and names the path of a
 // number that overflows. Then the text is parsed without a callback: nlohmann's callback
-// parser rescans the parent of every object it ends, quadratic in an array of objects
-// (300k particles took 21 s).
+// parser rescans the parent of every object it ends, quadratic in an array of objects.
 class SceneTextChecker {
  public:
   explicit SceneTextChecker(const Context& ctx) : ctx_(ctx) {}

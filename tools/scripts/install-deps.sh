@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Surge builds with, if any is missing (run as root).
 set -euo pipefail
-packages=(cmake gcc g++ make pkg-config libtbb-dev libxsimd-dev libbox2d-dev libgtest-dev libbenchmark-dev
+packages=(cmake gcc g++ make binutils pkg-config libtbb-dev libxsimd-dev libbox2d-dev libgtest-dev libbenchmark-dev
           nlohmann-json3-dev libcli11-dev libpng-dev libmuparser-dev libqhull-dev)
 missing=()
 for p in "${packages[@]}"; do

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 
 namespace surge::detail {
 
@@ -56,6 +57,9 @@ std::span<const KernelTable* const> availableKernels();
 
 /// The widest available table.
 const KernelTable& widestKernels();
+
+/// The available widths for messages: "1, 4, 8, 16".
+std::string kernelWidthList();
 
 /// The available table of `width` lanes, or nullptr.
 const KernelTable* kernelsOfWidth(std::size_t width);

@@ -43,13 +43,13 @@ std::vector<const KernelTable*> detectAvailable() {
   return tables;
 }
 
-std::string availableWidthList() {
+}  // namespace
+
+std::string kernelWidthList() {
   std::string list;
   for (const KernelTable* table : availableKernels()) list += (list.empty() ? "" : ", ") + std::to_string(table->width);
   return list;
 }
-
-}  // namespace
 
 const KernelTable& scalarKernels() {
   static constexpr KernelTable table = kernelTableOf<simd::ScalarLanes>("scalar");
@@ -80,7 +80,7 @@ const KernelTable& defaultKernels() {
   if (table == nullptr) {
     throw Error(ErrorCode::kInvalidArgument, std::string("SURGE_SIMD_WIDTH=") + chosen +
                                                  ": not a kernel width of this build and CPU (available: " +
-                                                 availableWidthList() + ")");
+                                                 kernelWidthList() + ")");
   }
   return *table;
 }
