@@ -538,9 +538,9 @@ TEST(SceneFileErrors, RangesAndNames) {
             "t.json: bodies[0].fixtures[0].friction: must be >= 0");
   // The engine validates the particle system; its message lands on the field.
   EXPECT_EQ(errorOf(scene(R"("particleSystem": {"radius": -1})")),
-            "t.json: particleSystem.radius: must be finite and > 0");
+            "t.json: particleSystem.radius: must be within [1e-6, 1e3] m (kMinRadius, kMaxRadius)");
   EXPECT_EQ(errorOf(scene(R"("particleSystem": {"pressureStrength": -1})")),
-            "t.json: particleSystem.pressureStrength: must be finite and >= 0");
+            "t.json: particleSystem.pressureStrength: must be within [0, 1e4] (kMaxStrength)");
   EXPECT_EQ(errorOf(scene(), {}, 300), "t.json: threads override: must be in [1, 256]");
   // The engine refuses a group (here: capacity); the message names the group.
   const std::string capacity = errorOf(scene(R"("particleSystem": {"radius": 0.05, "maxCount": 10},

@@ -5,6 +5,7 @@
 #include <new>
 
 #include "checks.h"
+#include "surge/limits.h"
 #include "scene_file.h"
 
 namespace surge::capi {
@@ -18,6 +19,12 @@ void store(const char* function, const char* message) noexcept {
 }
 
 static_assert(SURGE_ERROR_INVALID_ARGUMENT == static_cast<int>(ErrorCode::kInvalidArgument));
+// The C header's limits are the C++ ones.
+static_assert(SURGE_MIN_RADIUS == kMinRadius && SURGE_MAX_RADIUS == kMaxRadius && SURGE_MIN_DENSITY == kMinDensity &&
+              SURGE_MAX_DENSITY == kMaxDensity && SURGE_MAX_STRENGTH == kMaxStrength &&
+              SURGE_MIN_TIME_STEP == kMinTimeStep && SURGE_MAX_TIME_STEP == kMaxTimeStep &&
+              SURGE_MAX_SPEED == kMaxSpeed && SURGE_MAX_ACCELERATION == kMaxAcceleration &&
+              SURGE_GRID_EXTENT == kGridExtent);
 static_assert(SURGE_ERROR_INVALID_SHAPE == static_cast<int>(ErrorCode::kInvalidShape));
 static_assert(SURGE_ERROR_CAPACITY_EXCEEDED == static_cast<int>(ErrorCode::kCapacityExceeded));
 static_assert(SURGE_ERROR_INVALID_HANDLE == static_cast<int>(ErrorCode::kInvalidHandle));

@@ -239,8 +239,9 @@ surge_status surge_world_get_thread_count(surge_world_id world, int32_t* out) {
 surge_status surge_world_set_particle_radius(surge_world_id world, float radius) {
   return guard("surge_world_set_particle_radius", [&] {
     World& w = changeable(world);
-    if (!std::isfinite(radius) || !(radius > 0.0f))
-      refuse(SURGE_ERROR_INVALID_ARGUMENT, "radius: must be finite and > 0, not " + describe(radius));
+    if (!(radius >= SURGE_MIN_RADIUS && radius <= SURGE_MAX_RADIUS))
+      refuse(SURGE_ERROR_INVALID_ARGUMENT,
+             "radius: must be within [SURGE_MIN_RADIUS, SURGE_MAX_RADIUS] (1e-6, 1e3 m), not " + describe(radius));
     about("radius", [&] { w.particles().setRadius(radius); });
   });
 }

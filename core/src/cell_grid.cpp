@@ -47,6 +47,9 @@ CellGrid computeCellGrid(std::span<const float> x, std::span<const float> y, flo
                       std::max(a.maxY, b.maxY)};
       });
   const float s = grid.inverseCellSize;
+  const float lowest = std::min(std::floor(bounds.minX * s), std::floor(bounds.minY * s));
+  const float highest = std::max(std::floor(bounds.maxX * s), std::floor(bounds.maxY * s));
+  grid.beyondExtent = lowest < -kMaxCellCoordinate || highest > kMaxCellCoordinate;
   const auto minColumn = static_cast<std::int64_t>(clampCell(std::floor(bounds.minX * s)));
   const auto maxColumn = static_cast<std::int64_t>(clampCell(std::floor(bounds.maxX * s)));
   const auto minRow = static_cast<std::int64_t>(clampCell(std::floor(bounds.minY * s)));
@@ -60,6 +63,27 @@ CellGrid computeCellGrid(std::span<const float> x, std::span<const float> y, flo
   // computed in int32 lanes, so they must also stay below 2^31.
   grid.narrowKeys = grid.maxKey + 2 * grid.rowStride + 2 < std::uint64_t{0x7FFFFFFFu};
   return grid;
+}
+
+std::uint32_t stopParticlesAtGridEdge(float cellSize, std::span<float> x, std::span<float> y, std::span<float> vx,
+                                      std::span<float> vy) {
+  const float s = 1.0f / cellSize;
+  const float edge = kMaxCellCoordinate * cellSize;
+  std::uint32_t moved = 0;
+  // Rare (a particle thrown across 2^30 diameters), so one plain pass.
+  auto stop = [&](float& position, float& velocity) {
+    const float cell = std::floor(position * s);
+    if (cell >= -kMaxCellCoordinate && cell <= kMaxCellCoordinate) return false;
+    position = std::copysign(edge, position);
+    if (velocity * position > 0.0f) velocity = 0.0f;
+    return true;
+  };
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const bool movedX = stop(x[i], vx[i]);
+    const bool movedY = stop(y[i], vy[i]);
+    moved += (movedX || movedY) ? 1u : 0u;
+  }
+  return moved;
 }
 
 std::uint64_t cellKeyOf(const CellGrid& grid, float x, float y) {

@@ -21,10 +21,12 @@ struct CellGrid {
   std::uint64_t maxKey = 0;
   int keyBits = 0;
   bool narrowKeys = true;  // Keys fit uint32 with room for the search sentinel.
+  bool beyondExtent = false;  // Some position lies beyond kMaxCellCoordinate cells.
 };
 
-/// Cell coordinates are clamped to this magnitude so far-away particles stay representable
-/// (they then share border cells, which is still correct: contacts check distances).
+/// Cell coordinates are clamped to this magnitude (kGridExtent, surge/limits.h): the step
+/// stops particles there (stopParticlesAtGridEdge), so no two far-away particles share a
+/// border cell for longer than a substep.
 inline constexpr float kMaxCellCoordinate = 1073741824.0f;  // 2^30
 
 /// Keys of all particles, in the width the grid chose, plus a sentinel after the last.
@@ -50,6 +52,11 @@ bool computeCellKeys(const KernelTable& kernels, const CellGrid& grid, std::span
 template <class Lanes>
 void computeNarrowCellKeys(const CellGrid& grid, const float* x, const float* y, std::size_t begin, std::size_t end,
                            std::uint32_t* out);
+
+/// Moves every particle beyond +-kMaxCellCoordinate cells back to that line and stops its
+/// motion away from the origin there; returns how many it moved.
+std::uint32_t stopParticlesAtGridEdge(float cellSize, std::span<float> x, std::span<float> y, std::span<float> vx,
+                                      std::span<float> vy);
 
 /// Key of one position (the reference for the vector kernel).
 std::uint64_t cellKeyOf(const CellGrid& grid, float x, float y);

@@ -3,6 +3,8 @@
 
 #include "surge/particle_system.h"
 
+#include "surge/limits.h"
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -31,6 +33,28 @@ void checkFlags(std::uint32_t flags, const char* where) {
 void checkLifetime(float lifetime, const char* where) {
   if (!std::isfinite(lifetime) || lifetime < 0.0f)
     fail(ErrorCode::kInvalidArgument, std::string(where) + ": lifetime must be finite and >= 0");
+}
+
+float gridExtentMetres(float radius) { return kGridExtent * 2.0f * radius; }
+
+bool withinGrid(const SystemState& s, Vec2 p) {
+  const float extent = gridExtentMetres(s.def.radius);
+  return std::fabs(p.x) <= extent && std::fabs(p.y) <= extent;  // False for NaN too.
+}
+
+bool speedAllowed(Vec2 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::hypot(double{v.x}, double{v.y}) <= kMaxSpeed;
+}
+
+constexpr const char* kPositionRule = " must be finite and within kGridExtent (2^30) diameters of the origin on each axis";
+constexpr const char* kVelocityRule = " must be finite and at most kMaxSpeed (1e8 m/s)";
+
+void checkPosition(const SystemState& s, Vec2 p, const char* what) {
+  if (!withinGrid(s, p)) fail(ErrorCode::kInvalidArgument, std::string(what) + kPositionRule);
+}
+
+void checkVelocity(Vec2 v, const char* what) {
+  if (!speedAllowed(v)) fail(ErrorCode::kInvalidArgument, std::string(what) + kVelocityRule);
 }
 
 void checkNotStepping(const SystemState& s) {
@@ -165,8 +189,8 @@ ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
   SystemState& s = *state_;
   checkNotStepping(s);
   checkFlags(def.flags, "createParticle");
-  if (!isFinite(def.position) || !isFinite(def.velocity))
-    fail(ErrorCode::kInvalidArgument, "createParticle: position and velocity must be finite");
+  checkPosition(s, def.position, "createParticle: position");
+  checkVelocity(def.velocity, "createParticle: velocity");
   checkLifetime(def.lifetime, "createParticle");
   const std::int32_t group = groupSlotOf(s, def.group);
   checkCapacity(s, 1);
@@ -187,8 +211,10 @@ void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<Part
   if (!handlesOut.empty() && handlesOut.size() != n)
     fail(ErrorCode::kInvalidArgument, "createParticles: handlesOut must be empty or one per position");
   for (std::size_t k = 0; k < n; ++k) {
-    if (!isFinite(def.positions[k]) || (!def.velocities.empty() && !isFinite(def.velocities[k])))
-      fail(ErrorCode::kInvalidArgument, "createParticles: particle " + std::to_string(k) + " is not finite");
+    if (!withinGrid(s, def.positions[k]))
+      fail(ErrorCode::kInvalidArgument, "createParticles: position " + std::to_string(k) + kPositionRule);
+    if (!def.velocities.empty() && !speedAllowed(def.velocities[k]))
+      fail(ErrorCode::kInvalidArgument, "createParticles: velocity " + std::to_string(k) + kVelocityRule);
   }
   const std::int32_t group = groupSlotOf(s, def.group);
   checkCapacity(s, n);
@@ -212,8 +238,8 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   if (!isFinite(def.position) || !std::isfinite(def.angle) || !isFinite(def.linearVelocity) ||
       !std::isfinite(def.angularVelocity))
     fail(ErrorCode::kInvalidArgument, "createGroup: position, angle and velocities must be finite");
-  if (!std::isfinite(def.strength) || def.strength < 0.0f)
-    fail(ErrorCode::kInvalidArgument, "createGroup: strength must be finite and >= 0");
+  if (!(def.strength >= 0.0f && def.strength <= kMaxStrength))
+    fail(ErrorCode::kInvalidArgument, "createGroup: strength must be within [0, 1e4] (kMaxStrength)");
   if (!std::isfinite(def.stride) || def.stride < 0.0f)
     fail(ErrorCode::kInvalidArgument, "createGroup: stride must be finite and >= 0");
   const Transform xf{def.position, def.angle};
@@ -242,9 +268,11 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   // Velocities from the group's rigid motion about its origin.
   std::vector<Vec2> velocities(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!withinGrid(s, points[k])) fail(ErrorCode::kInvalidArgument, std::string("createGroup: a particle position") + kPositionRule);
     const Vec2 r = points[k] - def.position;
     velocities[k] = def.linearVelocity + Vec2{-def.angularVelocity * r.y, def.angularVelocity * r.x};
-    if (!isFinite(velocities[k])) fail(ErrorCode::kInvalidArgument, "createGroup: particle velocity is not finite");
+    if (!speedAllowed(velocities[k]))
+      fail(ErrorCode::kInvalidArgument, std::string("createGroup: a particle velocity (linear + angular x offset)") + kVelocityRule);
   }
 
   const std::uint32_t slot = s.groupHandles.acquire(0);
@@ -352,7 +380,7 @@ Vec2 ParticleSystem::velocity(ParticleHandle handle) const {
 
 void ParticleSystem::setPosition(ParticleHandle handle, Vec2 position) {
   checkNotStepping(*state_);
-  if (!isFinite(position)) fail(ErrorCode::kInvalidArgument, "setPosition: position must be finite");
+  checkPosition(*state_, position, "setPosition: position");
   const std::uint32_t i = findParticle(*state_, handle);
   state_->particles.positionX[i] = position.x, state_->particles.positionY[i] = position.y;
   detail::invalidateCaches(*state_, detail::Change::kPositionsSet);
@@ -360,7 +388,7 @@ void ParticleSystem::setPosition(ParticleHandle handle, Vec2 position) {
 
 void ParticleSystem::setVelocity(ParticleHandle handle, Vec2 velocity) {
   checkNotStepping(*state_);
-  if (!isFinite(velocity)) fail(ErrorCode::kInvalidArgument, "setVelocity: velocity must be finite");
+  checkVelocity(velocity, "setVelocity: velocity");
   const std::uint32_t i = findParticle(*state_, handle);
   state_->particles.velocityX[i] = velocity.x, state_->particles.velocityY[i] = velocity.y;
 }
@@ -440,8 +468,9 @@ ParticleSystem::TriadView ParticleSystem::triads() const {
 void ParticleSystem::step(float timeStep, std::int32_t particleIterations) {
   SystemState& s = *state_;
   checkNotStepping(s);
-  if (!std::isfinite(timeStep) || timeStep < 0.0f)
-    fail(ErrorCode::kInvalidArgument, "step: timeStep must be finite and >= 0");
+  static_assert(kMinTimeStep == 1e-6f && kMaxTimeStep == 1e3f, "the message below names the limits");
+  if (!(timeStep == 0.0f || (timeStep >= kMinTimeStep && timeStep <= kMaxTimeStep)))
+    fail(ErrorCode::kInvalidArgument, "step: timeStep must be 0 or within [1e-6, 1e3] s (kMinTimeStep, kMaxTimeStep)");
   if (particleIterations < 0 || particleIterations > 1024)
     fail(ErrorCode::kInvalidArgument, "step: particleIterations must be in [0, 1024]");
   if (timeStep == 0.0f) return;  // LiquidFun: a zero step does nothing.
@@ -493,7 +522,17 @@ void updateDef(SystemState& s, Edit edit) {
 }  // namespace
 
 void ParticleSystem::setRadius(float radius) {
-  updateDef(*state_, [&](ParticleSystemDef& d) { d.radius = radius; });
+  SystemState& s = *state_;
+  // The grid's extent is in diameters: a smaller radius must still hold every particle.
+  if (radius >= kMinRadius && radius <= kMaxRadius) {
+    const float extent = gridExtentMetres(radius);
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      if (std::fabs(s.particles.positionX[i]) > extent || std::fabs(s.particles.positionY[i]) > extent)
+        fail(ErrorCode::kInvalidArgument,
+             "setRadius: particle " + std::to_string(i) + " would lie beyond kGridExtent (2^30) diameters");
+    }
+  }
+  updateDef(s, [&](ParticleSystemDef& d) { d.radius = radius; });
 }
 
 void ParticleSystem::setDamping(float dampingStrength) {

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "surge/error.h"
+#include "surge/limits.h"
 #include "surge/particle_system_def.h"
 
 namespace surge {
@@ -13,20 +14,27 @@ void require(bool ok, const char* field, const char* rule) {
 }
 
 void requireStrength(float value, const char* field) {
-  require(std::isfinite(value) && value >= 0.0f, field, "must be finite and >= 0");
+  require(std::isfinite(value) && value >= 0.0f && value <= kMaxStrength, field, "must be within [0, 1e4] (kMaxStrength)");
 }
 
 }  // namespace
 
 void validate(const ParticleSystemDef& def) {
-  require(std::isfinite(def.radius) && def.radius > 0.0f, "radius", "must be finite and > 0");
-  // Cell keys divide positions by the diameter; keep 1/D finite.
-  require(def.radius >= 1e-18f && def.radius <= 1e18f, "radius", "must be within [1e-18, 1e18] m");
-  require(std::isfinite(def.density) && def.density > 0.0f, "density", "must be finite and > 0");
+  static_assert(kMinRadius == 1e-6f && kMaxRadius == 1e3f && kMinDensity == 1e-6f && kMaxDensity == 1e6f &&
+                    kMaxStrength == 1e4f && kMaxAcceleration == 1e8f,
+                "the messages below name the limits");
+  require(def.radius >= kMinRadius && def.radius <= kMaxRadius, "radius",
+          "must be within [1e-6, 1e3] m (kMinRadius, kMaxRadius)");
+  require(def.density >= kMinDensity && def.density <= kMaxDensity, "density",
+          "must be within [1e-6, 1e6] kg/m^2 (kMinDensity, kMaxDensity)");
   static_assert(kMaxParticleCount == 2147483584u, "the maxCount message below names the limit");
   require(def.maxCount <= kMaxParticleCount, "maxCount", "must be <= 2147483584 (2^31 - 64)");
   require(isFinite(def.gravity), "gravity", "must be finite");
   require(std::isfinite(def.gravityScale), "gravityScale", "must be finite");
+  // In double: the product of two finite floats may overflow float.
+  const double acceleration = std::hypot(double{def.gravity.x}, double{def.gravity.y}) * std::fabs(double{def.gravityScale});
+  require(acceleration <= kMaxAcceleration, "gravity",
+          "|gravity| x |gravityScale| must be <= 1e8 m/s^2 (kMaxAcceleration)");
   require(std::isfinite(def.lifetimeGranularity) && def.lifetimeGranularity > 0.0f, "lifetimeGranularity",
           "must be finite and > 0");
   requireStrength(def.pressureStrength, "pressureStrength");
@@ -42,7 +50,8 @@ void validate(const ParticleSystemDef& def) {
   requireStrength(def.staticPressureStrength, "staticPressureStrength");
   requireStrength(def.staticPressureRelaxation, "staticPressureRelaxation");
   requireStrength(def.colorMixingStrength, "colorMixingStrength");
-  require(def.staticPressureIterations >= 0, "staticPressureIterations", "must be >= 0");
+  require(def.staticPressureIterations >= 0 && def.staticPressureIterations <= 1024, "staticPressureIterations",
+          "must be within [0, 1024]");
   require(def.threadCount >= 1 && def.threadCount <= 256, "threadCount", "must be in [1, 256]");
 }
 

@@ -9,19 +9,29 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <iterator>
 #include <vector>
 
+#include "surge/limits.h"
 #include "surge/particle_system.h"
 
 namespace {
 
 using namespace surge;
 
+// The bounds of surge/limits.h, where overflow would start if they were too loose.
+constexpr float kBounds[] = {kMinRadius, kMaxRadius,  kMinDensity, kMaxDensity,      kMaxStrength,
+                             kMinTimeStep, kMaxTimeStep, kMaxSpeed, kMaxAcceleration, kGridExtent};
+
 float anyFloat(FuzzedDataProvider& in) {
-  switch (in.ConsumeIntegralInRange(0, 3)) {
+  switch (in.ConsumeIntegralInRange(0, 4)) {
     case 0: return in.ConsumeFloatingPointInRange(-10.0f, 10.0f);  // Sensible values, mostly.
     case 1: return in.ConsumeFloatingPoint<float>();                 // Anything, NaN and inf too.
     case 2: return in.ConsumeFloatingPointInRange(0.0f, 1.0f);
+    case 3: {  // Near a bound, either side, either sign.
+      const float bound = kBounds[in.ConsumeIntegralInRange<std::size_t>(0, std::size(kBounds) - 1)];
+      return bound * in.ConsumeFloatingPointInRange(-1.01f, 1.01f);
+    }
     default: return static_cast<float>(in.ConsumeIntegralInRange(-3, 3));
   }
 }
@@ -55,15 +65,23 @@ void checkFinite(const ParticleSystem& s) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   ParticleSystemDef def;
-  def.radius = in.ConsumeFloatingPointInRange(0.02f, 0.5f);
+  def.radius = in.ConsumeBool() ? in.ConsumeFloatingPointInRange(0.02f, 0.5f) : anyFloat(in);
+  if (in.ConsumeBool()) def.density = anyFloat(in), def.gravity = anyVec(in), def.gravityScale = anyFloat(in);
+  if (in.ConsumeBool()) def.pressureStrength = anyFloat(in), def.repulsiveStrength = anyFloat(in);
+  if (in.ConsumeBool()) def.surfaceTensionPressureStrength = anyFloat(in), def.powderStrength = anyFloat(in);
   def.maxCount = 3000;  // Bounds the work of one input.
   def.threadCount = in.ConsumeIntegralInRange(1, 3);
+  try {
+    validate(def);
+  } catch (const Error&) {
+    return 0;
+  }
   ParticleSystem system(def);
   std::vector<ParticleHandle> particles;
   std::vector<GroupHandle> groups;
   for (int call = 0; call < 48 && in.remaining_bytes() > 0; ++call) {
     try {
-      switch (in.ConsumeIntegralInRange(0, 13)) {
+      switch (in.ConsumeIntegralInRange(0, 14)) {
         case 0: {
           ParticleDef p;
           p.position = anyVec(in), p.velocity = anyVec(in);
@@ -103,6 +121,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         case 10: system.setThreadCount(in.ConsumeIntegralInRange(-1, 4)); break;
         case 11: system.destroyParticlesInShape(anyShape(in), Transform{anyVec(in), anyFloat(in)}); break;
         case 12: system.setPosition(anyParticle(in, particles), anyVec(in)); break;
+        case 13: system.setGravityScale(anyFloat(in)); break;
         default: system.setVelocity(anyParticle(in, particles), anyVec(in)); break;
       }
     } catch (const Error&) {

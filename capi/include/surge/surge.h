@@ -161,6 +161,21 @@ typedef struct surge_fixture_id {
   uint32_t generation;
 } surge_fixture_id;
 
+/* ==== Limits ============================================================================= */
+
+/* The ranges Surge accepts (surge/limits.h explains them): within them every product a step
+ * forms stays finite in float; a value beyond one is SURGE_ERROR_INVALID_ARGUMENT. */
+#define SURGE_MIN_RADIUS 1e-6f       /**< Particle radius (metre). */
+#define SURGE_MAX_RADIUS 1e3f
+#define SURGE_MIN_DENSITY 1e-6f      /**< Particle density (kg/m^2). */
+#define SURGE_MAX_DENSITY 1e6f
+#define SURGE_MAX_STRENGTH 1e4f      /**< Every strength, a group's too. */
+#define SURGE_MIN_TIME_STEP 1e-6f    /**< A step's time (second); 0 does nothing. */
+#define SURGE_MAX_TIME_STEP 1e3f
+#define SURGE_MAX_SPEED 1e8f         /**< Any velocity given to a particle (m/s). */
+#define SURGE_MAX_ACCELERATION 1e8f  /**< |gravity| x |gravity_scale| (m/s^2). */
+#define SURGE_GRID_EXTENT 1073741824.0f /**< Positions within +-2^30 diameters of the origin. */
+
 /* ==== Flags ============================================================================== */
 
 /* Particle flags (LiquidFun's bit values). A particle with no flag is water. */
@@ -221,11 +236,11 @@ typedef struct surge_shape {
 
 /** The particle system's parameters (surge::ParticleSystemDef, LiquidFun's names and
  *  defaults). Part of surge_world_def; the world's gravity and thread count are in
- *  surge_world_def. Strengths are dimensionless, finite and >= 0. */
+ *  surge_world_def. Strengths are dimensionless, within [0, SURGE_MAX_STRENGTH]. */
 typedef struct surge_particle_system_def {
-  float radius;               /**< Particle radius (metre); > 0, within [1e-18, 1e18]. */
-  float density;              /**< Mass per area (kg/m^2); > 0. */
-  float gravity_scale;        /**< Multiplies gravity for the particles; finite. */
+  float radius;               /**< Particle radius (metre); within [SURGE_MIN_RADIUS, SURGE_MAX_RADIUS]. */
+  float density;              /**< Mass per area (kg/m^2); within [SURGE_MIN_DENSITY, SURGE_MAX_DENSITY]. */
+  float gravity_scale;        /**< Multiplies gravity for the particles; see SURGE_MAX_ACCELERATION. */
   uint32_t max_count;         /**< Particle capacity; 0 means the most (2^31 - 64). */
   bool destroy_by_age;        /**< Particles with a lifetime are destroyed when it runs out. */
   float lifetime_granularity; /**< Lifetime resolution (second); > 0. */

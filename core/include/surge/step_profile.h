@@ -40,6 +40,9 @@ struct SURGE_API StepProfile {
   /// pile of particles on one spot costs memory and time linear in its size; see
   /// docs/architecture.md, "Cells and contacts"). 0 in every ordinary scene.
   std::uint64_t cappedContactParticles = 0;
+  /// Particles this step carried beyond kGridExtent diameters (surge/limits.h) and stopped
+  /// at it, summed over substeps. 0 in every ordinary scene.
+  std::uint64_t particlesStoppedAtGridEdge = 0;
 
   /// The figures of the stage named `name`; throws surge::Error(kInvalidArgument) for a
   /// name that is not in stageNames().

@@ -26,6 +26,11 @@ bool stageCellKeys(SystemState& s) {
   ParticleStore& p = s.particles;
   const CellGrid lastGrid = s.grid;
   s.grid = computeCellGrid(p.positionX.span(), p.positionY.span(), s.substep.diameter);
+  if (s.grid.beyondExtent) {
+    s.profile.particlesStoppedAtGridEdge += stopParticlesAtGridEdge(
+        s.substep.diameter, p.positionX.span(), p.positionY.span(), p.velocityX.span(), p.velocityY.span());
+    s.grid = computeCellGrid(p.positionX.span(), p.positionY.span(), s.substep.diameter);
+  }
   // Keys compare only within one grid (the particles' bounding box sets it).
   SortCache& cache = s.sortCache;
   cache.usableThisSubstep = cache.keysMatchParticles && s.grid.narrowKeys && sameGrid(lastGrid, s.grid) &&
