@@ -76,6 +76,15 @@ if(SURGE_FUZZ)
   target_compile_options(surge_base_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
+# Shared libraries resolve every symbol at link time (a missing dependency fails there, not
+# in a user's link), except under clang's sanitizers: clang leaves their runtime to the
+# executable, so a sanitized shared library has undefined runtime symbols by design.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND (NOT SURGE_SANITIZE STREQUAL "" OR SURGE_FUZZ))
+  set(SURGE_NO_UNDEFINED_LINK_OPTION "")
+else()
+  set(SURGE_NO_UNDEFINED_LINK_OPTION "LINKER:--no-undefined")
+endif()
+
 # surge_options: the base flags and -march, for everything but the kernel sets
 # (core/kernel_sets.cmake), which choose their own instruction set.
 add_library(surge_options INTERFACE)

@@ -20,7 +20,8 @@ set_target_properties(surge_capi PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBIL
 add_library(surge_c SHARED)
 target_link_libraries(surge_c PRIVATE surge_capi)
 target_include_directories(surge_c PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_options(surge_c PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
+target_link_options(surge_c PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map
+                    ${SURGE_NO_UNDEFINED_LINK_OPTION})
 set_target_properties(surge_c PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map
                                          VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
@@ -37,6 +38,11 @@ function(surge_c_program target)
   set_target_properties(${target} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic -Werror)
   target_link_libraries(${target} PRIVATE surge_c surge_options m)
+  # clang's sanitizer runtime for a C link lacks the C++ part that libsurge_c (C++ inside)
+  # needs; the C++ driver links the whole runtime.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT SURGE_SANITIZE STREQUAL "")
+    set_target_properties(${target} PROPERTIES LINKER_LANGUAGE CXX)
+  endif()
 endfunction()
 
 # The C example (a tank, a pour of water, a dropped box), held to C99.

@@ -66,8 +66,7 @@ if(SURGE_BUILD_SHARED)
   foreach(part IN LISTS SURGE_PARTS)
     target_link_libraries(surge_shared PRIVATE $<BUILD_INTERFACE:${part}>)
   endforeach()
-  # Every symbol resolved at link time: a missing dependency fails here, not in a user's link.
-  target_link_options(surge_shared PRIVATE LINKER:--no-undefined)
+  target_link_options(surge_shared PRIVATE ${SURGE_NO_UNDEFINED_LINK_OPTION})
   install(TARGETS surge_shared EXPORT surge-shared-targets
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime NAMELINK_COMPONENT Development)
   install(EXPORT surge-shared-targets NAMESPACE surge:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surge

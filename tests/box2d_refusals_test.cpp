@@ -186,7 +186,8 @@ TEST(Box2DBridgeRefusals, IterationsBelowOneAreRefused) {
   Rig rig, twin;
   for (int k = 0; k < 5; ++k) rig.step(), twin.step();
   const std::vector<std::uint32_t> before = stateBits(rig);
-  for (auto [velocity, position] : {std::pair{0, 3}, std::pair{8, 0}, std::pair{-1, 3}, std::pair{8, -2}}) {
+  for (const std::pair<int, int>& iterations : {std::pair{0, 3}, std::pair{8, 0}, std::pair{-1, 3}, std::pair{8, -2}}) {
+    const int velocity = iterations.first, position = iterations.second;  // Lambdas capture these.
     expectRefused([&] { rig.bridge.step(kTimeStep, velocity, position, 3); },
                   "iterations " + std::to_string(velocity) + ", " + std::to_string(position));
   }

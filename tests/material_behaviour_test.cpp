@@ -20,7 +20,6 @@ namespace {
 
 constexpr float kRadius = 0.05f;
 constexpr float kDiameter = 2.0f * kRadius;
-constexpr float kStride = 0.75f * kDiameter;
 constexpr float kTimeStep = 1.0f / 60.0f;
 
 ParticleSystemDef defWith(Vec2 gravity) {

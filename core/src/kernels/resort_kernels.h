@@ -51,8 +51,11 @@ std::size_t copyRun(const std::int32_t* stayKey, const std::int32_t* stayIndex, 
     auto take = Lanes::lessThan(lane, Lanes::splatInt(static_cast<std::int32_t>(std::min(count - s, W))));
     if (!all) {
       const I flipped = k ^ flip;
-      take = take & (Lanes::lessThan(flipped, below) |
-                     (Lanes::lessThan(flipped, belowOrEqual) & Lanes::lessThan(index, positionLimit)));
+      // Named masks: one expression for the lane masks and the scalar path's bools.
+      const auto keyBelow = Lanes::lessThan(flipped, below);
+      const auto keyEqual = Lanes::lessThan(flipped, belowOrEqual);
+      const auto indexBelow = Lanes::lessThan(index, positionLimit);
+      take = take & (keyBelow | (keyEqual & indexBelow));
     }
     const auto taken = static_cast<std::size_t>(std::countr_one(Lanes::bits(take)));
     Lanes::storeFirst(outKey, taken, k);
