@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(xtensor REQUIRED)  # dump_test.cpp reads .npy files back with it
 include(GoogleTest)
 
 # One test program; every tests/*_test.cpp is part of it. Tests may include private
@@ -6,7 +7,7 @@ include(GoogleTest)
 file(GLOB SURGE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(surge_tests ${SURGE_TEST_SOURCES})
 target_link_libraries(surge_tests PRIVATE surge_parts surge_scenes surge_scene_file surge_render surge_bench_compare
-                                          surge_cli_commands surge_validation
+                                          surge_cli_commands surge_validation surge_dump xtensor
                                           GTest::gtest GTest::gtest_main)
 target_include_directories(surge_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/parallel/src)
 # Data files (tools/data) come with surge_validation's SURGE_DATA_DIR.
@@ -15,6 +16,13 @@ target_compile_definitions(surge_tests PRIVATE SURGE_SCENE_DIR="${PROJECT_SOURCE
 gtest_discover_tests(surge_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(consumer)
+
+# `surge run --dump` read back with numpy (python3-numpy), beside the C++ reader of dump_test.cpp.
+# Debian's interpreter, the one python3-numpy is for (a pyenv or venv python3 may lack it).
+find_program(SURGE_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME RunDump.NumpyAndVtkAgree
+         COMMAND ${SURGE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_dump.py $<TARGET_FILE:surge_cli>
+                 ${PROJECT_SOURCE_DIR}/tools/scenes/jellies.json ${CMAKE_CURRENT_BINARY_DIR}/run_dump)
 
 # The instruction-set kernel objects export nothing but their tables.
 get_property(SURGE_KERNEL_OBJECTS GLOBAL PROPERTY SURGE_LIBRARY_OBJECTS)

@@ -44,6 +44,12 @@ target_include_directories(surge_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rende
 # PNG::PNG is public so users (tests) can read the pictures back with libpng.
 target_link_libraries(surge_render PUBLIC surge_parts PNG::PNG)
 
+# Particle frames as NumPy arrays (through Debian's xtensor) and legacy VTK PolyData.
+find_package(xtensor REQUIRED)
+add_library(surge_dump STATIC dump/npy_frame.cpp dump/vtk_frame.cpp)
+target_include_directories(surge_dump PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dump)
+target_link_libraries(surge_dump PUBLIC surge_parts PRIVATE xtensor)
+
 # The `surge` command-line program. The target is surge_cli, not surge, so that no target
 # shares the library's name (libsurge, surge::surge); the executable is still called surge.
 find_package(CLI11 REQUIRED)
@@ -63,7 +69,7 @@ add_library(surge_cli_commands STATIC
   cli/step_stats.cpp
   cli/water_box_metrics.cpp)
 target_include_directories(surge_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(surge_cli_commands PUBLIC surge_parts surge_scenes surge_scene_file surge_render
+target_link_libraries(surge_cli_commands PUBLIC surge_parts surge_scenes surge_scene_file surge_render surge_dump
                       surge_bench_compare surge_validation CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where `surge bench` finds the bundled scenes by name.
 target_compile_definitions(surge_cli_commands PRIVATE SURGE_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

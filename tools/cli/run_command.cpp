@@ -18,6 +18,7 @@
 
 #include "assignments.h"
 #include "body_outlines.h"
+#include "particle_dump.h"
 #include "particle_picture.h"
 #include "progress.h"
 #include "scene_file.h"
@@ -155,13 +156,16 @@ int runCommand(const RunOptions& o, const std::string& searchPath, std::ostream&
 // particle_substeps_per_s, stages {name: median ms}, simulated_time_s, state_hash (particles
 // and bodies, see state_hash.h), escaped (outside the scene's bounds), nan_count, max_speed,
 // kinetic_energy, capped_contact_particles (the most in one substep of the run, see
-// StepProfile::cappedContactParticles), worst_over_run (the largest NaN count, escaped
+// StepProfile::cappedContactParticles), particles_stopped_at_grid_edge (summed over the run,
+// StepProfile::particlesStoppedAtGridEdge), worst_over_run (the largest NaN count, escaped
 // count, speed, kinetic energy and body penetration after any step), body_poses (every
 // body, scene_metrics.h), observables {name: value} (docs/scene-format.md); with emitters, emitted
 // and dropped (particles due but beyond maxCount), summed over them.
 nlohmann::ordered_json runScene(const RunOptions& o) {
   if (!o.frames.empty() && !std::filesystem::is_directory(o.frames))
     throw std::runtime_error("frames directory '" + o.frames + "' does not exist");
+  if (!o.dump.empty() && !std::filesystem::is_directory(o.dump))
+    throw std::runtime_error("dump directory '" + o.dump + "' does not exist");
   scenes::LoadedScene scene = scenes::loadScene(o.scene, o.set, o.threads);
   if (o.simdWidth != 0) scene.particles->setSimdWidth(o.simdWidth);
   if (o.scalar) scene.particles->setSimdEnabled(false);
@@ -178,6 +182,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   std::vector<double> stepMs;
   std::vector<std::vector<double>> stageMs(stageNames().size());
   std::uint64_t cappedContactParticles = 0;
+  std::uint64_t stoppedAtGridEdge = 0;
   SceneHealth worst;   // The largest of each figure over the run's steps.
   SceneHealth latest;  // After the last step (a run has at least one).
   Progress progress("run " + scene.name, steps);
@@ -186,6 +191,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
     scene.step();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     cappedContactParticles = std::max(cappedContactParticles, scene.particles->profile().cappedContactParticles);
+    stoppedAtGridEdge += scene.particles->profile().particlesStoppedAtGridEdge;
     const SceneHealth now = measureHealth(scene);  // After the timing: it does not count.
     worst.nanCount = std::max(worst.nanCount, now.nanCount);
     worst.escaped = std::max(worst.escaped, now.escaped);
@@ -208,6 +214,14 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
                                      {"body_penetration", tidy(now.maxBodyPenetration)}};
       for (const std::string& name : scene.observables) line[name] = observe(scene, name, initialSurface);
       metrics << line.dump() << '\n';
+    }
+    if (!o.dump.empty() && (k + 1) % std::max(1L, o.every) == 0) {
+      char name[32];
+      std::snprintf(name, sizeof name, "step_%06ld", k + 1);
+      const std::string prefix = (std::filesystem::path(o.dump) / name).string();
+      dump::writeNpyFrame(prefix, *scene.particles);
+      dump::writeVtkFrame(prefix + ".vtk", *scene.particles,
+                          scene.name + ", step " + std::to_string(k + 1) + ", t = " + std::to_string(scene.particles->time()) + " s");
     }
     if (!o.frames.empty() && (k + 1) % std::max(1L, o.every) == 0) {
       char file[32];
@@ -254,6 +268,7 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
       {"max_speed", tidy(health.maxSpeed)},
       {"kinetic_energy", tidy(health.kineticEnergy)},
       {"capped_contact_particles", cappedContactParticles},
+      {"particles_stopped_at_grid_edge", stoppedAtGridEdge},
       {"worst_over_run",
        {{"nan_count", worst.nanCount},
         {"escaped", worst.escaped},
@@ -289,10 +304,16 @@ Command addRunCommand(CLI::App& app) {
                   "Run the kernels of this many lanes (1 = scalar; 4, 8, 16 as the CPU has SSE2, AVX2, AVX-512)");
   run->add_option("--metrics", options->metrics, "Write one JSON line per step to this file");
   auto* frames = run->add_option("--frames", options->frames, "Write PNG frames into this directory");
-  run->add_option("--every", options->every, "A frame every this many steps")
-      ->check(CLI::Range(1L, 1000000000L))
-      ->needs(frames)
-      ->capture_default_str();
+  auto* dump = run->add_option("--dump", options->dump,
+                               "Write particle frames into this directory: step_N_{position,velocity,flags,weight,group}"
+                               ".npy (numpy.load) and step_N.vtk (VTK PolyData, ParaView)");
+  auto* every = run->add_option("--every", options->every, "A frame (--frames, --dump) every this many steps")
+                    ->check(CLI::Range(1L, 1000000000L))
+                    ->capture_default_str();
+  run->callback([frames, dump, every] {
+    if (every->count() > 0 && frames->count() == 0 && dump->count() == 0)
+      throw CLI::ValidationError("--every", "needs --frames or --dump");
+  });
   run->add_option("--mp4", options->mp4,
                   "After the run, encode the frames into this MP4 file with ffmpeg (H.264, yuv420p, "
                   "1 / (every dt) frames per second); DIR must hold no frame_*.png yet")

@@ -23,7 +23,8 @@ struct RunOptions {
   std::size_t simdWidth = 0;          ///< Kernel lanes (0: the system's default).
   std::string metrics;                ///< JSON-lines file, one line per step; empty: none.
   std::string frames;                 ///< Directory for PNG frames; empty: none.
-  long every = 10;                    ///< A frame every this many steps.
+  std::string dump;                   ///< Directory for particle frames (.npy and .vtk); empty: none.
+  long every = 10;                    ///< A frame (PNG, dump) every this many steps.
   std::string mp4;                    ///< Encode the frames into this MP4 file (needs frames, ffmpeg); empty: none.
 };
 
