@@ -64,6 +64,7 @@ add_library(surge_cli_commands STATIC
   cli/resolve_command.cpp
   cli/run_command.cpp
   cli/scene_metrics.cpp
+  cli/stress_api_actions.cpp
   cli/stress_command.cpp
   cli/sweep_command.cpp
   cli/step_stats.cpp

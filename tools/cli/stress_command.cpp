@@ -20,6 +20,7 @@
 #include "scene_file.h"
 #include "scene_metrics.h"
 #include "step_stats.h"
+#include "stress_api_actions.h"
 #include "surge/particle_system_def.h"
 
 namespace surge::cli {
@@ -116,7 +117,9 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
   double fastest = 0.0, energy = 0.0, speedLimit = 0.0, penetration = 0.0, substep = 0.0;
   std::vector<double> stepMs;
   std::string failure;
+  ApiActionTally api;
   try {
+    const ApiAction action = c.contains("api") ? apiAction(c["api"].get<std::string>()) : ApiAction{};
     scenes::LoadedScene scene = scenes::loadScene(std::filesystem::path(sceneDir) / c.at("scene").get<std::string>(),
                                                   overrides);
     const int iterations = scene.particleIterations > 0
@@ -134,6 +137,7 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
     for (long k = 0; k < steps; ++k) {
       // The bodies as they enter the step push the particles during it.
       const double bodiesBefore = fastestBodyPoint(*scene.world);
+      if (action) action(scene, k, api);
       const auto stepStart = std::chrono::steady_clock::now();
       scene.step();
       stepMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stepStart).count());
@@ -167,6 +171,18 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double memory = std::max(0.0, peak - baseline);
+  if (failure.empty() && !api.failure.empty()) failure = api.failure;
+  // A case that must be refused passes when it is, with an error naming what it expects.
+  const std::string expectedError = c.value("expectError", "");
+  if (!expectedError.empty()) {
+    if (failure.rfind("error: ", 0) == 0 && failure.find(expectedError) != std::string::npos) {
+      r["refused_with"] = failure.substr(7);
+      failure.clear();
+    } else {
+      failure = failure.empty() ? "not refused (expected an error naming " + expectedError + ")"
+                                : failure + " (expected an error naming " + expectedError + ")";
+    }
+  }
   if (failure.empty()) {
     if (nan != 0) failure = std::to_string(nan) + " non-finite particles";
     else if (escaped != 0) failure = std::to_string(escaped) + " particles outside the bounds";
@@ -192,6 +208,10 @@ nlohmann::ordered_json runStressCase(const nlohmann::json& c, const std::string&
     r["surface_drift_m"] = tidy(surfaceDrift);
     r["kinetic_energy_settled"] = tidy(settledEnergy);
     r["kinetic_energy_at_end"] = tidy(endEnergy);
+  }
+  if (c.contains("api")) {
+    r["api_calls"] = api.calls;
+    r["api_refused"] = api.refused;
   }
   r["memory_mb"] = tidy(memory);
   r["max_memory_mb"] = maxMemory;
@@ -225,6 +245,9 @@ int stressCommand(const StressOptions& o, std::ostream& out) {
         << fixed(r["max_body_penetration_allowed"], 3) << " | " << fixed(r["memory_mb"], 0) << " | "
         << fixed(r["ms_per_step_median"], 3) << " | " << fixed(r["wall_s"], 1) << " | "
         << (pass ? "pass" : "FAIL: " + r["failure"].get<std::string>());
+    if (r.contains("refused_with")) out << " (refused: " << r["refused_with"].get<std::string>() << ")";
+    if (r.contains("api_calls"))
+      out << " (API: " << r["api_calls"] << " calls, " << r["api_refused"] << " refused)";
     if (r.contains("surface_drift_m")) {
       out << " (surface drift " << fixed(r["surface_drift_m"], 4) << " m, kinetic energy " << fixed(r["kinetic_energy_settled"], 4)
           << " J settled, " << fixed(r["kinetic_energy_at_end"], 4) << " J at the end)";
