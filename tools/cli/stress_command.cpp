@@ -269,7 +269,9 @@ Command addStressCommand(CLI::App& app) {
   auto options = std::make_shared<StressOptions>();
   options->catalogue = std::string(SURGE_SCENE_DIR) + "/stress/catalogue.json";
   CLI::App* stress = app.add_subcommand("stress", "Run the stability catalogue; print a table of figures and pass/fail");
-  stress->add_flag("--all", options->all, "Every case (default: the quick ones, a few seconds)");
+  auto* all = stress->add_flag("--all", options->all, "Every case (default: the quick ones, a few seconds)");
+  // The default, named for scripts that want to say so.
+  stress->add_flag("--quick", options->quick, "The quick cases (the default; part of ctest, label stress)")->excludes(all);
   stress->add_option("--case", options->only, "Only this case");
   stress->add_option("--catalogue", options->catalogue, "The catalogue file")->capture_default_str();
   stress->add_option("--json", options->json, "Also write the results as JSON to this file");

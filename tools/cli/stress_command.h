@@ -26,6 +26,7 @@ namespace surge::cli {
 struct StressOptions {
   std::string catalogue;  ///< The catalogue file (its scenes are relative to its folder).
   bool all = false;       ///< Every case; otherwise the quick ones.
+  bool quick = false;     ///< The quick ones: the default, for scripts that say so.
   std::string only;       ///< One case by name (quick or not).
   std::string json;       ///< Also write the results here.
 };
