@@ -3,13 +3,16 @@
 
 #include "surge/particle_system.h"
 
-#include "surge/limits.h"
-
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "shape_fill.h"
+#include "surge/limits.h"
 #include "system_state.h"
 
 namespace surge {
@@ -28,6 +31,18 @@ namespace {
 void checkFlags(std::uint32_t flags, const char* where) {
   if ((flags & ~kAllParticleFlags) != 0)
     fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
+  static constexpr std::pair<std::uint32_t, const char*> kUnsupported[] = {
+      {kDestructionListenerParticle, "kDestructionListenerParticle (destruction events)"},
+      {kBarrierParticle, "kBarrierParticle (barriers)"},
+      {kReactiveParticle, "kReactiveParticle (reactive pairs and triads)"},
+      {kParticleContactListenerParticle, "kParticleContactListenerParticle (particle contact events)"},
+      {kParticleContactFilterParticle, "kParticleContactFilterParticle (particle contact filters)"}};
+  static_assert(std::size(kUnsupported) == static_cast<std::size_t>(std::popcount(kUnsupportedParticleFlags)));
+  for (const auto& [flag, name] : kUnsupported) {
+    if (flags & flag)
+      fail(ErrorCode::kInvalidArgument, std::string(where) + ": " + name +
+                                            " is not implemented; the particle would act as plain water");
+  }
 }
 
 void checkLifetime(float lifetime, const char* where) {
@@ -441,6 +456,96 @@ std::vector<ParticleHandle> ParticleSystem::groupParticles(GroupHandle group) co
   return handles;
 }
 
+namespace {
+
+float particleMassOf(const ParticleSystemDef& def) {
+  const float stride = 0.75f * 2.0f * def.radius;
+  return def.density * stride * stride;
+}
+
+// Finite, and per particle within the bound, in double (a finite float product can overflow).
+void checkShare(Vec2 value, std::size_t sharers, float mass, double bound, const char* what, const char* rule) {
+  const double perParticle = std::hypot(double{value.x}, double{value.y}) / (double(sharers) * mass);
+  if (!isFinite(value) || perParticle > bound) fail(ErrorCode::kInvalidArgument, std::string(what) + rule);
+}
+
+constexpr const char* kForceRule = " must be finite, and at most kMaxAcceleration (1e8 m/s^2) x mass per particle";
+constexpr const char* kImpulseRule = " must be finite, and at most kMaxSpeed (1e8 m/s) x mass per particle";
+
+// The indices of the movable particles among `handles` (all checked before any is used).
+std::vector<std::uint32_t> movableIndices(const SystemState& s, std::span<const ParticleHandle> handles) {
+  std::vector<std::uint32_t> indices;
+  indices.reserve(handles.size());
+  for (const ParticleHandle h : handles) {
+    const std::uint32_t i = findParticle(s, h);
+    if (!(s.particles.flags[i] & kWallParticle)) indices.push_back(i);
+  }
+  return indices;
+}
+
+void addForces(SystemState& s, std::span<const std::uint32_t> indices, Vec2 force) {
+  if (indices.empty()) return;
+  const float share = 1.0f / static_cast<float>(indices.size());
+  for (const std::uint32_t i : indices) {
+    const std::uint32_t slot = s.particles.slot[i];
+    s.pendingForces.push_back({slot, s.particleHandles.generation(slot), {force.x * share, force.y * share}});
+  }
+}
+
+void addImpulses(SystemState& s, std::span<const std::uint32_t> indices, Vec2 impulse) {
+  if (indices.empty()) return;
+  const float perMass = 1.0f / (static_cast<float>(indices.size()) * particleMassOf(s.def));
+  for (const std::uint32_t i : indices) {
+    s.particles.velocityX[i] += impulse.x * perMass;
+    s.particles.velocityY[i] += impulse.y * perMass;
+  }
+}
+
+}  // namespace
+
+void ParticleSystem::applyForce(ParticleHandle particle, Vec2 force) { applyForce(std::span(&particle, 1), force); }
+
+void ParticleSystem::applyForce(std::span<const ParticleHandle> particles, Vec2 force) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  const std::vector<std::uint32_t> indices = movableIndices(s, particles);
+  checkShare(force, std::max<std::size_t>(indices.size(), 1), particleMassOf(s.def), kMaxAcceleration, "applyForce: force",
+             kForceRule);
+  addForces(s, indices, force);
+}
+
+void ParticleSystem::applyForce(GroupHandle group, Vec2 force) {
+  checkNotStepping(*state_);
+  const std::vector<ParticleHandle> members = groupParticles(group);
+  applyForce(std::span<const ParticleHandle>(members), force);
+}
+
+void ParticleSystem::applyLinearImpulse(ParticleHandle particle, Vec2 impulse) {
+  applyLinearImpulse(std::span(&particle, 1), impulse);
+}
+
+void ParticleSystem::applyLinearImpulse(std::span<const ParticleHandle> particles, Vec2 impulse) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  const std::vector<std::uint32_t> indices = movableIndices(s, particles);
+  checkShare(impulse, std::max<std::size_t>(indices.size(), 1), particleMassOf(s.def), kMaxSpeed,
+             "applyLinearImpulse: impulse", kImpulseRule);
+  addImpulses(s, indices, impulse);
+}
+
+void ParticleSystem::applyLinearImpulse(GroupHandle group, Vec2 impulse) {
+  checkNotStepping(*state_);
+  const std::vector<ParticleHandle> members = groupParticles(group);
+  applyLinearImpulse(std::span<const ParticleHandle>(members), impulse);
+}
+
+void ParticleSystem::setPaused(bool paused) {
+  checkNotStepping(*state_);
+  state_->paused = paused;
+}
+
+bool ParticleSystem::paused() const { return state_->paused; }
+
 ParticleSystem::ContactList ParticleSystem::contacts() const {
   ContactList list;
   const SystemState& s = *state_;
@@ -473,7 +578,7 @@ void ParticleSystem::step(float timeStep, std::int32_t particleIterations) {
     fail(ErrorCode::kInvalidArgument, "step: timeStep must be 0 or within [1e-6, 1e3] s (kMinTimeStep, kMaxTimeStep)");
   if (particleIterations < 0 || particleIterations > 1024)
     fail(ErrorCode::kInvalidArgument, "step: particleIterations must be in [0, 1024]");
-  if (timeStep == 0.0f) return;  // LiquidFun: a zero step does nothing.
+  if (timeStep == 0.0f || s.paused) return;  // LiquidFun: a zero step or a paused system does nothing.
   const std::int32_t iterations = particleIterations > 0
                                       ? particleIterations
                                       : recommendedParticleIterations(s.def.gravity, s.def.radius, timeStep);

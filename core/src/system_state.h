@@ -112,6 +112,12 @@ struct WorkerScratch {
   std::vector<AlignedArray<float>> solve;      // Pressure impulses of a tile.
 };
 
+/// A force given by ParticleSystem::applyForce, acting during the next step.
+struct PendingForce {
+  std::uint32_t slot, generation;  // The particle's handle: stable across reorders.
+  Vec2 force;
+};
+
 struct SystemState {
   explicit SystemState(const ParticleSystemDef& d);
 
@@ -169,9 +175,13 @@ struct SystemState {
   CoupledBodies bodies;
   BodyContacts bodyContacts;
 
+  // applyForce calls since the last step, in call order (the externalForces stage).
+  std::vector<PendingForce> pendingForces;
+
   StepProfile profile;
   double time = 0.0;
   bool stepping = false;
+  bool paused = false;  // setPaused: step() does nothing.
 };
 
 /// The one place that answers "what becomes stale when X changes": invalidates every cache

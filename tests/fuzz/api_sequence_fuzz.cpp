@@ -81,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<GroupHandle> groups;
   for (int call = 0; call < 48 && in.remaining_bytes() > 0; ++call) {
     try {
-      switch (in.ConsumeIntegralInRange(0, 14)) {
+      switch (in.ConsumeIntegralInRange(0, 18)) {
         case 0: {
           ParticleDef p;
           p.position = anyVec(in), p.velocity = anyVec(in);
@@ -122,6 +122,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         case 11: system.destroyParticlesInShape(anyShape(in), Transform{anyVec(in), anyFloat(in)}); break;
         case 12: system.setPosition(anyParticle(in, particles), anyVec(in)); break;
         case 13: system.setGravityScale(anyFloat(in)); break;
+        case 14: system.applyForce(anyParticle(in, particles), anyVec(in)); break;
+        case 15: system.applyLinearImpulse(anyParticle(in, particles), anyVec(in)); break;
+        case 16: system.applyForce(anyGroup(in, groups), anyVec(in)); break;
+        case 17: system.setPaused(in.ConsumeBool()); break;
         default: system.setVelocity(anyParticle(in, particles), anyVec(in)); break;
       }
     } catch (const Error&) {

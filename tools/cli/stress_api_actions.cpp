@@ -94,6 +94,8 @@ void nanEverywhere(scenes::LoadedScene& scene, long step, ApiActionTally& tally)
   expectRefused(tally, "Shape::circle", kAnyCode, [&] { p.createGroup(groupAt(Shape::circle({}, bad), inAir(0.5f, 0.5f))); });
   expectRefused(tally, "setPosition", invalid, [&] { p.setPosition(live, {bad, 0.0f}); });
   expectRefused(tally, "setVelocity", invalid, [&] { p.setVelocity(live, {0.0f, bad}); });
+  expectRefused(tally, "applyForce", invalid, [&] { p.applyForce(live, {bad, 0.0f}); });
+  expectRefused(tally, "applyLinearImpulse", invalid, [&] { p.applyLinearImpulse(live, {0.0f, bad}); });
   expectRefused(tally, "setGravity", invalid, [&] { p.setGravity({0.0f, bad}); });
   expectRefused(tally, "setGravityScale", invalid, [&] { p.setGravityScale(bad); });
   expectRefused(tally, "setRadius", invalid, [&] { p.setRadius(bad); });

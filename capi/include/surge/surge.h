@@ -178,7 +178,9 @@ typedef struct surge_fixture_id {
 
 /* ==== Flags ============================================================================== */
 
-/* Particle flags (LiquidFun's bit values). A particle with no flag is water. */
+/* Particle flags (LiquidFun's bit values). A particle with no flag is water. The flags marked
+ * "not implemented" are refused (SURGE_ERROR_INVALID_ARGUMENT, naming the flag) rather than
+ * accepted as plain water. */
 #define SURGE_PARTICLE_WATER 0u
 #define SURGE_PARTICLE_ZOMBIE (1u << 1) /**< Removed at the start of the next step. */
 #define SURGE_PARTICLE_WALL (1u << 2)   /**< Never moves (zero velocity, infinite mass). */
@@ -188,17 +190,17 @@ typedef struct surge_fixture_id {
 #define SURGE_PARTICLE_POWDER (1u << 6)
 #define SURGE_PARTICLE_TENSILE (1u << 7)
 #define SURGE_PARTICLE_COLOR_MIXING (1u << 8)
-#define SURGE_PARTICLE_DESTRUCTION_LISTENER (1u << 9)
-#define SURGE_PARTICLE_BARRIER (1u << 10)
+#define SURGE_PARTICLE_DESTRUCTION_LISTENER (1u << 9) /**< Not implemented: refused. */
+#define SURGE_PARTICLE_BARRIER (1u << 10) /**< Not implemented: refused. */
 #define SURGE_PARTICLE_STATIC_PRESSURE (1u << 11)
-#define SURGE_PARTICLE_REACTIVE (1u << 12)
+#define SURGE_PARTICLE_REACTIVE (1u << 12) /**< Not implemented: refused. */
 #define SURGE_PARTICLE_REPULSIVE (1u << 13)
 /** Reports begin/end contacts with fixtures (surge_world_get_contact_events). */
 #define SURGE_PARTICLE_FIXTURE_CONTACT_LISTENER (1u << 14)
-#define SURGE_PARTICLE_PARTICLE_CONTACT_LISTENER (1u << 15)
+#define SURGE_PARTICLE_PARTICLE_CONTACT_LISTENER (1u << 15) /**< Not implemented: refused. */
 /** Asks surge_world_def.fixture_filter whether to touch each fixture. */
 #define SURGE_PARTICLE_FIXTURE_CONTACT_FILTER (1u << 16)
-#define SURGE_PARTICLE_PARTICLE_CONTACT_FILTER (1u << 17)
+#define SURGE_PARTICLE_PARTICLE_CONTACT_FILTER (1u << 17) /**< Not implemented: refused. */
 
 /* Particle group flags. */
 #define SURGE_GROUP_SOLID (1u << 0)

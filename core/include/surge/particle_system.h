@@ -149,10 +149,32 @@ class SURGE_API ParticleSystem {
   };
   TriadView triads() const;
 
+  // ---- Forces and impulses ---------------------------------------------------------------
+  // A particle's mass is density x (0.75 diameter)^2 (LiquidFun's); wall particles are
+  // infinitely massive, so forces and impulses leave them still. Values must be finite; a
+  // force above kMaxAcceleration x mass or an impulse above kMaxSpeed x mass (per particle,
+  // surge/limits.h) is refused (kInvalidArgument); stale handles are kInvalidHandle.
+  /// Acts during the next step: the velocity changes by force x dt / mass at its start, so
+  /// momentum changes by exactly force x dt (LiquidFun spreads it over the first substep
+  /// only). Forces add up until that step; one on a particle destroyed before it is dropped.
+  void applyForce(ParticleHandle particle, Vec2 force);
+  /// `force` shared equally among the particles (LiquidFun's range form), e.g. a group's.
+  void applyForce(std::span<const ParticleHandle> particles, Vec2 force);
+  void applyForce(GroupHandle group, Vec2 force);
+  /// Changes the velocity now by impulse / mass: momentum changes by exactly `impulse`.
+  void applyLinearImpulse(ParticleHandle particle, Vec2 impulse);
+  /// `impulse` shared equally: every particle's velocity changes by impulse / total mass.
+  void applyLinearImpulse(std::span<const ParticleHandle> particles, Vec2 impulse);
+  void applyLinearImpulse(GroupHandle group, Vec2 impulse);
+
   // ---- Stepping -------------------------------------------------------------------------
   /// Advances by `timeStep` seconds in `particleIterations` substeps (0: LiquidFun's
-  /// recommended count). Throws kInvalidArgument for a non-finite or negative step.
+  /// recommended count). Throws kInvalidArgument for a non-finite or negative step. A
+  /// paused system checks the arguments and does nothing else (its time stands still too).
   void step(float timeStep, std::int32_t particleIterations = 0);
+  /// LiquidFun's pause: while paused, step() costs nothing and changes nothing.
+  void setPaused(bool paused);
+  bool paused() const;
   /// Figures of the last step.
   const StepProfile& profile() const;
 

@@ -17,7 +17,10 @@ inline constexpr std::uint32_t kFeatureBodies = 1u << 30;
 inline constexpr std::uint32_t kFeatureSolidGroups = 1u << 29;
 /// Pseudo-flag: some group is rigid.
 inline constexpr std::uint32_t kFeatureRigidGroups = 1u << 28;
-static_assert((kAllParticleFlags & (kFeatureLifetime | kFeatureBodies | kFeatureSolidGroups | kFeatureRigidGroups)) == 0,
+/// Pseudo-flag: applyForce was called since the last step.
+inline constexpr std::uint32_t kFeatureForces = 1u << 27;
+static_assert((kAllParticleFlags &
+               (kFeatureLifetime | kFeatureBodies | kFeatureSolidGroups | kFeatureRigidGroups | kFeatureForces)) == 0,
               "pseudo-flags must not collide with particle flags");
 
 /// Stages that read particles' group ids in a substep: with any of these the group ids

@@ -1,4 +1,5 @@
-// Lifecycle, once per step before the substeps: lifetimes run down, zombies are removed.
+// Lifecycle, once per step before the substeps: forces applied since the last step act,
+// lifetimes run down, zombies are removed.
 
 #include <cmath>
 
@@ -6,6 +7,23 @@
 #include "stage_table.h"
 
 namespace surge::detail {
+
+// The whole step's impulse at its start, F dt / m, so a force changes momentum by exactly
+// F dt (LiquidFun applies F dt / iterations, in the first substep). In call order, so the
+// sums do not depend on the thread count; forces on particles destroyed since are dropped.
+bool stageExternalForces(SystemState& s) {
+  ParticleStore& p = s.particles;
+  const float stride = 0.75f * 2.0f * s.def.radius;
+  const float velocityPerForce = s.timeStep / (s.def.density * stride * stride);
+  for (const PendingForce& f : s.pendingForces) {
+    const std::uint32_t i = s.particleHandles.find(f.slot, f.generation);
+    if (i == kNoIndex || (p.flags[i] & kWallParticle)) continue;
+    p.velocityX[i] += velocityPerForce * f.force.x;
+    p.velocityY[i] += velocityPerForce * f.force.y;
+  }
+  s.pendingForces.clear();
+  return true;
+}
 
 bool stageLifetimes(SystemState& s) {
   ParticleStore& p = s.particles;

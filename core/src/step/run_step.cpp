@@ -62,6 +62,7 @@ std::uint32_t collectFeatures(SystemState& s) {
   std::uint32_t features = sums.any;
   if (s.finiteLifetimeCount > 0 && s.def.destroyByAge) features |= kFeatureLifetime;
   if (s.coupling != nullptr) features |= kFeatureBodies;
+  if (!s.pendingForces.empty()) features |= kFeatureForces;
   for (const GroupRecord& group : s.groups) {
     if (!group.alive) continue;
     if (group.groupFlags & kSolidParticleGroup) features |= kFeatureSolidGroups;

@@ -9,6 +9,7 @@ namespace {
 
 // Names of the features a stage can need, as the doc writes them.
 constexpr std::pair<std::uint32_t, std::string_view> kFeatureNames[] = {
+    {kFeatureForces, "forces"},
     {kFeatureLifetime, "lifetimes"},
     {kFeatureBodies, "bodies"},
     {kFeatureSolidGroups, "solid groups"},

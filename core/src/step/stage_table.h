@@ -73,6 +73,7 @@ struct StageSpec {
 };
 
 // Lifecycle (lifecycle_stages.cpp).
+bool stageExternalForces(SystemState& s);
 bool stageLifetimes(SystemState& s);
 bool stageZombies(SystemState& s);
 // Sort and reorder (sort_stages.cpp).
@@ -122,7 +123,11 @@ inline constexpr std::uint32_t kEverythingPerParticle = data::kPositions | data:
 // Material stages run in LiquidFun's order, each changing velocities in place.
 // clang-format off
 inline constexpr StageSpec kStages[] = {
-    {"lifetimes", stageLifetimes, Phase::kStepStart, kFeatureLifetime, {},
+    {"externalForces", stageExternalForces, Phase::kStepStart, kFeatureForces, {},
+     /* reads */ data::kHandles | data::kFlags,
+     /* writes */ data::kVelocities,
+     "serial, in call order"},
+    {"lifetimes", stageLifetimes, Phase::kStepStart, kFeatureLifetime, {"externalForces"},
      /* reads */ data::kColdArrays,
      /* writes */ data::kColdArrays | data::kFlags,
      "fixed chunks"},
