@@ -7,6 +7,9 @@ SystemState::SystemState(const ParticleSystemDef& d) : def(d), executor(d.thread
 }
 
 void invalidateCaches(SystemState& s, Change change) {
+  if (change == Change::kParticlesAdded || change == Change::kParticlesRemoved || change == Change::kPositionsSet ||
+      change == Change::kSettingsSet)
+    ++s.positionsVersion;  // The queries' grid (a radius change resizes its cells).
   switch (change) {
     case Change::kParticlesAdded:
       // The new particles have no sorted key yet, and any of them may be a wall.

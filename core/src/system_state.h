@@ -13,6 +13,7 @@
 #include "kernels/kernel_table.h"
 #include "material_forces.h"
 #include "pairs_triads.h"
+#include "query_index.h"
 #include "particle_store.h"
 #include "resort.h"
 #include "rigid_groups.h"
@@ -174,6 +175,11 @@ struct SystemState {
   BodyCoupling* coupling = nullptr;
   CoupledBodies bodies;
   BodyContacts bodyContacts;
+
+  // Bumped whenever positions change (invalidateCaches, every step); the queries' grid is
+  // rebuilt when it no longer matches.
+  std::uint64_t positionsVersion = 0;
+  QueryIndex queryIndex;
 
   // applyForce calls since the last step, in call order (the externalForces stage).
   std::vector<PendingForce> pendingForces;

@@ -12,7 +12,9 @@
 /// on `threadCount` threads; results are bit-identical for any thread count.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -148,6 +150,33 @@ class SURGE_API ParticleSystem {
     std::span<const float> strength;
   };
   TriadView triads() const;
+
+  // ---- Queries -----------------------------------------------------------------------------
+  // Between steps (kInvalidState during one). They search a grid of the current positions,
+  // built on the first query after the positions changed, so a query visits the cells it
+  // overlaps, not every particle. Indices are those of positionX() and the other arrays.
+  /// The box of every particle centre grown by a diameter (LiquidFun's ComputeAABB); with no
+  /// particles, lower = +inf and upper = -inf.
+  Aabb computeAabb() const;
+  /// The particles whose centre lies strictly inside `box` (LiquidFun's rule), in the grid's
+  /// order; `visit` returns false to stop. A non-finite box is kInvalidArgument.
+  void queryAabb(const Aabb& box, const std::function<bool(std::uint32_t index)>& visit) const;
+  /// The same, as ascending indices.
+  std::vector<std::uint32_t> queryAabb(const Aabb& box) const;
+  /// The particles whose centre lies in `shape` placed by `xf` (shapeContains with its
+  /// default tolerance), ascending.
+  std::vector<std::uint32_t> queryShape(const Shape& shape, const Transform& xf) const;
+  struct RayHit {
+    std::uint32_t index = 0;
+    Vec2 point;            ///< Where the segment first comes within a diameter of the centre.
+    Vec2 normal;           ///< Unit, from the centre to `point`.
+    float fraction = 0.0f; ///< Of the segment, in [0, 1].
+  };
+  /// Every particle the segment from `from` to `to` passes within a diameter of (LiquidFun's
+  /// rule; one whose reach holds `from` is not hit), by fraction, then index.
+  std::vector<RayHit> rayCast(Vec2 from, Vec2 to) const;
+  /// The first of rayCast's hits, if any.
+  std::optional<RayHit> rayCastClosest(Vec2 from, Vec2 to) const;
 
   // ---- Forces and impulses ---------------------------------------------------------------
   // A particle's mass is density x (0.75 diameter)^2 (LiquidFun's); wall particles are

@@ -150,6 +150,7 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     runPhase(s, Phase::kStepEnd);
   });
   s.time += timeStep;
+  ++s.positionsVersion;
   s.profile.particleCount = static_cast<std::uint32_t>(s.particles.size());
   s.profile.totalMilliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
