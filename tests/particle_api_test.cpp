@@ -708,15 +708,16 @@ TEST(ParticleApi, UnsupportedFlagsAreRefusedByName) {
   ParticleSystem& s = p.system;
   const std::uint32_t count = s.particleCount();
   const std::pair<std::uint32_t, const char*> flags[] = {
-      {kDestructionListenerParticle, "kDestructionListenerParticle"},
       {kBarrierParticle, "kBarrierParticle"},
       {kReactiveParticle, "kReactiveParticle"},
       {kParticleContactListenerParticle, "kParticleContactListenerParticle"},
       {kParticleContactFilterParticle, "kParticleContactFilterParticle"}};
   std::uint32_t named = 0;
-  for (const auto& [flag, name] : flags) {
+  for (const auto& entry : flags) {
+    const std::uint32_t flag = entry.first;  // Named, not bound: lambdas capture these.
+    const char* name = entry.second;
     named |= flag;
-    auto expectNamed = [&, name = name](auto&& call) {
+    auto expectNamed = [&](auto&& call) {
       try {
         call();
         ADD_FAILURE() << name << " accepted";

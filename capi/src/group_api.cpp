@@ -115,6 +115,20 @@ surge_status surge_group_get_info(surge_world_id world, surge_group_id group, su
   });
 }
 
+surge_status surge_group_apply_force(surge_world_id world, surge_group_id group, surge_vec2 force) {
+  return guard("surge_group_apply_force", [&] {
+    ParticleSystem& system = changeable(world).particles();
+    system.applyForce(requireGroup(system, group), toSurge(force));
+  });
+}
+
+surge_status surge_group_apply_linear_impulse(surge_world_id world, surge_group_id group, surge_vec2 impulse) {
+  return guard("surge_group_apply_linear_impulse", [&] {
+    ParticleSystem& system = changeable(world).particles();
+    system.applyLinearImpulse(requireGroup(system, group), toSurge(impulse));
+  });
+}
+
 surge_status surge_group_get_particles(surge_world_id world, surge_group_id group, surge_particle_id* out,
                                        uint32_t capacity, uint32_t* count) {
   return guard("surge_group_get_particles", [&] {

@@ -198,6 +198,20 @@ surge_status surge_particle_set_velocity(surge_world_id world, surge_particle_id
   });
 }
 
+surge_status surge_particle_apply_force(surge_world_id world, surge_particle_id particle, surge_vec2 force) {
+  return guard("surge_particle_apply_force", [&] {
+    ParticleSystem& system = changeable(world).particles();
+    system.applyForce(requireParticle(system, particle), capi::toSurge(force));
+  });
+}
+
+surge_status surge_particle_apply_linear_impulse(surge_world_id world, surge_particle_id particle, surge_vec2 impulse) {
+  return guard("surge_particle_apply_linear_impulse", [&] {
+    ParticleSystem& system = changeable(world).particles();
+    system.applyLinearImpulse(requireParticle(system, particle), capi::toSurge(impulse));
+  });
+}
+
 surge_status surge_particle_get_flags(surge_world_id world, surge_particle_id particle, uint32_t* out) {
   return guard("surge_particle_get_flags", [&] {
     const ParticleSystem& system = readable(world).particles();

@@ -63,6 +63,20 @@ surge_status surge_world_get_contact_events(surge_world_id world, surge_contact_
   });
 }
 
+surge_status surge_world_take_destruction_events(surge_world_id world, const surge_destruction_event** events,
+                                                uint32_t* count) {
+  return guard("surge_world_take_destruction_events", [&] {
+    World& w = changeable(world);
+    requirePointer(events, "events");
+    requirePointer(count, "count");
+    w.destructionEvents.clear();
+    for (const ParticleSystem::DestructionEvent& e : w.particles().takeDestructionEvents())
+      w.destructionEvents.push_back({capi::toC(e.particle), e.userData, {e.position.x, e.position.y}});
+    *events = w.destructionEvents.empty() ? nullptr : w.destructionEvents.data();
+    *count = static_cast<uint32_t>(w.destructionEvents.size());
+  });
+}
+
 surge_status surge_world_query_particles(surge_world_id world, surge_aabb aabb, surge_particle_query_fn* fn,
                                          void* context) {
   return guard("surge_world_query_particles", [&] {

@@ -90,6 +90,7 @@ struct World {
 
   // Contact events: collected during a step, published when it succeeds.
   std::vector<surge_contact_event> beginEvents, endEvents;
+  std::vector<surge_destruction_event> destructionEvents;  // The last surge_world_take_destruction_events.
   std::vector<surge_contact_event> pendingBegin, pendingEnd;
 
   ParticleSystem::ContactList contacts;  ///< Held for surge_world_get_particle_contacts.

@@ -198,6 +198,14 @@ surge_status surge_world_set_gravity(surge_world_id world, surge_vec2 gravity) {
   });
 }
 
+surge_status surge_world_set_particles_paused(surge_world_id world, bool paused) {
+  return guard("surge_world_set_particles_paused", [&] { changeable(world).particles().setPaused(paused); });
+}
+
+surge_status surge_world_get_particles_paused(surge_world_id world, bool* out) {
+  return guard("surge_world_get_particles_paused", [&] { capi::out(out) = readable(world).particles().paused(); });
+}
+
 surge_status surge_world_get_gravity(surge_world_id world, surge_vec2* out) {
   return guard("surge_world_get_gravity", [&] { capi::out(out) = capi::toC(readable(world).box2d().GetGravity()); });
 }

@@ -629,3 +629,77 @@ TEST(CApi, GroupsOfEveryShape) {
 
 }  // namespace
 }  // namespace surge::capi_test
+
+namespace surge::capi_test {
+namespace {
+
+// The C forms of applyForce, applyLinearImpulse and pause reach the C++ ones
+// (tests/forces_test.cpp checks their figures); paused particles stand still while the
+// bodies go on.
+TEST(CApi, ForcesImpulsesAndPauseMatchTheCppApi) {
+  TestWorld tw;
+  surge_vec2 before{};
+  SURGE_OK_OR_FAIL(surge_particle_get_velocity(tw.world, tw.particle, &before));
+  SURGE_OK_OR_FAIL(surge_particle_apply_linear_impulse(tw.world, tw.particle, {0.001f, 0.0f}));
+  surge_vec2 after{};
+  SURGE_OK_OR_FAIL(surge_particle_get_velocity(tw.world, tw.particle, &after));
+  surge_particle_system_def def{};
+  SURGE_OK_OR_FAIL(surge_world_get_particle_system_def(tw.world, &def));
+  const float stride = 0.75f * 2.0f * def.radius;
+  const float mass = def.density * stride * stride;
+  EXPECT_FLOAT_EQ(after.x - before.x, 0.001f / mass);
+  SURGE_OK_OR_FAIL(surge_particle_apply_force(tw.world, tw.particle, {1.0f, 0.0f}));
+  SURGE_OK_OR_FAIL(surge_group_apply_force(tw.world, tw.water, {0.0f, 2.0f}));
+  SURGE_OK_OR_FAIL(surge_group_apply_linear_impulse(tw.world, tw.water, {0.0f, 0.01f}));
+  EXPECT_EQ(surge_particle_apply_force(tw.world, tw.particle, {NAN, 0.0f}), SURGE_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(surge_group_apply_force(tw.world, surge_group_id{999, 3}, {1.0f, 0.0f}), SURGE_ERROR_INVALID_HANDLE);
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  bool paused = true;
+  SURGE_OK_OR_FAIL(surge_world_get_particles_paused(tw.world, &paused));
+  EXPECT_FALSE(paused);
+  SURGE_OK_OR_FAIL(surge_world_set_particles_paused(tw.world, true));
+  SURGE_OK_OR_FAIL(surge_world_get_particles_paused(tw.world, &paused));
+  EXPECT_TRUE(paused);
+  surge_vec2 still{}, stillAfter{};
+  SURGE_OK_OR_FAIL(surge_particle_get_position(tw.world, tw.particle, &still));
+  surge_vec2 boxBefore{}, boxAfter{};
+  SURGE_OK_OR_FAIL(surge_body_get_world_center(tw.world, tw.box, &boxBefore));
+  for (int k = 0; k < 10; ++k) SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  SURGE_OK_OR_FAIL(surge_particle_get_position(tw.world, tw.particle, &stillAfter));
+  SURGE_OK_OR_FAIL(surge_body_get_world_center(tw.world, tw.box, &boxAfter));
+  EXPECT_TRUE(still == stillAfter) << "paused particles stand still";
+  EXPECT_FALSE(boxBefore == boxAfter) << "the bodies go on";
+}
+
+}  // namespace
+}  // namespace surge::capi_test
+
+namespace surge::capi_test {
+namespace {
+
+TEST(CApi, DestructionEventsReportListenedParticlesOnce) {
+  TestWorld tw;
+  surge_particle_def def = surge_default_particle_def();
+  def.flags = SURGE_PARTICLE_DESTRUCTION_LISTENER;
+  def.position = {0.3f, 2.0f};
+  def.user_data = 42;
+  surge_particle_id p{};
+  SURGE_OK_OR_FAIL(surge_particle_create(tw.world, &def, &p));
+  SURGE_OK_OR_FAIL(surge_particle_destroy(tw.world, p));
+  SURGE_OK_OR_FAIL(surge_particle_destroy(tw.world, tw.particle));  // Not listened to.
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  const surge_destruction_event* events = nullptr;
+  uint32_t count = 0;
+  SURGE_OK_OR_FAIL(surge_world_take_destruction_events(tw.world, &events, &count));
+  ASSERT_EQ(count, 1u);
+  EXPECT_EQ(events[0].particle.slot, p.slot);
+  EXPECT_EQ(events[0].user_data, 42u);
+  EXPECT_EQ(events[0].position.x, 0.3f);
+  SURGE_OK_OR_FAIL(surge_world_take_destruction_events(tw.world, &events, &count));
+  EXPECT_EQ(count, 0u);
+  EXPECT_EQ(events, nullptr);
+  EXPECT_EQ(surge_world_take_destruction_events(tw.world, nullptr, &count), SURGE_ERROR_INVALID_ARGUMENT);
+}
+
+}  // namespace
+}  // namespace surge::capi_test

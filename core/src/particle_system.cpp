@@ -32,7 +32,6 @@ void checkFlags(std::uint32_t flags, const char* where) {
   if ((flags & ~kAllParticleFlags) != 0)
     fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
   static constexpr std::pair<std::uint32_t, const char*> kUnsupported[] = {
-      {kDestructionListenerParticle, "kDestructionListenerParticle (destruction events)"},
       {kBarrierParticle, "kBarrierParticle (barriers)"},
       {kReactiveParticle, "kReactiveParticle (reactive pairs and triads)"},
       {kParticleContactListenerParticle, "kParticleContactListenerParticle (particle contact events)"},
@@ -152,6 +151,10 @@ std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep
   for (std::size_t i = 0; i < keep.size(); ++i) {
     if (keep[i]) continue;
     ++removed;
+    if (p.flags[i] & kDestructionListenerParticle) {
+      const ParticleHandle gone{p.slot[i], s.particleHandles.generation(p.slot[i])};
+      s.destructionEvents.push_back({gone, p.userData[i], {p.positionX[i], p.positionY[i]}});
+    }
     s.particleHandles.release(p.slot[i]);
     if (std::isfinite(p.lifetime[i])) --s.finiteLifetimeCount;
     groupsTouched |= p.group[i] != kNoGroup;
@@ -446,6 +449,11 @@ ParticleGroupInfo ParticleSystem::groupInfo(GroupHandle group) const {
   info.linearVelocity = {static_cast<float>(cvx), static_cast<float>(cvy)};
   info.angularVelocity = unitInertia > 0 ? static_cast<float>(unitMomentum / unitInertia) : 0.0f;
   return info;
+}
+
+std::vector<ParticleSystem::DestructionEvent> ParticleSystem::takeDestructionEvents() {
+  checkNotStepping(*state_);
+  return std::exchange(state_->destructionEvents, {});
 }
 
 std::vector<ParticleHandle> ParticleSystem::groupParticles(GroupHandle group) const {

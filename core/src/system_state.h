@@ -23,6 +23,7 @@
 #include "surge/parallel/executor.h"
 #include "surge/parallel/job_graph.h"
 #include "surge/parallel/radix_sort.h"
+#include "surge/particle_system.h"
 #include "surge/particle_system_def.h"
 #include "surge/simd/wide.h"
 #include "surge/step_profile.h"
@@ -180,6 +181,10 @@ struct SystemState {
   // rebuilt when it no longer matches.
   std::uint64_t positionsVersion = 0;
   QueryIndex queryIndex;
+
+  // Particles with kDestructionListenerParticle removed since takeDestructionEvents, in the
+  // order removeParticles removed them.
+  std::vector<ParticleSystem::DestructionEvent> destructionEvents;
 
   // applyForce calls since the last step, in call order (the externalForces stage).
   std::vector<PendingForce> pendingForces;

@@ -190,7 +190,7 @@ typedef struct surge_fixture_id {
 #define SURGE_PARTICLE_POWDER (1u << 6)
 #define SURGE_PARTICLE_TENSILE (1u << 7)
 #define SURGE_PARTICLE_COLOR_MIXING (1u << 8)
-#define SURGE_PARTICLE_DESTRUCTION_LISTENER (1u << 9) /**< Not implemented: refused. */
+#define SURGE_PARTICLE_DESTRUCTION_LISTENER (1u << 9) /**< Reported when destroyed (C++ takeDestructionEvents). */
 #define SURGE_PARTICLE_BARRIER (1u << 10) /**< Not implemented: refused. */
 #define SURGE_PARTICLE_STATIC_PRESSURE (1u << 11)
 #define SURGE_PARTICLE_REACTIVE (1u << 12) /**< Not implemented: refused. */
@@ -326,6 +326,11 @@ SURGE_API bool surge_world_is_valid(surge_world_id world);
  *  cannot be coupled to) nothing has moved. Errors: INVALID_HANDLE, INVALID_ARGUMENT,
  *  INVALID_STATE (during its step or a query callback). */
 SURGE_API surge_status surge_world_step(surge_world_id world, float time_step);
+
+/** Pauses the particles (LiquidFun's SetPaused): while paused, surge_world_step steps the
+ *  bodies only, and the particles neither move nor touch them. */
+SURGE_API surge_status surge_world_set_particles_paused(surge_world_id world, bool paused);
+SURGE_API surge_status surge_world_get_particles_paused(surge_world_id world, bool* out);
 
 /** Gravity for bodies and particles (m/s^2, finite). */
 SURGE_API surge_status surge_world_set_gravity(surge_world_id world, surge_vec2 gravity);
@@ -503,6 +508,14 @@ SURGE_API surge_status surge_particle_get_velocity(surge_world_id world, surge_p
 /** Sets a particle's velocity (m/s, finite). */
 SURGE_API surge_status surge_particle_set_velocity(surge_world_id world, surge_particle_id particle,
                                                    surge_vec2 velocity);
+/** A force (N, finite) on the particle during the next step: its velocity changes by
+ *  force x dt / mass at the step's start (mass: density x (0.75 diameter)^2; walls do not
+ *  move). Forces add up until that step. Beyond SURGE_MAX_ACCELERATION x mass: refused. */
+SURGE_API surge_status surge_particle_apply_force(surge_world_id world, surge_particle_id particle, surge_vec2 force);
+/** Changes the particle's velocity now by impulse / mass (N s, finite; beyond
+ *  SURGE_MAX_SPEED x mass: refused). */
+SURGE_API surge_status surge_particle_apply_linear_impulse(surge_world_id world, surge_particle_id particle,
+                                                           surge_vec2 impulse);
 /** A particle's SURGE_PARTICLE_* flags (SURGE_PARTICLE_ZOMBIE once destroyed, until the next step). */
 SURGE_API surge_status surge_particle_get_flags(surge_world_id world, surge_particle_id particle, uint32_t* out);
 /** Replaces a particle's flags. Errors: INVALID_ARGUMENT for unknown bits. */
@@ -648,6 +661,11 @@ typedef struct surge_group_info {
   float angular_velocity;     /**< rad/s. */
 } surge_group_info;
 
+/** surge_particle_apply_force shared equally among the group's particles that are not walls. */
+SURGE_API surge_status surge_group_apply_force(surge_world_id world, surge_group_id group, surge_vec2 force);
+/** surge_particle_apply_linear_impulse shared the same way: the group's momentum changes by `impulse`. */
+SURGE_API surge_status surge_group_apply_linear_impulse(surge_world_id world, surge_group_id group,
+                                                        surge_vec2 impulse);
 /** A group's summary (count, mass, centre, inertia, velocities), computed now. */
 SURGE_API surge_status surge_group_get_info(surge_world_id world, surge_group_id group, surge_group_info* out);
 /** The group's particles in creation order: writes min(count, capacity) handles to `out`
@@ -813,6 +831,20 @@ typedef struct surge_contact_events {
 /** The events of the last step. The arrays are held by the world and stay valid until its
  *  next step or its destruction; NULL when the count is 0. */
 SURGE_API surge_status surge_world_get_contact_events(surge_world_id world, surge_contact_events* out);
+
+/** A particle with SURGE_PARTICLE_DESTRUCTION_LISTENER that was destroyed. */
+typedef struct surge_destruction_event {
+  surge_particle_id particle; /**< Stale by now: for matching what the program kept. */
+  uintptr_t user_data;
+  surge_vec2 position; /**< Where it was when removed (metre). */
+} surge_destruction_event;
+
+/** The particles with SURGE_PARTICLE_DESTRUCTION_LISTENER destroyed since the last call,
+ *  however they went (destroyed, by age, in a shape, with their group), each once, in the
+ *  order they were removed. *events points at *count events held by the world until the
+ *  next call or its destruction (NULL when *count is 0). */
+SURGE_API surge_status surge_world_take_destruction_events(surge_world_id world, const surge_destruction_event** events,
+                                                           uint32_t* count);
 
 /* ==== Queries ============================================================================ */
 /* During a query callback the world may be read (getters, arrays, nested queries) but not

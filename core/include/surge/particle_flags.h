@@ -18,7 +18,7 @@ enum ParticleFlag : std::uint32_t {
   kPowderParticle = 1u << 6,
   kTensileParticle = 1u << 7,
   kColorMixingParticle = 1u << 8,
-  kDestructionListenerParticle = 1u << 9,
+  kDestructionListenerParticle = 1u << 9,  ///< Its destruction is reported (takeDestructionEvents).
   kBarrierParticle = 1u << 10,
   kStaticPressureParticle = 1u << 11,
   kReactiveParticle = 1u << 12,
@@ -34,9 +34,8 @@ inline constexpr std::uint32_t kAllParticleFlags = (1u << 18) - 1u - 1u;
 
 /// LiquidFun flags Surge does not implement yet. Refused (kInvalidArgument, naming the flag)
 /// rather than accepted as plain water, so a ported scene cannot lose them silently.
-inline constexpr std::uint32_t kUnsupportedParticleFlags = kDestructionListenerParticle | kBarrierParticle |
-                                                          kReactiveParticle | kParticleContactListenerParticle |
-                                                          kParticleContactFilterParticle;
+inline constexpr std::uint32_t kUnsupportedParticleFlags =
+    kBarrierParticle | kReactiveParticle | kParticleContactListenerParticle | kParticleContactFilterParticle;
 
 /// The flags a particle may have: kAllParticleFlags without kUnsupportedParticleFlags.
 inline constexpr std::uint32_t kSupportedParticleFlags = kAllParticleFlags & ~kUnsupportedParticleFlags;

@@ -151,6 +151,18 @@ class SURGE_API ParticleSystem {
   };
   TriadView triads() const;
 
+  // ---- Events ------------------------------------------------------------------------------
+  struct DestructionEvent {
+    ParticleHandle particle;     ///< Stale by now: for matching what the program kept.
+    std::uintptr_t userData = 0;
+    Vec2 position;               ///< Where it was when removed.
+  };
+  /// The particles with kDestructionListenerParticle destroyed since the last call, however
+  /// they went (destroyParticle, a lifetime, destroyParticlesInShape, destroyGroup), each
+  /// once, in the order they were removed: a step removes its zombies in index order, the
+  /// immediate calls their particles in index order. The list is handed over and cleared.
+  std::vector<DestructionEvent> takeDestructionEvents();
+
   // ---- Queries -----------------------------------------------------------------------------
   // Between steps (kInvalidState during one). They search a grid of the current positions,
   // built on the first query after the positions changed, so a query visits the cells it
