@@ -710,7 +710,6 @@ TEST(ParticleApi, UnsupportedFlagsAreRefusedByName) {
   const std::pair<std::uint32_t, const char*> flags[] = {
       {kBarrierParticle, "kBarrierParticle"},
       {kReactiveParticle, "kReactiveParticle"},
-      {kParticleContactListenerParticle, "kParticleContactListenerParticle"},
       {kParticleContactFilterParticle, "kParticleContactFilterParticle"}};
   std::uint32_t named = 0;
   for (const auto& entry : flags) {

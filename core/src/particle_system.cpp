@@ -34,7 +34,6 @@ void checkFlags(std::uint32_t flags, const char* where) {
   static constexpr std::pair<std::uint32_t, const char*> kUnsupported[] = {
       {kBarrierParticle, "kBarrierParticle (barriers)"},
       {kReactiveParticle, "kReactiveParticle (reactive pairs and triads)"},
-      {kParticleContactListenerParticle, "kParticleContactListenerParticle (particle contact events)"},
       {kParticleContactFilterParticle, "kParticleContactFilterParticle (particle contact filters)"}};
   static_assert(std::size(kUnsupported) == static_cast<std::size_t>(std::popcount(kUnsupportedParticleFlags)));
   for (const auto& [flag, name] : kUnsupported) {
@@ -449,6 +448,14 @@ ParticleGroupInfo ParticleSystem::groupInfo(GroupHandle group) const {
   info.linearVelocity = {static_cast<float>(cvx), static_cast<float>(cvy)};
   info.angularVelocity = unitInertia > 0 ? static_cast<float>(unitMomentum / unitInertia) : 0.0f;
   return info;
+}
+
+std::span<const ParticleSystem::ParticleContactEvent> ParticleSystem::particleContactsBegun() const {
+  return state_->particleContactsBegun;
+}
+
+std::span<const ParticleSystem::ParticleContactEvent> ParticleSystem::particleContactsEnded() const {
+  return state_->particleContactsEnded;
 }
 
 std::vector<ParticleSystem::DestructionEvent> ParticleSystem::takeDestructionEvents() {

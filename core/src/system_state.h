@@ -182,6 +182,10 @@ struct SystemState {
   std::uint64_t positionsVersion = 0;
   QueryIndex queryIndex;
 
+  // Pairs with kParticleContactListenerParticle touching after the last step (sorted), and
+  // the pairs that began and ended touching in it.
+  std::vector<ParticleSystem::ParticleContactEvent> touchingParticles, particleContactsBegun, particleContactsEnded;
+
   // Particles with kDestructionListenerParticle removed since takeDestructionEvents, in the
   // order removeParticles removed them.
   std::vector<ParticleSystem::DestructionEvent> destructionEvents;

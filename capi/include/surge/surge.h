@@ -197,7 +197,7 @@ typedef struct surge_fixture_id {
 #define SURGE_PARTICLE_REPULSIVE (1u << 13)
 /** Reports begin/end contacts with fixtures (surge_world_get_contact_events). */
 #define SURGE_PARTICLE_FIXTURE_CONTACT_LISTENER (1u << 14)
-#define SURGE_PARTICLE_PARTICLE_CONTACT_LISTENER (1u << 15) /**< Not implemented: refused. */
+#define SURGE_PARTICLE_PARTICLE_CONTACT_LISTENER (1u << 15) /**< Its particle contacts are reported (C++ particleContactsBegun). */
 /** Asks surge_world_def.fixture_filter whether to touch each fixture. */
 #define SURGE_PARTICLE_FIXTURE_CONTACT_FILTER (1u << 16)
 #define SURGE_PARTICLE_PARTICLE_CONTACT_FILTER (1u << 17) /**< Not implemented: refused. */

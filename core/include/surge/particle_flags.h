@@ -24,7 +24,7 @@ enum ParticleFlag : std::uint32_t {
   kReactiveParticle = 1u << 12,
   kRepulsiveParticle = 1u << 13,
   kFixtureContactListenerParticle = 1u << 14,
-  kParticleContactListenerParticle = 1u << 15,
+  kParticleContactListenerParticle = 1u << 15,  ///< Its contacts are reported (particleContactsBegun).
   kFixtureContactFilterParticle = 1u << 16,
   kParticleContactFilterParticle = 1u << 17,
 };
@@ -35,7 +35,7 @@ inline constexpr std::uint32_t kAllParticleFlags = (1u << 18) - 1u - 1u;
 /// LiquidFun flags Surge does not implement yet. Refused (kInvalidArgument, naming the flag)
 /// rather than accepted as plain water, so a ported scene cannot lose them silently.
 inline constexpr std::uint32_t kUnsupportedParticleFlags =
-    kBarrierParticle | kReactiveParticle | kParticleContactListenerParticle | kParticleContactFilterParticle;
+    kBarrierParticle | kReactiveParticle | kParticleContactFilterParticle;
 
 /// The flags a particle may have: kAllParticleFlags without kUnsupportedParticleFlags.
 inline constexpr std::uint32_t kSupportedParticleFlags = kAllParticleFlags & ~kUnsupportedParticleFlags;

@@ -11,11 +11,13 @@
 /// Thread safety: one thread at a time may call into a system. The system runs its own work
 /// on `threadCount` threads; results are bit-identical for any thread count.
 
+#include <compare>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <span>
+#include <tuple>
 #include <vector>
 
 #include "surge/body_coupling.h"
@@ -157,6 +159,22 @@ class SURGE_API ParticleSystem {
     std::uintptr_t userData = 0;
     Vec2 position;               ///< Where it was when removed.
   };
+  /// Two particles that touch (closer than a diameter), one of them at least with
+  /// kParticleContactListenerParticle; `a` has the smaller handle slot.
+  struct ParticleContactEvent {
+    ParticleHandle a, b;
+    friend auto operator<=>(const ParticleContactEvent& x, const ParticleContactEvent& y) {
+      return std::tie(x.a.slot, x.a.generation, x.b.slot, x.b.generation) <=>
+             std::tie(y.a.slot, y.a.generation, y.b.slot, y.b.generation);
+    }
+    friend bool operator==(const ParticleContactEvent&, const ParticleContactEvent&) = default;
+  };
+  /// The pairs that began touching in the last step (touching after it, not before), and
+  /// those that ended (touching before it, not after, a destroyed particle's included),
+  /// from the last substep's contacts, ordered by (a, b): the same for any thread count.
+  std::span<const ParticleContactEvent> particleContactsBegun() const;
+  std::span<const ParticleContactEvent> particleContactsEnded() const;
+
   /// The particles with kDestructionListenerParticle destroyed since the last call, however
   /// they went (destroyParticle, a lifetime, destroyParticlesInShape, destroyGroup), each
   /// once, in the order they were removed: a step removes its zombies in index order, the

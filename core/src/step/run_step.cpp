@@ -63,6 +63,8 @@ std::uint32_t collectFeatures(SystemState& s) {
   if (s.finiteLifetimeCount > 0 && s.def.destroyByAge) features |= kFeatureLifetime;
   if (s.coupling != nullptr) features |= kFeatureBodies;
   if (!s.pendingForces.empty()) features |= kFeatureForces;
+  // Pairs still touching must get their end events after the last listener has gone.
+  if (!s.touchingParticles.empty()) features |= kParticleContactListenerParticle;
   for (const GroupRecord& group : s.groups) {
     if (!group.alive) continue;
     if (group.groupFlags & kSolidParticleGroup) features |= kFeatureSolidGroups;
@@ -125,6 +127,8 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     // First, so a coupling that refuses its bodies (it throws) leaves the particles as they were.
     if (s.coupling != nullptr) s.coupling->beginStep(timeStep, s.bodies);
     s.features = collectFeatures(s);
+    s.particleContactsBegun.clear();  // "Of the last step", also when no stage fills them.
+    s.particleContactsEnded.clear();
     runPhase(s, Phase::kStepStart);
     // Removing zombies can drop flags from the scene; otherwise the features stand.
     if (s.profile.stages[kZombiesStage].runs > 0) s.features = collectFeatures(s);

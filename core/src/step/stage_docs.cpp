@@ -24,6 +24,7 @@ constexpr std::pair<std::uint32_t, std::string_view> kFeatureNames[] = {
     {kColorMixingParticle, "colour mixing"},
     {kStaticPressureParticle, "static pressure"},
     {kRepulsiveParticle, "repulsive"},
+    {kParticleContactListenerParticle, "particle contact listener"},
 };
 
 // Every feature a stage needs has a name in the doc, and every kind of data.

@@ -7,7 +7,7 @@
 //
 // Adding a stage: declare its function below, add its row to kStages, write it in the pass
 // file of its kind (sort_stages.cpp, contact_stages.cpp, water_stages.cpp,
-// material_stages.cpp, body_stages.cpp, lifecycle_stages.cpp).
+// material_stages.cpp, body_stages.cpp, lifecycle_stages.cpp, event_stages.cpp).
 
 #include <array>
 #include <cstddef>
@@ -105,6 +105,8 @@ bool stagePressureDamping(SystemState& s);
 bool stageWall(SystemState& s);
 bool stageLimitVelocity(SystemState& s);
 bool stageIntegrate(SystemState& s);
+// Events (event_stages.cpp).
+bool stageParticleContactEvents(SystemState& s);
 // Bodies (body_stages.cpp).
 bool stageBodyContacts(SystemState& s);
 bool stageBodyPressure(SystemState& s);
@@ -252,6 +254,11 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kColdOrder,
      /* writes */ data::kColdOrder | data::kColdArrays | data::kColors | data::kGroupData | data::kHandles,
      "fixed chunks"},
+    {"particleContactEvents", stageParticleContactEvents, Phase::kStepEnd, kParticleContactListenerParticle,
+     {"reorderCold"},
+     /* reads */ data::kTiles | data::kContacts | data::kFlags | data::kColdArrays | data::kHandles,
+     /* writes */ 0,
+     "serial: the listened contacts, sorted by handle"},
 };
 // clang-format on
 
