@@ -139,3 +139,64 @@ TEST(Settings, SetRadiusChangesWhichParticlesTouch) {
 
 }  // namespace
 }  // namespace surge
+
+namespace surge {
+namespace {
+
+// Two twins differ only in one setting: the scene must come out different, so the setter
+// changed something measurable (and the same setting made at creation gives the same bits).
+std::vector<float> afterSteps(ParticleSystem& s) {
+  const Shape block = Shape::box(0.3f, 0.3f);
+  ParticleGroupDef g;
+  g.shape = &block, g.position = {0.0f, 0.5f}, g.flags = kViscousParticle | kTensileParticle;
+  s.createGroup(g);
+  for (int k = 0; k < 30; ++k) s.step(1.0f / 60.0f, 3);
+  return {s.positionY().begin(), s.positionY().end()};
+}
+
+TEST(Settings, SetDefAppliesEveryFieldAsCreatingWithItWould) {
+  ParticleSystemDef changed;
+  changed.radius = 0.05f;
+  changed.density = 3.0f;
+  changed.pressureStrength = 0.2f;
+  changed.viscousStrength = 0.6f;
+  changed.surfaceTensionPressureStrength = 0.5f;
+  ParticleSystemDef base;
+  base.radius = 0.05f;
+  ParticleSystem created(changed), set(base), untouched(base);
+  set.setDef(changed);
+  EXPECT_EQ(set.def().viscousStrength, 0.6f);
+  EXPECT_EQ(set.def().density, 3.0f);
+  const std::vector<float> a = afterSteps(created), b = afterSteps(set), c = afterSteps(untouched);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(Settings, SetDensityScalesTheMassAndSetDefRefusesWhatCannotApply) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem s(def);
+  const Shape block = Shape::box(0.2f, 0.2f);
+  ParticleGroupDef g;
+  g.shape = &block;
+  const GroupHandle group = s.createGroup(g);
+  const float mass = s.groupInfo(group).mass;
+  s.setDensity(2.0f);
+  EXPECT_FLOAT_EQ(s.groupInfo(group).mass, 2.0f * mass);
+  EXPECT_THROW(s.setDensity(-1.0f), Error);
+  s.setStaticPressureIterations(3);
+  EXPECT_EQ(s.def().staticPressureIterations, 3);
+  s.setDestroyByAge(false);
+  EXPECT_FALSE(s.def().destroyByAge);
+  ParticleSystemDef tooSmall = s.def();
+  tooSmall.maxCount = 3;
+  tooSmall.viscousStrength = 0.9f;
+  EXPECT_THROW(s.setDef(tooSmall), Error);
+  EXPECT_EQ(s.def().viscousStrength, def.viscousStrength) << "refused as a whole";
+  ParticleSystemDef bad = s.def();
+  bad.threadCount = 0;
+  EXPECT_THROW(s.setDef(bad), Error);
+}
+
+}  // namespace
+}  // namespace surge

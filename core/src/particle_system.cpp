@@ -663,6 +663,31 @@ void ParticleSystem::setGravityScale(float gravityScale) {
   updateDef(*state_, [&](ParticleSystemDef& d) { d.gravityScale = gravityScale; });
 }
 
+void ParticleSystem::setDensity(float density) {
+  updateDef(*state_, [&](ParticleSystemDef& d) { d.density = density; });
+}
+
+void ParticleSystem::setStaticPressureIterations(std::int32_t iterations) {
+  updateDef(*state_, [&](ParticleSystemDef& d) { d.staticPressureIterations = iterations; });
+}
+
+void ParticleSystem::setDestroyByAge(bool destroyByAge) {
+  updateDef(*state_, [&](ParticleSystemDef& d) { d.destroyByAge = destroyByAge; });
+}
+
+void ParticleSystem::setDef(const ParticleSystemDef& def) {
+  SystemState& s = *state_;
+  checkNotStepping(s);
+  validate(def);
+  const std::size_t capacity = def.maxCount == 0 ? kMaxParticleCount : def.maxCount;
+  if (capacity < s.particles.size())
+    fail(ErrorCode::kInvalidArgument, "setDef: maxCount " + std::to_string(def.maxCount) + " is below the " +
+                                          std::to_string(s.particles.size()) + " particles there are");
+  if (def.radius != s.def.radius) setRadius(def.radius);  // Checks the grid's extent.
+  if (def.threadCount != s.def.threadCount) setThreadCount(def.threadCount);
+  updateDef(s, [&](ParticleSystemDef& d) { d = def; });
+}
+
 void ParticleSystem::setGravity(Vec2 gravity) {
   updateDef(*state_, [&](ParticleSystemDef& d) { d.gravity = gravity; });
 }

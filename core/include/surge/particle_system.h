@@ -246,6 +246,15 @@ class SURGE_API ParticleSystem {
   void setDamping(float dampingStrength);
   void setGravityScale(float gravityScale);
   void setGravity(Vec2 gravity);
+  /// LiquidFun's other setters; masses, critical pressures and speeds follow from the next
+  /// step, as they are derived from these each step.
+  void setDensity(float density);
+  void setStaticPressureIterations(std::int32_t iterations);
+  void setDestroyByAge(bool destroyByAge);
+  /// Every setting at once (each strength LiquidFun lets you set, and the rest), validated
+  /// as a whole before any applies. `maxCount` may not fall below the particles there are;
+  /// `threadCount` applies as setThreadCount.
+  void setDef(const ParticleSystemDef& def);
   /// Runs the kernels of `lanes` float lanes: 1 (the scalar path) or a width of
   /// simdWidths(). Every width gives bit-identical results; the choice is for measuring and
   /// testing. A new system runs the widest (or SURGE_SIMD_WIDTH's, when that environment
