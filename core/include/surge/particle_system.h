@@ -89,6 +89,20 @@ class SURGE_API ParticleSystem {
   /// Removes now every particle of the group, and the group.
   void destroyGroup(GroupHandle group);
 
+  // ---- Joining and splitting groups ----------------------------------------------------
+  /// LiquidFun's JoinParticleGroups: `b`'s particles join `a` (after a's, in creation order),
+  /// the group flags and particle flags unite, and springs and elastic triads are made
+  /// across the two where their particles have the flags (pairs closer than a diameter,
+  /// Delaunay triads with sides under 2 diameters, strength the smaller of the two groups');
+  /// `b` is gone. Both must be live and different (kInvalidHandle, kInvalidArgument).
+  void joinGroups(GroupHandle a, GroupHandle b);
+  /// LiquidFun's SplitParticleGroup: the group's connected parts (particles closer than a
+  /// diameter, both walls, springs or elastic, or any in a solid group) become groups of
+  /// their own with the group's flags, strength and user data. The largest part (the first
+  /// in creation order of the equally large) stays in `group`; returns the new groups in the
+  /// order of their first particle. Pairs and triads are kept.
+  std::vector<GroupHandle> splitGroup(GroupHandle group);
+
   // ---- Access ---------------------------------------------------------------------------
   /// Live particles (zombies included until the next step removes them).
   std::uint32_t particleCount() const;
