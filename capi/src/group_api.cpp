@@ -1,4 +1,5 @@
 // Particle groups.
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -126,6 +127,27 @@ surge_status surge_group_apply_linear_impulse(surge_world_id world, surge_group_
   return guard("surge_group_apply_linear_impulse", [&] {
     ParticleSystem& system = changeable(world).particles();
     system.applyLinearImpulse(requireGroup(system, group), toSurge(impulse));
+  });
+}
+
+surge_status surge_group_join(surge_world_id world, surge_group_id a, surge_group_id b) {
+  return guard("surge_group_join", [&] {
+    ParticleSystem& system = changeable(world).particles();
+    system.joinGroups(requireGroup(system, a), requireGroup(system, b));
+  });
+}
+
+surge_status surge_group_split(surge_world_id world, surge_group_id group, surge_group_id* out, uint32_t capacity,
+                               uint32_t* count) {
+  return guard("surge_group_split", [&] {
+    ParticleSystem& system = changeable(world).particles();
+    const GroupHandle handle = requireGroup(system, group);
+    requirePointer(count, "count");
+    if (capacity > 0) requirePointer(out, "out");
+    const std::vector<GroupHandle> made = system.splitGroup(handle);
+    const std::size_t n = std::min<std::size_t>(capacity, made.size());
+    for (std::size_t k = 0; k < n; ++k) out[k] = toC(made[k]);
+    *count = static_cast<uint32_t>(made.size());
   });
 }
 

@@ -703,3 +703,36 @@ TEST(CApi, DestructionEventsReportListenedParticlesOnce) {
 
 }  // namespace
 }  // namespace surge::capi_test
+
+namespace surge::capi_test {
+namespace {
+
+TEST(CApi, JoinAndSplitGroupsMatchTheCppApi) {
+  TestWorld tw;
+  surge_group_def def = surge_default_group_def();
+  const surge_vec2 left[] = {{-1.0f, 2.0f}, {-0.93f, 2.0f}}, right[] = {{1.0f, 2.0f}};
+  def.positions = left, def.position_count = 2, def.group_flags = SURGE_GROUP_SOLID;
+  surge_group_id a{}, b{};
+  SURGE_OK_OR_FAIL(surge_group_create(tw.world, &def, &a));
+  def.positions = right, def.position_count = 1;
+  SURGE_OK_OR_FAIL(surge_group_create(tw.world, &def, &b));
+  SURGE_OK_OR_FAIL(surge_group_join(tw.world, a, b));
+  EXPECT_FALSE(surge_group_is_valid(tw.world, b));
+  surge_group_info info{};
+  SURGE_OK_OR_FAIL(surge_group_get_info(tw.world, a, &info));
+  EXPECT_EQ(info.count, 3u);
+  EXPECT_EQ(surge_group_join(tw.world, a, a), SURGE_ERROR_INVALID_ARGUMENT);
+  uint32_t count = 0;
+  EXPECT_EQ(surge_group_split(tw.world, a, nullptr, 1, &count), SURGE_ERROR_INVALID_ARGUMENT);
+  SURGE_OK_OR_FAIL(surge_group_get_info(tw.world, a, &info));
+  EXPECT_EQ(info.count, 3u) << "a refused split changes nothing";
+  surge_group_id made[4]{};
+  SURGE_OK_OR_FAIL(surge_group_split(tw.world, a, made, 4, &count));
+  ASSERT_EQ(count, 1u) << "the far particle is a part of its own";
+  SURGE_OK_OR_FAIL(surge_group_get_info(tw.world, made[0], &info));
+  EXPECT_EQ(info.count, 1u);
+  EXPECT_EQ(info.group_flags, SURGE_GROUP_SOLID);
+}
+
+}  // namespace
+}  // namespace surge::capi_test

@@ -661,6 +661,15 @@ typedef struct surge_group_info {
   float angular_velocity;     /**< rad/s. */
 } surge_group_info;
 
+/** LiquidFun's JoinParticleGroups: b's particles join a, the flags unite, springs and
+ *  elastic triads are made across the two where the particles have those flags; b is gone. */
+SURGE_API surge_status surge_group_join(surge_world_id world, surge_group_id a, surge_group_id b);
+/** LiquidFun's SplitParticleGroup: each connected part but the largest becomes a group of
+ *  its own (see surge::ParticleSystem::splitGroup). Writes min(made, capacity) new groups to
+ *  `out` (may be NULL when capacity is 0) and how many were made to *count; the split
+ *  happens whatever the capacity. */
+SURGE_API surge_status surge_group_split(surge_world_id world, surge_group_id group, surge_group_id* out,
+                                         uint32_t capacity, uint32_t* count);
 /** surge_particle_apply_force shared equally among the group's particles that are not walls. */
 SURGE_API surge_status surge_group_apply_force(surge_world_id world, surge_group_id group, surge_vec2 force);
 /** surge_particle_apply_linear_impulse shared the same way: the group's momentum changes by `impulse`. */
