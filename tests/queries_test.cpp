@@ -146,3 +146,40 @@ TEST(Queries, EdgeCases) {
 
 }  // namespace
 }  // namespace surge
+
+namespace surge {
+namespace {
+
+// Against the definition over contacts(): m / 2 x sum of vn^2 for closing pairs.
+TEST(Queries, CollisionEnergyIsLiquidFunsSumOverClosingContacts) {
+  ParticleSystemDef def;
+  def.radius = kRadius;
+  ParticleSystem s(def);
+  const Shape drop = Shape::box(0.3f, 0.3f);
+  ParticleGroupDef g;
+  g.shape = &drop, g.position = {0.0f, 1.0f}, g.linearVelocity = {0.0f, -3.0f};
+  s.createGroup(g);
+  const Shape floor = Shape::box(1.0f, 0.05f);
+  ParticleGroupDef wall;
+  wall.shape = &floor, wall.flags = kWallParticle;
+  s.createGroup(wall);
+  double peak = 0.0;
+  for (int step = 0; step < 40; ++step) {
+    s.step(1.0f / 60.0f, 3);
+    const ParticleSystem::ContactList c = s.contacts();
+    double sum = 0.0;
+    for (std::size_t k = 0; k < c.a.size(); ++k) {
+      const double vn = (double{s.velocityX()[c.b[k]]} - s.velocityX()[c.a[k]]) * c.normalX[k] +
+                        (double{s.velocityY()[c.b[k]]} - s.velocityY()[c.a[k]]) * c.normalY[k];
+      if (vn < 0.0) sum += vn * vn;
+    }
+    const double stride = 0.75 * 2.0 * kRadius;
+    const double expected = 0.5 * def.density * stride * stride * sum;
+    EXPECT_NEAR(s.collisionEnergy(), expected, 1e-12 + 1e-9 * expected) << "step " << step;
+    peak = std::max(peak, expected);
+  }
+  EXPECT_GT(peak, 0.0) << "the drop hits the floor";
+}
+
+}  // namespace
+}  // namespace surge

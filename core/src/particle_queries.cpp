@@ -120,6 +120,24 @@ std::vector<ParticleSystem::RayHit> ParticleSystem::rayCast(Vec2 from, Vec2 to) 
   return hits;
 }
 
+double ParticleSystem::collisionEnergy() const {
+  const detail::SystemState& s = queryable(*state_, "collisionEnergy");
+  const detail::ParticleStore& p = s.particles;
+  double sum = 0.0;
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {
+    const detail::ContactBuffer& c = s.tileContacts[t];
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const std::uint32_t a = c.a[k], b = c.b[k];
+      if (detail::isPaddingContact(a, b)) continue;
+      const double vn = (double{p.velocityX[b]} - p.velocityX[a]) * c.normalX[k] +
+                        (double{p.velocityY[b]} - p.velocityY[a]) * c.normalY[k];
+      if (vn < 0.0) sum += vn * vn;
+    }
+  }
+  const double stride = 0.75 * 2.0 * s.def.radius;
+  return 0.5 * s.def.density * stride * stride * sum;
+}
+
 std::optional<ParticleSystem::RayHit> ParticleSystem::rayCastClosest(Vec2 from, Vec2 to) const {
   const std::vector<RayHit> hits = rayCast(from, to);
   if (hits.empty()) return std::nullopt;
