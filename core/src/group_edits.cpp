@@ -24,10 +24,6 @@ std::uint32_t liveGroup(const SystemState& s, GroupHandle g, const char* where) 
   return index;
 }
 
-void requireBetweenSteps(const SystemState& s, const char* where) {
-  if (s.stepping) throw Error(ErrorCode::kInvalidState, std::string(where) + ": not allowed during a step");
-}
-
 // The members' particle indices, in creation order.
 std::vector<std::uint32_t> memberIndices(const SystemState& s, const detail::GroupRecord& g) {
   std::vector<std::uint32_t> indices;
@@ -55,7 +51,7 @@ Gathered gather(const SystemState& s, const std::vector<std::uint32_t>& indices,
 
 void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
   SystemState& s = *state_;
-  requireBetweenSteps(s, "joinGroups");
+  detail::requireBetweenSteps(s, "joinGroups");
   const std::uint32_t ga = liveGroup(s, a, "joinGroups"), gb = liveGroup(s, b, "joinGroups");
   if (ga == gb) throw Error(ErrorCode::kInvalidArgument, "joinGroups: a group cannot join itself");
   detail::GroupRecord& into = s.groups[ga];
@@ -100,7 +96,7 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
 
 std::vector<GroupHandle> ParticleSystem::splitGroup(GroupHandle group) {
   SystemState& s = *state_;
-  requireBetweenSteps(s, "splitGroup");
+  detail::requireBetweenSteps(s, "splitGroup");
   const std::uint32_t g = liveGroup(s, group, "splitGroup");
   const std::vector<std::uint32_t> indices = memberIndices(s, s.groups[g]);
   const bool solid = (s.groups[g].groupFlags & kSolidParticleGroup) != 0;

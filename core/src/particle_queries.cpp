@@ -13,7 +13,7 @@ namespace surge {
 namespace {
 
 detail::SystemState& queryable(detail::SystemState& s, const char* what) {
-  if (s.stepping) throw Error(ErrorCode::kInvalidState, std::string(what) + ": not allowed during a step");
+  detail::requireBetweenSteps(s, what);
   return s;
 }
 

@@ -1,9 +1,17 @@
 #include "system_state.h"
 
+#include <string>
+
+#include "surge/error.h"
+
 namespace surge::detail {
 
 SystemState::SystemState(const ParticleSystemDef& d) : def(d), executor(d.threadCount) {
   for (std::string_view name : stageNames()) profile.stages.push_back({name});
+}
+
+void requireBetweenSteps(const SystemState& s, const char* where) {
+  if (s.stepping) throw Error(ErrorCode::kInvalidState, std::string(where) + ": not allowed during a step");
 }
 
 void invalidateCaches(SystemState& s, Change change) {

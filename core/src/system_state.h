@@ -207,6 +207,9 @@ void invalidateCaches(SystemState& s, Change change);
 /// group member lists. Returns the number removed.
 std::uint32_t removeParticles(SystemState& s, std::span<const std::uint8_t> keep);
 
+/// Throws kInvalidState naming `where` when called from inside a step (a callback).
+void requireBetweenSteps(const SystemState& s, const char* where);
+
 /// One full step: per-step bookkeeping, then `iterations` runs of the substep graph.
 void runStep(SystemState& s, float timeStep, std::int32_t iterations);
 
