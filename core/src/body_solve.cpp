@@ -92,8 +92,26 @@ void addBodyContactWeights(const BodyContacts& contacts, float* weight) {
 }
 
 namespace {
-float inverseMassOf(std::uint32_t flags, const BodySolveParams& p) {
-  return (flags & kWallParticle) ? 0.0f : p.particleInverseMass;
+float inverseMassOf(std::uint32_t flags, float particleInverseMass) {
+  return (flags & kWallParticle) ? 0.0f : particleInverseMass;
+}
+float inverseMassOf(std::uint32_t flags, const BodySolveParams& p) { return inverseMassOf(flags, p.particleInverseMass); }
+
+// Adds f / m_p to the particle and -f to the body at the particle.
+void exchange(std::size_t k, const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+              Vec2 f, float particleInverseMass) {
+  const std::uint32_t a = contacts.particle[k];
+  const float invM = inverseMassOf(particles.flags[a], particleInverseMass);
+  particles.vx[a] += invM * f.x;
+  particles.vy[a] += invM * f.y;
+  bodies.applyImpulse(contacts.body[k], {-f.x, -f.y}, {particles.x[a], particles.y[a]});
+}
+
+Vec2 relativeVelocity(std::size_t k, const BodyContacts& contacts, const ParticleArrays& particles,
+                      const CoupledBodies& bodies) {
+  const std::uint32_t a = contacts.particle[k];
+  const Vec2 bodyVelocity = bodies.pointVelocity(contacts.body[k], {particles.x[a], particles.y[a]});
+  return {bodyVelocity.x - particles.vx[a], bodyVelocity.y - particles.vy[a]};
 }
 }  // namespace
 
@@ -129,6 +147,41 @@ void solveBodyDamping(const BodyContacts& contacts, const ParticleArrays& partic
     particles.vx[a] += invM * f.x;
     particles.vy[a] += invM * f.y;
     bodies.applyImpulse(contacts.body[k], {-f.x, -f.y}, position);
+  }
+}
+
+void solveBodyViscous(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+                      float viscousStrength, float particleInverseMass) {
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    if (!(particles.flags[contacts.particle[k]] & kViscousParticle)) continue;
+    const Vec2 v = relativeVelocity(k, contacts, particles, bodies);
+    const float scale = std::min(viscousStrength * contacts.weight[k], 1.0f) * contacts.mass[k];
+    exchange(k, contacts, particles, bodies, {scale * v.x, scale * v.y}, particleInverseMass);
+  }
+}
+
+void solveBodyPowder(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+                     float powderImpulse, float particleInverseMass) {
+  constexpr float kMinWeight = 1.0f - 0.75f;  // 1 - LiquidFun's particle stride.
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    if (!(particles.flags[contacts.particle[k]] & kPowderParticle)) continue;
+    const float w = contacts.weight[k];
+    if (!(w > kMinWeight)) continue;
+    const float magnitude = -powderImpulse * contacts.mass[k] * (w - kMinWeight);
+    exchange(k, contacts, particles, bodies, {magnitude * contacts.normalX[k], magnitude * contacts.normalY[k]},
+             particleInverseMass);
+  }
+}
+
+void solveBodyExtraDamping(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+                           float particleInverseMass) {
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    if (!(particles.flags[contacts.particle[k]] & kStaticPressureParticle)) continue;
+    const Vec2 n = {contacts.normalX[k], contacts.normalY[k]};
+    const float vn = dot(relativeVelocity(k, contacts, particles, bodies), n);
+    if (!(vn < 0.0f)) continue;
+    const float magnitude = 0.5f * contacts.mass[k] * vn;
+    exchange(k, contacts, particles, bodies, {magnitude * n.x, magnitude * n.y}, particleInverseMass);
   }
 }
 

@@ -52,4 +52,20 @@ void solveBodyPressure(const BodyContacts& contacts, const float* pressure, cons
 void solveBodyDamping(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
                       const BodySolveParams& p);
 
+/// Viscosity against bodies, for viscous particles: f = min(viscousStrength w, 1) m (v_body(p) - v_p),
+/// v_p += f / m_p, and -f on the body. (The cap at 1, which LiquidFun lacks, stops a
+/// contact from reversing the relative velocity it damps.)
+void solveBodyViscous(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+                      float viscousStrength, float particleInverseMass);
+
+/// Powder against bodies, for powder particles with w > 0.25:
+/// f = powderStrength v_c m (w - 0.25) n, v_p -= f / m_p, and +f on the body.
+void solveBodyPowder(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+                     float powderImpulse, float particleInverseMass);
+
+/// LiquidFun's extra damping, for static-pressure particles: where the particle closes on
+/// the body (vn < 0), f = 0.5 m vn n, v_p += f / m_p, and -f on the body.
+void solveBodyExtraDamping(const BodyContacts& contacts, const ParticleArrays& particles, CoupledBodies& bodies,
+                           float particleInverseMass);
+
 }  // namespace surge::detail

@@ -61,6 +61,23 @@ bool stageBodyDamping(SystemState& s) {
   return true;
 }
 
+// The body sides of materials, just before the particle side (LiquidFun's order).
+bool stageBodyViscous(SystemState& s) {
+  solveBodyViscous(s.bodyContacts, particleArrays(s), s.bodies, s.def.viscousStrength, 1.0f / s.substep.particleMass);
+  return true;
+}
+
+bool stageBodyPowder(SystemState& s) {
+  solveBodyPowder(s.bodyContacts, particleArrays(s), s.bodies, s.def.powderStrength * s.substep.criticalVelocity,
+                  1.0f / s.substep.particleMass);
+  return true;
+}
+
+bool stageBodyExtraDamping(SystemState& s) {
+  solveBodyExtraDamping(s.bodyContacts, particleArrays(s), s.bodies, 1.0f / s.substep.particleMass);
+  return true;
+}
+
 // After the velocity limit, so a particle moves at most D per substep (what bounds the
 // coupling's search boxes).
 bool stageBodyCollision(SystemState& s) {

@@ -33,7 +33,7 @@ static_assert(
       for (const StageSpec& stage : kStages) {
         std::uint32_t named = 0;
         for (const auto& [bit, name] : kFeatureNames) named |= bit;
-        if ((stage.features & ~named) != 0) return false;
+        if (((stage.features | stage.alsoNeeds) & ~named) != 0) return false;
       }
       for (std::string_view name : kDataNames)
         if (name.empty()) return false;
@@ -52,10 +52,14 @@ std::string joined(std::uint32_t bits, auto&& nameOf, std::size_t count) {
   return text;
 }
 
-std::string featureText(std::uint32_t features) {
-  if (features == 0) return "always";
-  return joined(
-      features, [](std::size_t i) { return kFeatureNames[i]; }, std::size(kFeatureNames));
+std::string featureText(std::uint32_t features, std::uint32_t alsoNeeds) {
+  const auto names = [](std::uint32_t bits) {
+    return joined(
+        bits, [](std::size_t i) { return kFeatureNames[i]; }, std::size(kFeatureNames));
+  };
+  std::string text = features == 0 ? "always" : names(features);
+  if (alsoNeeds != 0) text += (features == 0 ? std::string(", ") : std::string(" and ")) + names(alsoNeeds);
+  return text;
 }
 
 std::string dataText(std::uint32_t data) {
@@ -90,7 +94,7 @@ std::string stageTableMarkdown() {
       after += before;
     }
     text += "| " + std::string(stage.name) + " | " + std::string(phaseText(stage.phase)) + " | " +
-            featureText(stage.features) + " | " + (after.empty() ? "-" : after) + " | " + dataText(stage.reads) +
+            featureText(stage.features, stage.alsoNeeds) + " | " + (after.empty() ? "-" : after) + " | " + dataText(stage.reads) +
             " | " + dataText(stage.writes) + " | " + std::string(stage.parallelOver) + " |\n";
   }
   return text;

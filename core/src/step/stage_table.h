@@ -70,6 +70,7 @@ struct StageSpec {
   std::uint32_t reads;
   std::uint32_t writes;
   std::string_view parallelOver;
+  std::uint32_t alsoNeeds = 0;  // And runs only when the scene has all of these.
 };
 
 // Lifecycle (lifecycle_stages.cpp).
@@ -112,6 +113,9 @@ bool stageBodyContacts(SystemState& s);
 bool stageBodyPressure(SystemState& s);
 bool stageBodyDamping(SystemState& s);
 bool stageBodyCollision(SystemState& s);
+bool stageBodyViscous(SystemState& s);
+bool stageBodyPowder(SystemState& s);
+bool stageBodyExtraDamping(SystemState& s);
 
 inline constexpr std::uint32_t kMaterialListFeatures =
     kViscousParticle | kRepulsiveParticle | kPowderParticle | kTensileParticle | kFeatureSolidGroups;
@@ -178,7 +182,11 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kTiles | data::kContacts | data::kFlags | data::kGroupData,
      /* writes */ data::kMaterialLists,
      "all tiles at once"},
-    {"viscous", stageViscous, Phase::kSubstep, kViscousParticle, {"materialContacts"},
+    {"bodyViscous", stageBodyViscous, Phase::kSubstep, kViscousParticle, {"materialContacts"},
+     /* reads */ data::kBodyContacts | data::kPositions | data::kFlags,
+     /* writes */ data::kVelocities | data::kBodies,
+     "serial, in contact order", kFeatureBodies},
+    {"viscous", stageViscous, Phase::kSubstep, kViscousParticle, {"bodyViscous"},
      /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kFlags,
      /* writes */ data::kVelocities,
      "even tiles, then odd tiles"},
@@ -186,7 +194,11 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kFlags | data::kGroupData,
      /* writes */ data::kVelocities,
      "even tiles, then odd tiles"},
-    {"powder", stagePowder, Phase::kSubstep, kPowderParticle, {"repulsive"},
+    {"bodyPowder", stageBodyPowder, Phase::kSubstep, kPowderParticle, {"repulsive"},
+     /* reads */ data::kBodyContacts | data::kPositions | data::kFlags,
+     /* writes */ data::kVelocities | data::kBodies,
+     "serial, in contact order", kFeatureBodies},
+    {"powder", stagePowder, Phase::kSubstep, kPowderParticle, {"bodyPowder"},
      /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kFlags,
      /* writes */ data::kVelocities,
      "even tiles, then odd tiles"},
@@ -222,7 +234,11 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kBodyContacts | data::kPositions | data::kFlags,
      /* writes */ data::kVelocities | data::kBodies,
      "serial, in contact order"},
-    {"elastic", stageElastic, Phase::kSubstep, kElasticParticle, {"bodyDamping"},
+    {"bodyExtraDamping", stageBodyExtraDamping, Phase::kSubstep, kStaticPressureParticle, {"bodyDamping"},
+     /* reads */ data::kBodyContacts | data::kPositions | data::kFlags,
+     /* writes */ data::kVelocities | data::kBodies,
+     "serial, in contact order", kFeatureBodies},
+    {"elastic", stageElastic, Phase::kSubstep, kElasticParticle, {"bodyExtraDamping"},
      /* reads */ data::kPairsTriads | data::kPositions,
      /* writes */ data::kVelocities,
      "serial, in creation order"},
@@ -273,8 +289,8 @@ constexpr std::size_t stageIndex(std::string_view name) {
 
 /// True when the scene's features include one the stage needs (or it needs none).
 constexpr bool stageNeeded(std::size_t stage, std::uint32_t features) {
-  const std::uint32_t need = kStages[stage].features;
-  return need == 0 || (features & need) != 0;
+  const std::uint32_t need = kStages[stage].features, all = kStages[stage].alsoNeeds;
+  return (need == 0 || (features & need) != 0) && (features & all) == all;
 }
 
 // Every stage waits only for stages of its own phase listed before it: the graph has no
