@@ -131,6 +131,14 @@ TEST(NoSilentSettings, EverySupportedFlagChangesSomething) {
       EXPECT_NE(observe(def, flag, coupling), observe(def, 0, coupling)) << "flag 0x" << std::hex << flag;
       continue;
     }
+    if (flag == kBarrierParticle) {
+      // Barriers need their particles paired: every block gets springs too (and without
+      // them createGroup refuses the flag, which must not pass for a change).
+      const Observation springs = observe(def, kSpringParticle), barriers = observe(def, kSpringParticle | flag);
+      ASSERT_TRUE(barriers.refused.empty()) << barriers.refused;
+      EXPECT_NE(barriers, springs) << "barrier";
+      continue;
+    }
     EXPECT_NE(observe(def, flag), plain) << "flag 0x" << std::hex << flag;
   }
   EXPECT_EQ(covered, kSupportedParticleFlags);

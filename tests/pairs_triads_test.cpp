@@ -38,7 +38,7 @@ void addLattice(Particles& p, int nx, int ny, std::uint32_t flags, float ox = 0.
 
 ParticlePairs pairsOf(const Particles& p, GroupRange range, float diameter = kDiameter) {
   ParticlePairs pairs;
-  appendSpringPairs(p.x.data(), p.y.data(), p.flags.data(), range, diameter, pairs);
+  appendPairs(p.x.data(), p.y.data(), p.flags.data(), range, diameter, kSpringParticle, pairs);
   return pairs;
 }
 
@@ -141,7 +141,7 @@ TEST(PairsTriads, SpringPairsMatchBruteForceOnARandomCloud) {
   ParticlePairs pairs;
   pairs.a.push_back(7), pairs.b.push_back(9), pairs.flags.push_back(0), pairs.strength.push_back(1.0f),
       pairs.restLength.push_back(1.0f);  // Appending keeps what was there.
-  appendSpringPairs(p.x.data(), p.y.data(), p.flags.data(), range, diameter, pairs);
+  appendPairs(p.x.data(), p.y.data(), p.flags.data(), range, diameter, kSpringParticle, pairs);
 
   std::vector<PairTuple> expected{{7, 9, 0, 1.0f, 1.0f}};
   for (std::uint32_t a = range.first; a < range.first + range.count; ++a) {

@@ -696,8 +696,9 @@ TEST(ParticleApi, BadSingleParticlesAreRejected) {
   EXPECT_REJECTED(s, s.createParticle(d), ErrorCode::kInvalidHandle);
   d = def(), d.group = GroupHandle{1234, 1};
   EXPECT_REJECTED(s, s.createParticle(d), ErrorCode::kInvalidHandle);
-  // Every supported flag is accepted (the check is not too strict).
-  d = def(), d.flags = kSupportedParticleFlags & ~static_cast<std::uint32_t>(kZombieParticle);
+  // Every supported flag is accepted (the check is not too strict); barriers only in groups
+  // (barrier_test.cpp).
+  d = def(), d.flags = kSupportedParticleFlags & ~static_cast<std::uint32_t>(kZombieParticle | kBarrierParticle);
   EXPECT_NO_THROW(s.createParticle(d));
 }
 
@@ -708,7 +709,6 @@ TEST(ParticleApi, UnsupportedFlagsAreRefusedByName) {
   ParticleSystem& s = p.system;
   const std::uint32_t count = s.particleCount();
   const std::pair<std::uint32_t, const char*> flags[] = {
-      {kBarrierParticle, "kBarrierParticle"},
       {kReactiveParticle, "kReactiveParticle"},
       {kParticleContactFilterParticle, "kParticleContactFilterParticle"}};
   std::uint32_t named = 0;

@@ -65,7 +65,7 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
   const float diameter = 2.0f * s.def.radius;
   detail::ParticlePairs pairs;
   detail::ParticleTriads triads;
-  detail::appendSpringPairs(u.x.data(), u.y.data(), u.flags.data(), range, diameter, pairs);
+  detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), range, diameter, detail::kPairFlags, pairs);
   detail::appendElasticTriads(u.x.data(), u.y.data(), u.flags.data(), range, kMaxTriadDiameters * diameter, triads);
   const auto inB = [&](std::uint32_t k) { return k >= firstOfB; };
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -103,12 +103,12 @@ std::vector<GroupHandle> ParticleSystem::splitGroup(GroupHandle group) {
   // Particles that can connect get the spring flag in the copy, so the pair maker lists
   // every close pair with one of them; a connection needs both.
   const Gathered u = gather(s, indices, [&](std::uint32_t i) {
-    const bool connects = solid || (s.particles.flags[i] & (kWallParticle | kSpringParticle | kElasticParticle));
+    const bool connects = solid || (s.particles.flags[i] & detail::kConnectableFlags);
     return connects ? std::uint32_t{kSpringParticle} : 0u;
   });
   detail::ParticlePairs close;
-  detail::appendSpringPairs(u.x.data(), u.y.data(), u.flags.data(), {0, static_cast<std::uint32_t>(indices.size()), 1.0f},
-                            2.0f * s.def.radius, close);
+  detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), {0, static_cast<std::uint32_t>(indices.size()), 1.0f},
+                      2.0f * s.def.radius, kSpringParticle, close);
   // Union-find over the members (by position in creation order); the root is the earliest.
   std::vector<std::uint32_t> parent(indices.size());
   std::iota(parent.begin(), parent.end(), 0u);

@@ -65,14 +65,14 @@ struct PairCandidate {
 
 }  // namespace
 
-void appendSpringPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
-                       ParticlePairs& out) {
+void appendPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
+                 std::uint32_t pairFlags, ParticlePairs& out) {
   if (range.count < 2 || !(diameter > 0.0f) || !std::isfinite(diameter)) return;
-  bool anySpring = false;
-  for (std::uint32_t i = range.first; i < range.first + range.count && !anySpring; ++i) {
-    anySpring = (flags[i] & kSpringParticle) != 0;
+  bool anyPairFlag = false;
+  for (std::uint32_t i = range.first; i < range.first + range.count && !anyPairFlag; ++i) {
+    anyPairFlag = (flags[i] & pairFlags) != 0;
   }
-  if (!anySpring) return;
+  if (!anyPairFlag) return;
 
   const float inverseCell = 1.0f / diameter;
   const float diameterSquared = diameter * diameter;
@@ -88,7 +88,7 @@ void appendSpringPairs(const float* x, const float* y, const std::uint32_t* flag
   std::vector<PairCandidate> candidates;
   auto test = [&](std::uint32_t i, std::uint32_t j) {
     const std::uint32_t a = std::min(i, j), b = std::max(i, j);
-    if (((flags[a] | flags[b]) & kSpringParticle) == 0) return;
+    if (((flags[a] | flags[b]) & pairFlags) == 0) return;
     const float dx = x[b] - x[a], dy = y[b] - y[a];
     const float d2 = dx * dx + dy * dy;
     if (d2 < diameterSquared) {

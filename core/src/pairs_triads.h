@@ -14,6 +14,7 @@
 #include <span>
 
 #include "aligned_array.h"
+#include "surge/particle_flags.h"
 
 namespace surge::detail {
 
@@ -44,12 +45,17 @@ struct GroupRange {
   float strength;
 };
 
+/// The flags that make pairs (springs and barriers), and the flags with which a particle can
+/// be paired (LiquidFun's k_pairFlags and ParticleCanBeConnected; rigid groups also connect).
+inline constexpr std::uint32_t kPairFlags = kSpringParticle | kBarrierParticle;
+inline constexpr std::uint32_t kConnectableFlags = kWallParticle | kSpringParticle | kElasticParticle;
+
 /// Pairs between particles of the range closer than `diameter` (strictly d < D, tested as
-/// d^2 < D^2 in float) whose flags[a] | flags[b] has kSpringParticle; appended sorted by
+/// d^2 < D^2 in float) whose flags[a] | flags[b] has one of `pairFlags`; appended sorted by
 /// (a, b) with a < b. A grid of cells of one diameter over the range, O(n log n).
 /// x, y, flags are indexed by particle index (the range's entries are read).
-void appendSpringPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
-                       ParticlePairs& out);
+void appendPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
+                 std::uint32_t pairFlags, ParticlePairs& out);
 
 /// Triangles flatter than this are no triads: height over longest side (twice the area over
 /// the longest side squared). Float rounding makes the collinear boundary rows of a rotated

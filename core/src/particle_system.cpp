@@ -32,7 +32,6 @@ void checkFlags(std::uint32_t flags, const char* where) {
   if ((flags & ~kAllParticleFlags) != 0)
     fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
   static constexpr std::pair<std::uint32_t, const char*> kUnsupported[] = {
-      {kBarrierParticle, "kBarrierParticle (barriers)"},
       {kReactiveParticle, "kReactiveParticle (reactive pairs and triads)"},
       {kParticleContactFilterParticle, "kParticleContactFilterParticle (particle contact filters)"}};
   static_assert(std::size(kUnsupported) == static_cast<std::size_t>(std::popcount(kUnsupportedParticleFlags)));
@@ -41,6 +40,15 @@ void checkFlags(std::uint32_t flags, const char* where) {
       fail(ErrorCode::kInvalidArgument, std::string(where) + ": " + name +
                                             " is not implemented; the particle would act as plain water");
   }
+}
+
+// Barrier particles act in pairs, and only createGroup makes pairs: a lone barrier
+// particle would be water that says it is a barrier.
+void checkNoNewBarrier(std::uint32_t flags, std::uint32_t had, const char* where) {
+  if ((flags & kBarrierParticle) && !(had & kBarrierParticle))
+    fail(ErrorCode::kInvalidArgument, std::string(where) +
+                                          ": kBarrierParticle acts only between paired particles, which createGroup "
+                                          "makes; a lone barrier particle would act as plain water");
 }
 
 void checkLifetime(float lifetime, const char* where) {
@@ -206,6 +214,7 @@ ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
   SystemState& s = *state_;
   checkNotStepping(s);
   checkFlags(def.flags, "createParticle");
+  checkNoNewBarrier(def.flags, 0, "createParticle");
   checkPosition(s, def.position, "createParticle: position");
   checkVelocity(def.velocity, "createParticle: velocity");
   checkLifetime(def.lifetime, "createParticle");
@@ -221,6 +230,7 @@ void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<Part
   SystemState& s = *state_;
   checkNotStepping(s);
   checkFlags(def.flags, "createParticles");
+  checkNoNewBarrier(def.flags, 0, "createParticles");
   checkLifetime(def.lifetime, "createParticles");
   const std::size_t n = def.positions.size();
   if (!def.velocities.empty() && def.velocities.size() != n)
@@ -251,6 +261,11 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   checkFlags(def.flags, "createGroup");
   if ((def.groupFlags & ~kAllGroupFlags) != 0)
     fail(ErrorCode::kInvalidArgument, "createGroup: unknown group flag bits");
+  if ((def.flags & kBarrierParticle) && !(def.flags & detail::kConnectableFlags) &&
+      !(def.groupFlags & kRigidParticleGroup))
+    fail(ErrorCode::kInvalidArgument,
+         "createGroup: kBarrierParticle needs kSpringParticle, kElasticParticle or kWallParticle, or a rigid group, "
+         "for its particles to be paired (LiquidFun's rule); unpaired they would act as plain water");
   checkLifetime(def.lifetime, "createGroup");
   if (!isFinite(def.position) || !std::isfinite(def.angle) || !isFinite(def.linearVelocity) ||
       !std::isfinite(def.angularVelocity))
@@ -309,9 +324,9 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   const detail::GroupRange range{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(points.size()),
                                  def.strength};
   const float diameter = 2.0f * s.def.radius;
-  if (def.flags & kSpringParticle)
-    detail::appendSpringPairs(s.particles.positionX.data(), s.particles.positionY.data(), s.particles.flags.data(),
-                              range, diameter, s.pairs);
+  if (def.flags & detail::kPairFlags)
+    detail::appendPairs(s.particles.positionX.data(), s.particles.positionY.data(), s.particles.flags.data(), range,
+                        diameter, detail::kPairFlags, s.pairs);
   if (def.flags & kElasticParticle)
     detail::appendElasticTriads(s.particles.positionX.data(), s.particles.positionY.data(),
                                 s.particles.flags.data(), range, kMaxTriadDistance * diameter, s.triads);
@@ -413,7 +428,9 @@ void ParticleSystem::setVelocity(ParticleHandle handle, Vec2 velocity) {
 void ParticleSystem::setFlags(ParticleHandle handle, std::uint32_t flags) {
   checkNotStepping(*state_);
   checkFlags(flags, "setFlags");
-  state_->particles.flags[findParticle(*state_, handle)] = flags;
+  const std::uint32_t i = findParticle(*state_, handle);
+  checkNoNewBarrier(flags, state_->particles.flags[i], "setFlags");
+  state_->particles.flags[i] = flags;
   detail::invalidateCaches(*state_, detail::Change::kFlagsSet);
 }
 

@@ -11,12 +11,6 @@ namespace {
 
 constexpr std::size_t kRigidChunk = 16384;
 
-// Wall particles stay walls (the wall stage already stopped them) and do not take part.
-std::int32_t rigidOf(std::int32_t g, std::uint32_t flags, std::span<const std::int32_t> rigidIndex) {
-  if (g == kNoGroup || (flags & kWallParticle) || static_cast<std::size_t>(g) >= rigidIndex.size()) return -1;
-  return rigidIndex[static_cast<std::size_t>(g)];
-}
-
 RigidMotion motionOf(const RigidSums& s, double dt) {
   RigidMotion m;
   if (s.count == 0) return m;
@@ -26,6 +20,7 @@ RigidMotion motionOf(const RigidSums& s, double dt) {
   const double momentum = s.cross - s.count * (m.centerX * m.velocityY - m.centerY * m.velocityX);
   const double inertia = s.squares - s.count * (m.centerX * m.centerX + m.centerY * m.centerY);
   m.angularVelocity = inertia > 0 ? momentum / inertia : 0.0;
+  m.count = s.count, m.inertia = inertia;
   // cos - 1 = -2 sin^2(angle / 2) keeps small angles exact.
   const double angle = m.angularVelocity * dt, half = std::sin(0.5 * angle);
   m.cosMinusOne = -2.0 * half * half, m.sine = std::sin(angle);
@@ -34,16 +29,23 @@ RigidMotion motionOf(const RigidSums& s, double dt) {
 
 }  // namespace
 
-void solveRigidGroups(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
-                      std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y, float* vx, float* vy, float dt,
-                      std::vector<RigidSums>& chunkSums, std::vector<RigidMotion>& motions) {
+// Wall particles stay walls (the wall stage already stopped them) and do not take part.
+std::int32_t rigidGroupOf(std::int32_t g, std::uint32_t flags, std::span<const std::int32_t> rigidIndex) {
+  if (g == kNoGroup || (flags & kWallParticle) || static_cast<std::size_t>(g) >= rigidIndex.size()) return -1;
+  return rigidIndex[static_cast<std::size_t>(g)];
+}
+
+void computeRigidMotions(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
+                         std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y,
+                         const float* vx, const float* vy, float dt, std::vector<RigidSums>& chunkSums,
+                         std::vector<RigidMotion>& motions) {
   const std::size_t n = group.size();
   const std::size_t chunks = parallel::chunkCount(n, kRigidChunk);
   chunkSums.assign(chunks * rigidCount, RigidSums{});
   parallel::forEachChunk(n, kRigidChunk, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
     RigidSums* sums = chunkSums.data() + chunk * rigidCount;
     for (std::size_t i = begin; i < end; ++i) {
-      const std::int32_t r = rigidOf(group[i], flags[i], rigidIndex);
+      const std::int32_t r = rigidGroupOf(group[i], flags[i], rigidIndex);
       if (r < 0) continue;
       RigidSums& s = sums[r];
       const double px = x[i], py = y[i], qx = vx[i], qy = vy[i];
@@ -61,9 +63,16 @@ void solveRigidGroups(std::span<const std::int32_t> group, std::span<const std::
     }
     motions[r] = motionOf(total, dt);
   }
+}
+
+void solveRigidGroups(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
+                      std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y, float* vx, float* vy, float dt,
+                      std::vector<RigidSums>& chunkSums, std::vector<RigidMotion>& motions) {
+  computeRigidMotions(group, rigidIndex, rigidCount, flags, x, y, vx, vy, dt, chunkSums, motions);
+  const std::size_t n = group.size();
   parallel::forEachChunk(n, kRigidChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
     for (std::size_t i = begin; i < end; ++i) {
-      const std::int32_t r = rigidOf(group[i], flags[i], rigidIndex);
+      const std::int32_t r = rigidGroupOf(group[i], flags[i], rigidIndex);
       if (r < 0) continue;
       const RigidMotion& m = motions[static_cast<std::size_t>(r)];
       const double rx = x[i] - m.centerX, ry = y[i] - m.centerY;

@@ -21,10 +21,27 @@ struct RigidSums {
 struct RigidMotion {
   double centerX = 0, centerY = 0, velocityX = 0, velocityY = 0, angularVelocity = 0;
   double cosMinusOne = 0, sine = 0;  // Of the rotation over the substep, Omega dt.
+  double count = 0, inertia = 0;     // Particles, and their moment of inertia about the centre per unit mass.
 };
 
-/// rigidIndex[g] is the index among rigid groups of group slot g, or -1. Velocities of
-/// particles of rigid groups (other than wall particles) are replaced; `motions` gets one entry per rigid group.
+/// The velocity of a group's rigid motion at point (x, y).
+inline void rigidVelocityAt(const RigidMotion& m, double x, double y, float& vx, float& vy) {
+  vx = static_cast<float>(m.velocityX - m.angularVelocity * (y - m.centerY));
+  vy = static_cast<float>(m.velocityY + m.angularVelocity * (x - m.centerX));
+}
+
+/// rigidIndex[g] is the index among rigid groups of group slot g, or -1. `motions` gets one
+/// entry per rigid group: the rigid motion of its particles (other than wall particles) now.
+void computeRigidMotions(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
+                         std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y,
+                         const float* vx, const float* vy, float dt, std::vector<RigidSums>& chunkSums,
+                         std::vector<RigidMotion>& motions);
+
+/// The rigid group of a particle (its index among rigid groups), or -1; wall particles have none.
+std::int32_t rigidGroupOf(std::int32_t group, std::uint32_t flags, std::span<const std::int32_t> rigidIndex);
+
+/// computeRigidMotions, then the velocities of particles of rigid groups (other than wall
+/// particles) are replaced by their group's motion.
 void solveRigidGroups(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
                       std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y, float* vx, float* vy, float dt,
                       std::vector<RigidSums>& chunkSums, std::vector<RigidMotion>& motions);

@@ -16,6 +16,7 @@
 #include "query_index.h"
 #include "particle_store.h"
 #include "resort.h"
+#include "barrier.h"
 #include "rigid_groups.h"
 #include "solid_groups.h"
 #include "static_pressure.h"
@@ -158,6 +159,7 @@ struct SystemState {
   DepthScratch depthScratch;
   std::vector<RigidSums> rigidSums;
   std::vector<RigidMotion> rigidMotions;
+  BarrierScratch barrier;
 
   // Set once per step, read by the stages.
   std::uint32_t features = 0;  // OR of particle flags + pseudo-flags (step/features.h).

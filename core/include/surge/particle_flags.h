@@ -19,6 +19,9 @@ enum ParticleFlag : std::uint32_t {
   kTensileParticle = 1u << 7,
   kColorMixingParticle = 1u << 8,
   kDestructionListenerParticle = 1u << 9,  ///< Its destruction is reported (takeDestructionEvents).
+  /// Stops particles of other groups passing between two of its group's particles that are
+  /// paired: createGroup pairs touching particles when the group's flags have this and
+  /// spring, elastic or wall, or the group is rigid (LiquidFun's rule).
   kBarrierParticle = 1u << 10,
   kStaticPressureParticle = 1u << 11,
   kReactiveParticle = 1u << 12,
@@ -34,8 +37,7 @@ inline constexpr std::uint32_t kAllParticleFlags = (1u << 18) - 1u - 1u;
 
 /// LiquidFun flags Surge does not implement yet. Refused (kInvalidArgument, naming the flag)
 /// rather than accepted as plain water, so a ported scene cannot lose them silently.
-inline constexpr std::uint32_t kUnsupportedParticleFlags =
-    kBarrierParticle | kReactiveParticle | kParticleContactFilterParticle;
+inline constexpr std::uint32_t kUnsupportedParticleFlags = kReactiveParticle | kParticleContactFilterParticle;
 
 /// The flags a particle may have: kAllParticleFlags without kUnsupportedParticleFlags.
 inline constexpr std::uint32_t kSupportedParticleFlags = kAllParticleFlags & ~kUnsupportedParticleFlags;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "barrier.h"
 #include "color_mixing.h"
 #include "material_forces.h"
 #include "pairs_triads.h"
@@ -159,6 +160,14 @@ bool stageSpring(SystemState& s) {
   ParticleStore& p = s.particles;
   solveSprings(s.pairs, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
                s.def.springStrength);
+  return true;
+}
+
+// After the velocity limit, before the body collision (LiquidFun's order); the integrate
+// stage takes the changes back after the move.
+bool stageBarrier(SystemState& s) {
+  if (s.pairs.size() == 0) return false;
+  solveBarriers(s);
   return true;
 }
 

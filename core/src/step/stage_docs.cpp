@@ -24,6 +24,7 @@ constexpr std::pair<std::uint32_t, std::string_view> kFeatureNames[] = {
     {kColorMixingParticle, "colour mixing"},
     {kStaticPressureParticle, "static pressure"},
     {kRepulsiveParticle, "repulsive"},
+    {kBarrierParticle, "barrier"},
     {kParticleContactListenerParticle, "particle contact listener"},
 };
 

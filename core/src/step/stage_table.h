@@ -99,6 +99,7 @@ bool stageColorMixing(SystemState& s);
 bool stageElastic(SystemState& s);
 bool stageSpring(SystemState& s);
 bool stageRigid(SystemState& s);
+bool stageBarrier(SystemState& s);
 // Water (water_stages.cpp).
 bool stageStaticPressure(SystemState& s);
 bool stagePressureField(SystemState& s);
@@ -121,7 +122,7 @@ inline constexpr std::uint32_t kMaterialListFeatures =
     kViscousParticle | kRepulsiveParticle | kPowderParticle | kTensileParticle | kFeatureSolidGroups;
 // The velocity limit is a stage of its own when something runs between it and the move;
 // otherwise integrate limits and moves in one pass.
-inline constexpr std::uint32_t kSeparateLimitFeatures = kFeatureBodies | kFeatureRigidGroups;
+inline constexpr std::uint32_t kSeparateLimitFeatures = kFeatureBodies | kFeatureRigidGroups | kBarrierParticle;
 inline constexpr std::uint32_t kEverythingPerParticle = data::kPositions | data::kVelocities | data::kFlags | data::kWeights | data::kColdArrays |
                                                      data::kColors | data::kHandles | data::kStaticPressure | data::kWallWeights | data::kGroupData |
                                                      data::kPairsTriads | data::kSortCache;
@@ -254,7 +255,11 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kVelocities,
      /* writes */ data::kVelocities,
      "fixed chunks"},
-    {"bodyCollision", stageBodyCollision, Phase::kSubstep, kFeatureBodies, {"limitVelocity"},
+    {"barrier", stageBarrier, Phase::kSubstep, kBarrierParticle, {"limitVelocity"},
+     /* reads */ data::kPairsTriads | data::kKeys | data::kPositions | data::kFlags | data::kGroupData,
+     /* writes */ data::kVelocities,
+     "serial, pairs in creation order"},
+    {"bodyCollision", stageBodyCollision, Phase::kSubstep, kFeatureBodies, {"barrier"},
      /* reads */ data::kKeys | data::kPositions | data::kFlags | data::kBodies,
      /* writes */ data::kVelocities | data::kBodies,
      "rays: one task per fixture child"},

@@ -1,6 +1,7 @@
 // Water: static pressure, the pressure field (with gravity), the pressure and damping solve,
 // wall particles, the velocity limit and the move.
 
+#include "barrier.h"
 #include "integrate.h"
 #include "pressure.h"
 #include "stage_helpers.h"
@@ -138,6 +139,7 @@ bool stageIntegrate(SystemState& s) {
                                       p.velocityY.data(), c.dt, c.criticalVelocity);
     }
   });
+  if (!s.barrier.hits.empty()) restoreBarrierHits(s);  // Barriers change velocities for the move only.
   return true;
 }
 
