@@ -131,12 +131,13 @@ TEST(NoSilentSettings, EverySupportedFlagChangesSomething) {
       EXPECT_NE(observe(def, flag, coupling), observe(def, 0, coupling)) << "flag 0x" << std::hex << flag;
       continue;
     }
-    if (flag == kBarrierParticle) {
-      // Barriers need their particles paired: every block gets springs too (and without
-      // them createGroup refuses the flag, which must not pass for a change).
+    if (flag == kBarrierParticle || flag == kReactiveParticle) {
+      // Barriers need their particles paired and reactive particles connectable: every
+      // block gets springs too (without them createGroup refuses the flag, which must not
+      // pass for a change).
       const Observation springs = observe(def, kSpringParticle), barriers = observe(def, kSpringParticle | flag);
       ASSERT_TRUE(barriers.refused.empty()) << barriers.refused;
-      EXPECT_NE(barriers, springs) << "barrier";
+      EXPECT_NE(barriers, springs) << "flag 0x" << std::hex << flag;
       continue;
     }
     EXPECT_NE(observe(def, flag), plain) << "flag 0x" << std::hex << flag;

@@ -709,7 +709,6 @@ TEST(ParticleApi, UnsupportedFlagsAreRefusedByName) {
   ParticleSystem& s = p.system;
   const std::uint32_t count = s.particleCount();
   const std::pair<std::uint32_t, const char*> flags[] = {
-      {kReactiveParticle, "kReactiveParticle"},
       {kParticleContactFilterParticle, "kParticleContactFilterParticle"}};
   std::uint32_t named = 0;
   for (const auto& entry : flags) {

@@ -15,8 +15,6 @@ namespace {
 
 using detail::SystemState;
 
-constexpr float kMaxTriadDiameters = 2.0f;  // LiquidFun's maxTriadDistance, as createGroup.
-
 std::uint32_t liveGroup(const SystemState& s, GroupHandle g, const char* where) {
   const std::uint32_t index = s.groupHandles.find(g.slot, g.generation);
   if (index == detail::kNoIndex || !s.groups[index].alive)
@@ -66,7 +64,7 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
   detail::ParticlePairs pairs;
   detail::ParticleTriads triads;
   detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), range, diameter, detail::kPairFlags, pairs);
-  detail::appendElasticTriads(u.x.data(), u.y.data(), u.flags.data(), range, kMaxTriadDiameters * diameter, triads);
+  detail::appendElasticTriads(u.x.data(), u.y.data(), u.flags.data(), range, detail::kMaxTriadDiameters * diameter, triads);
   const auto inB = [&](std::uint32_t k) { return k >= firstOfB; };
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (inB(pairs.a[k]) == inB(pairs.b[k])) continue;  // Within one group: it has them already.

@@ -50,6 +50,9 @@ struct GroupRange {
 inline constexpr std::uint32_t kPairFlags = kSpringParticle | kBarrierParticle;
 inline constexpr std::uint32_t kConnectableFlags = kWallParticle | kSpringParticle | kElasticParticle;
 
+/// LiquidFun's maxTriadDistance: a triad's edges are shorter than this many diameters.
+inline constexpr float kMaxTriadDiameters = 2.0f;
+
 /// Pairs between particles of the range closer than `diameter` (strictly d < D, tested as
 /// d^2 < D^2 in float) whose flags[a] | flags[b] has one of `pairFlags`; appended sorted by
 /// (a, b) with a < b. A grid of cells of one diameter over the range, O(n log n).

@@ -21,9 +21,6 @@ using detail::kNoGroup;
 using detail::kNoIndex;
 using detail::SystemState;
 
-// Longest side of an elastic triad, in diameters (LiquidFun's).
-constexpr float kMaxTriadDistance = 2.0f;
-
 namespace {
 
 [[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
@@ -32,7 +29,6 @@ void checkFlags(std::uint32_t flags, const char* where) {
   if ((flags & ~kAllParticleFlags) != 0)
     fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
   static constexpr std::pair<std::uint32_t, const char*> kUnsupported[] = {
-      {kReactiveParticle, "kReactiveParticle (reactive pairs and triads)"},
       {kParticleContactFilterParticle, "kParticleContactFilterParticle (particle contact filters)"}};
   static_assert(std::size(kUnsupported) == static_cast<std::size_t>(std::popcount(kUnsupportedParticleFlags)));
   for (const auto& [flag, name] : kUnsupported) {
@@ -49,6 +45,14 @@ void checkNoNewBarrier(std::uint32_t flags, std::uint32_t had, const char* where
     fail(ErrorCode::kInvalidArgument, std::string(where) +
                                           ": kBarrierParticle acts only between paired particles, which createGroup "
                                           "makes; a lone barrier particle would act as plain water");
+}
+
+// A reactive particle that cannot be connected would lose the flag and make nothing.
+void checkReactiveConnects(std::uint32_t flags, bool rigidGroup, const char* where) {
+  if ((flags & kReactiveParticle) && !(flags & detail::kConnectableFlags) && !rigidGroup)
+    fail(ErrorCode::kInvalidArgument,
+         std::string(where) + ": kReactiveParticle needs kSpringParticle, kElasticParticle or kWallParticle, or a "
+                              "rigid group, to be connected (LiquidFun's rule); it would make nothing");
 }
 
 void checkLifetime(float lifetime, const char* where) {
@@ -147,6 +151,10 @@ std::int32_t groupSlotOf(const SystemState& s, GroupHandle g) {
   return static_cast<std::int32_t>(findGroup(s, g));
 }
 
+bool isRigidGroup(const SystemState& s, std::int32_t slot) {
+  return slot != kNoGroup && (s.groups[static_cast<std::size_t>(slot)].groupFlags & kRigidParticleGroup);
+}
+
 }  // namespace
 
 namespace detail {
@@ -219,6 +227,7 @@ ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
   checkVelocity(def.velocity, "createParticle: velocity");
   checkLifetime(def.lifetime, "createParticle");
   const std::int32_t group = groupSlotOf(s, def.group);
+  checkReactiveConnects(def.flags, isRigidGroup(s, group), "createParticle");
   checkCapacity(s, 1);
   const std::size_t i = appendParticles(s, 1, def.flags, def.color, def.userData, def.lifetime, group);
   s.particles.positionX[i] = def.position.x, s.particles.positionY[i] = def.position.y;
@@ -244,6 +253,7 @@ void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<Part
       fail(ErrorCode::kInvalidArgument, "createParticles: velocity " + std::to_string(k) + kVelocityRule);
   }
   const std::int32_t group = groupSlotOf(s, def.group);
+  checkReactiveConnects(def.flags, isRigidGroup(s, group), "createParticles");
   checkCapacity(s, n);
   const std::size_t first = appendParticles(s, n, def.flags, def.color, def.userData, def.lifetime, group);
   for (std::size_t k = 0; k < n; ++k) {
@@ -261,6 +271,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   checkFlags(def.flags, "createGroup");
   if ((def.groupFlags & ~kAllGroupFlags) != 0)
     fail(ErrorCode::kInvalidArgument, "createGroup: unknown group flag bits");
+  checkReactiveConnects(def.flags, (def.groupFlags & kRigidParticleGroup) != 0, "createGroup");
   if ((def.flags & kBarrierParticle) && !(def.flags & detail::kConnectableFlags) &&
       !(def.groupFlags & kRigidParticleGroup))
     fail(ErrorCode::kInvalidArgument,
@@ -329,7 +340,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
                         diameter, detail::kPairFlags, s.pairs);
   if (def.flags & kElasticParticle)
     detail::appendElasticTriads(s.particles.positionX.data(), s.particles.positionY.data(),
-                                s.particles.flags.data(), range, kMaxTriadDistance * diameter, s.triads);
+                                s.particles.flags.data(), range, detail::kMaxTriadDiameters * diameter, s.triads);
   return {slot, s.groupHandles.generation(slot)};
 }
 
@@ -430,6 +441,7 @@ void ParticleSystem::setFlags(ParticleHandle handle, std::uint32_t flags) {
   checkFlags(flags, "setFlags");
   const std::uint32_t i = findParticle(*state_, handle);
   checkNoNewBarrier(flags, state_->particles.flags[i], "setFlags");
+  checkReactiveConnects(flags, isRigidGroup(*state_, state_->particles.group[i]), "setFlags");
   state_->particles.flags[i] = flags;
   detail::invalidateCaches(*state_, detail::Change::kFlagsSet);
 }

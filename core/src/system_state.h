@@ -2,11 +2,13 @@
 // Everything a ParticleSystem owns. Private to the library. Who writes which array in a
 // step: docs/architecture.md (its stage table comes from step/stage_table.h).
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "aligned_array.h"
+#include "barrier.h"
 #include "cell_grid.h"
 #include "contact_buffer.h"
 #include "handle_table.h"
@@ -16,7 +18,6 @@
 #include "query_index.h"
 #include "particle_store.h"
 #include "resort.h"
-#include "barrier.h"
 #include "rigid_groups.h"
 #include "solid_groups.h"
 #include "static_pressure.h"
@@ -39,6 +40,18 @@ struct GroupRecord {
   std::vector<std::uint32_t> memberSlots;  // Particle handle slots, in creation order.
   bool alive = false;
   bool depthStale = false;  // Solid group: its particles' depth needs recomputing.
+};
+
+/// Buffers of the reactive stage (reactive.h), reused.
+struct ReactiveScratch {
+  std::vector<std::uint32_t> reactiveIndices, gathered;
+  std::vector<std::uint64_t> existingPairs, newPairs;
+  std::vector<std::array<std::uint32_t, 3>> existingTriads;
+  std::vector<std::uint8_t> near;
+  std::vector<IndexRange> ranges;
+  std::vector<float> x, y;
+  std::vector<std::uint32_t> flags;
+  ParticleTriads triads;
 };
 
 /// Values derived from the def and the substep, shared by the stages of one substep.
@@ -160,6 +173,7 @@ struct SystemState {
   std::vector<RigidSums> rigidSums;
   std::vector<RigidMotion> rigidMotions;
   BarrierScratch barrier;
+  ReactiveScratch reactive;
 
   // Set once per step, read by the stages.
   std::uint32_t features = 0;  // OR of particle flags + pseudo-flags (step/features.h).

@@ -24,6 +24,9 @@ enum ParticleFlag : std::uint32_t {
   /// spring, elastic or wall, or the group is rigid (LiquidFun's rule).
   kBarrierParticle = 1u << 10,
   kStaticPressureParticle = 1u << 11,
+  /// In the next substep, pairs and triads are made with the particles it touches (as
+  /// createGroup would, by their flags), then the flag is cleared. Needs spring, elastic or
+  /// wall, or a rigid group, to be connected (LiquidFun's rule).
   kReactiveParticle = 1u << 12,
   kRepulsiveParticle = 1u << 13,
   kFixtureContactListenerParticle = 1u << 14,
@@ -37,7 +40,7 @@ inline constexpr std::uint32_t kAllParticleFlags = (1u << 18) - 1u - 1u;
 
 /// LiquidFun flags Surge does not implement yet. Refused (kInvalidArgument, naming the flag)
 /// rather than accepted as plain water, so a ported scene cannot lose them silently.
-inline constexpr std::uint32_t kUnsupportedParticleFlags = kReactiveParticle | kParticleContactFilterParticle;
+inline constexpr std::uint32_t kUnsupportedParticleFlags = kParticleContactFilterParticle;
 
 /// The flags a particle may have: kAllParticleFlags without kUnsupportedParticleFlags.
 inline constexpr std::uint32_t kSupportedParticleFlags = kAllParticleFlags & ~kUnsupportedParticleFlags;

@@ -26,7 +26,7 @@ static_assert((kAllParticleFlags &
 /// Stages that read particles' group ids in a substep: with any of these the group ids
 /// (and depths) are reordered with the hot arrays every substep.
 inline constexpr std::uint32_t kFeaturesReadingGroups =
-    kFeatureSolidGroups | kFeatureRigidGroups | kRepulsiveParticle | kBarrierParticle;
+    kFeatureSolidGroups | kFeatureRigidGroups | kRepulsiveParticle | kBarrierParticle | kReactiveParticle;
 
 /// Powder and tensile particles have no weight-based pressure: their own forces replace it.
 inline constexpr std::uint32_t kNoWeightPressure = kPowderParticle | kTensileParticle;

@@ -7,6 +7,7 @@
 #include "color_mixing.h"
 #include "material_forces.h"
 #include "pairs_triads.h"
+#include "reactive.h"
 #include "rigid_groups.h"
 #include "solid_groups.h"
 #include "stage_helpers.h"
@@ -122,6 +123,8 @@ bool stageTensile(SystemState& s) {
   });
   return true;
 }
+
+bool stageReactive(SystemState& s) { return updateReactivePairsAndTriads(s); }
 
 bool stageEjection(SystemState& s) {
   ParticleStore& p = s.particles;

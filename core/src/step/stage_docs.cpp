@@ -25,6 +25,7 @@ constexpr std::pair<std::uint32_t, std::string_view> kFeatureNames[] = {
     {kStaticPressureParticle, "static pressure"},
     {kRepulsiveParticle, "repulsive"},
     {kBarrierParticle, "barrier"},
+    {kReactiveParticle, "reactive"},
     {kParticleContactListenerParticle, "particle contact listener"},
 };
 

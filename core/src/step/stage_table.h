@@ -89,6 +89,7 @@ bool stageContacts(SystemState& s);
 bool stageWeights(SystemState& s);
 // Materials (material_stages.cpp).
 bool stageDepth(SystemState& s);
+bool stageReactive(SystemState& s);
 bool stageMaterialContacts(SystemState& s);
 bool stageViscous(SystemState& s);
 bool stageRepulsive(SystemState& s);
@@ -179,7 +180,11 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kTiles | data::kContacts | data::kGroupData,
      /* writes */ data::kGroupData,
      "serial (only when a solid group changed)"},
-    {"materialContacts", stageMaterialContacts, Phase::kSubstep, kMaterialListFeatures, {"depth"},
+    {"reactive", stageReactive, Phase::kSubstep, kReactiveParticle, {"depth"},
+     /* reads */ data::kTiles | data::kContacts | data::kPositions | data::kKeys | data::kGroupData,
+     /* writes */ data::kFlags | data::kPairsTriads,
+     "serial (in the substep after particles were made reactive)"},
+    {"materialContacts", stageMaterialContacts, Phase::kSubstep, kMaterialListFeatures, {"reactive"},
      /* reads */ data::kTiles | data::kContacts | data::kFlags | data::kGroupData,
      /* writes */ data::kMaterialLists,
      "all tiles at once"},
@@ -211,7 +216,7 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kGroupData,
      /* writes */ data::kVelocities,
      "even tiles, then odd tiles"},
-    {"colorMixing", stageColorMixing, Phase::kSubstep, kColorMixingParticle, {"contacts", "composeColdOrder"},
+    {"colorMixing", stageColorMixing, Phase::kSubstep, kColorMixingParticle, {"reactive", "composeColdOrder"},
      /* reads */ data::kTiles | data::kContacts | data::kFlags | data::kColdOrder,
      /* writes */ data::kColors,
      "even tiles, then odd tiles (beside the velocity chain)"},
