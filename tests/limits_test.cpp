@@ -130,7 +130,7 @@ TEST(Limits, ValuesAtTheBoundsStepWithoutNaN) {
     const Shape box = Shape::box(8.0f * def.radius, 8.0f * def.radius);
     ParticleGroupDef group;
     group.shape = &box;
-    group.flags = kSupportedParticleFlags & ~(kZombieParticle | kWallParticle);
+    group.flags = kAllParticleFlags & ~(kZombieParticle | kWallParticle);
     group.strength = kMaxStrength;
     group.linearVelocity = {kMaxSpeed * 0.7f, -kMaxSpeed * 0.7f};
     system.createGroup(group);

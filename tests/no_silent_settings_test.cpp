@@ -36,6 +36,7 @@ struct Observation {
 struct Coupling {
   bool bodies = false;
   std::function<bool(const b2Fixture&, std::uint32_t)> shouldCollide;
+  ParticleSystem::ParticleContactFilter particleFilter;
 };
 
 // A floor of wall particles; touching blocks of water and of every material, two
@@ -67,6 +68,7 @@ Observation observe(const ParticleSystemDef& def, std::uint32_t extraFlags, cons
     add(x += 0.31f, 0.3f, kElasticParticle, {}, kSolidParticleGroup);
     add(x + 0.2f, 0.3f, kElasticParticle, {}, kSolidParticleGroup);  // Overlapping: ejection.
     add(x += 0.62f, 0.3f, 0, {}, 0, 1.03f);  // Quantised differently by another granularity.
+    if (coupling.particleFilter) s.setParticleContactFilter(coupling.particleFilter);
     std::unique_ptr<b2World> world;
     std::unique_ptr<box2d::Bridge> bridge;
     if (coupling.bodies) {
@@ -120,7 +122,7 @@ TEST(NoSilentSettings, EverySupportedFlagChangesSomething) {
   const Observation plain = observe(def, 0);
   ASSERT_TRUE(plain.refused.empty()) << plain.refused;
   std::uint32_t covered = 0;
-  for (std::uint32_t bits = kSupportedParticleFlags; bits != 0; bits &= bits - 1) {
+  for (std::uint32_t bits = kAllParticleFlags; bits != 0; bits &= bits - 1) {
     const std::uint32_t flag = bits & (~bits + 1);
     covered |= flag;
     if (flag == kFixtureContactListenerParticle || flag == kFixtureContactFilterParticle) {
@@ -128,6 +130,13 @@ TEST(NoSilentSettings, EverySupportedFlagChangesSomething) {
       Coupling coupling;
       coupling.bodies = true;
       coupling.shouldCollide = [](const b2Fixture&, std::uint32_t) { return false; };
+      EXPECT_NE(observe(def, flag, coupling), observe(def, 0, coupling)) << "flag 0x" << std::hex << flag;
+      continue;
+    }
+    if (flag == kParticleContactFilterParticle) {
+      // The filter is asked for the pairs with the flag, and refuses them.
+      Coupling coupling;
+      coupling.particleFilter = [](ParticleHandle, ParticleHandle) { return false; };
       EXPECT_NE(observe(def, flag, coupling), observe(def, 0, coupling)) << "flag 0x" << std::hex << flag;
       continue;
     }
@@ -142,7 +151,7 @@ TEST(NoSilentSettings, EverySupportedFlagChangesSomething) {
     }
     EXPECT_NE(observe(def, flag), plain) << "flag 0x" << std::hex << flag;
   }
-  EXPECT_EQ(covered, kSupportedParticleFlags);
+  EXPECT_EQ(covered, kAllParticleFlags);
 }
 
 TEST(NoSilentSettings, EveryDefFieldChangesSomethingButTheThreadCount) {

@@ -698,47 +698,8 @@ TEST(ParticleApi, BadSingleParticlesAreRejected) {
   EXPECT_REJECTED(s, s.createParticle(d), ErrorCode::kInvalidHandle);
   // Every supported flag is accepted (the check is not too strict); barriers only in groups
   // (barrier_test.cpp).
-  d = def(), d.flags = kSupportedParticleFlags & ~static_cast<std::uint32_t>(kZombieParticle | kBarrierParticle);
+  d = def(), d.flags = kAllParticleFlags & ~static_cast<std::uint32_t>(kZombieParticle | kBarrierParticle);
   EXPECT_NO_THROW(s.createParticle(d));
-}
-
-// A flag Surge does not implement yet is refused by name wherever flags are given, instead
-// of the particle acting as plain water.
-TEST(ParticleApi, UnsupportedFlagsAreRefusedByName) {
-  Populated p;
-  ParticleSystem& s = p.system;
-  const std::uint32_t count = s.particleCount();
-  const std::pair<std::uint32_t, const char*> flags[] = {
-      {kParticleContactFilterParticle, "kParticleContactFilterParticle"}};
-  std::uint32_t named = 0;
-  for (const auto& entry : flags) {
-    const std::uint32_t flag = entry.first;  // Named, not bound: lambdas capture these.
-    const char* name = entry.second;
-    named |= flag;
-    auto expectNamed = [&](auto&& call) {
-      try {
-        call();
-        ADD_FAILURE() << name << " accepted";
-      } catch (const Error& e) {
-        EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
-        EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-      }
-    };
-    ParticleDef d;
-    d.flags = flag | kViscousParticle;
-    expectNamed([&] { s.createParticle(d); });
-    const Vec2 at[] = {{5.0f, 5.0f}};
-    ParticleBatchDef batch;
-    batch.positions = at, batch.flags = flag;
-    expectNamed([&] { s.createParticles(batch); });
-    const Shape box = Shape::box(0.2f, 0.2f);
-    ParticleGroupDef g;
-    g.shape = &box, g.flags = flag;
-    expectNamed([&] { s.createGroup(g); });
-    expectNamed([&] { s.setFlags(s.handleAt(0), flag); });
-  }
-  EXPECT_EQ(named, kUnsupportedParticleFlags) << "the list above names every unsupported flag";
-  EXPECT_EQ(s.particleCount(), count);
 }
 
 TEST(ParticleApi, BadBatchesAreAllOrNothing) {

@@ -82,7 +82,14 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
     t.restBX.push_back(triads.restBX[k]), t.restBY.push_back(triads.restBY[k]);
     t.restCX.push_back(triads.restCX[k]), t.restCY.push_back(triads.restCY[k]);
   }
-  for (std::size_t k = firstOfB; k < indices.size(); ++k) s.particles.group[indices[k]] = static_cast<std::int32_t>(ga);
+  // b's particles take their places in a's frame, where they are now.
+  const Transform frame{{static_cast<float>(into.frameX), static_cast<float>(into.frameY)},
+                        static_cast<float>(into.frameAngle)};
+  for (std::size_t k = firstOfB; k < indices.size(); ++k) {
+    const std::uint32_t i = indices[k];
+    s.particles.group[i] = static_cast<std::int32_t>(ga);
+    s.restOffsets[s.particles.slot[i]] = frame.applyInverse({s.particles.positionX[i], s.particles.positionY[i]});
+  }
   into.memberSlots.insert(into.memberSlots.end(), from.memberSlots.begin(), from.memberSlots.end());
   into.flags |= from.flags, into.groupFlags |= from.groupFlags;
   into.depthStale = true;
@@ -145,6 +152,9 @@ std::vector<GroupHandle> ParticleSystem::splitGroup(GroupHandle group) {
     detail::GroupRecord& owner = s.groups[static_cast<std::size_t>(groupOfRoot[r])];
     owner.memberSlots.push_back(original.memberSlots[k]);
     s.particles.group[indices[k]] = groupOfRoot[r];
+    // A new group's frame is the world's (LiquidFun's): its particles sit where they are.
+    if (groupOfRoot[r] != static_cast<std::int32_t>(g))
+      s.restOffsets[original.memberSlots[k]] = {s.particles.positionX[indices[k]], s.particles.positionY[indices[k]]};
   }
   s.groups[g].depthStale = true;
   return made;

@@ -28,14 +28,6 @@ namespace {
 void checkFlags(std::uint32_t flags, const char* where) {
   if ((flags & ~kAllParticleFlags) != 0)
     fail(ErrorCode::kInvalidArgument, std::string(where) + ": unknown particle flag bits");
-  static constexpr std::pair<std::uint32_t, const char*> kUnsupported[] = {
-      {kParticleContactFilterParticle, "kParticleContactFilterParticle (particle contact filters)"}};
-  static_assert(std::size(kUnsupported) == static_cast<std::size_t>(std::popcount(kUnsupportedParticleFlags)));
-  for (const auto& [flag, name] : kUnsupported) {
-    if (flags & flag)
-      fail(ErrorCode::kInvalidArgument, std::string(where) + ": " + name +
-                                            " is not implemented; the particle would act as plain water");
-  }
 }
 
 // Barrier particles act in pairs, and only createGroup makes pairs: a lone barrier
@@ -114,6 +106,15 @@ float quantisedLifetime(const SystemState& s, float lifetime) {
 }
 
 // Appends already-validated particles; returns the first new index.
+// What is kept per handle slot starts afresh for a new particle (slots are reused).
+void resetSlotRecords(SystemState& s, std::uint32_t slot) {
+  if (s.restOffsets.size() <= slot) s.restOffsets.resize(s.particleHandles.slotCount());
+  s.restOffsets[slot] = {};
+  detail::StuckCounts& stuck = s.stuck;
+  if (slot < stuck.contacts.size())
+    stuck.contacts[slot] = 0, stuck.consecutive[slot] = 0, stuck.countedIn[slot] = 0, stuck.lastTouched[slot] = 0;
+}
+
 std::size_t appendParticles(SystemState& s, std::size_t n, std::uint32_t flags, Color color, std::uintptr_t userData,
                             float lifetime, std::int32_t group) {
   detail::ParticleStore& p = s.particles;
@@ -132,6 +133,7 @@ std::size_t appendParticles(SystemState& s, std::size_t n, std::uint32_t flags, 
     p.depth[i] = 0.0f;
     p.staticPressure[i] = 0.0f;
     p.slot[i] = s.particleHandles.acquire(static_cast<std::uint32_t>(i));
+    resetSlotRecords(s, p.slot[i]);
   }
   if (std::isfinite(life)) s.finiteLifetimeCount += static_cast<std::uint32_t>(n);
   if (group != kNoGroup) {
@@ -149,6 +151,11 @@ ParticleHandle handleOfSlot(const SystemState& s, std::uint32_t slot) {
 std::int32_t groupSlotOf(const SystemState& s, GroupHandle g) {
   if (g == GroupHandle{}) return kNoGroup;
   return static_cast<std::int32_t>(findGroup(s, g));
+}
+
+Transform groupFrame(const SystemState& s, std::int32_t slot) {
+  const detail::GroupRecord& g = s.groups[static_cast<std::size_t>(slot)];
+  return {{static_cast<float>(g.frameX), static_cast<float>(g.frameY)}, static_cast<float>(g.frameAngle)};
 }
 
 bool isRigidGroup(const SystemState& s, std::int32_t slot) {
@@ -231,6 +238,7 @@ ParticleHandle ParticleSystem::createParticle(const ParticleDef& def) {
   checkCapacity(s, 1);
   const std::size_t i = appendParticles(s, 1, def.flags, def.color, def.userData, def.lifetime, group);
   s.particles.positionX[i] = def.position.x, s.particles.positionY[i] = def.position.y;
+  if (group != kNoGroup) s.restOffsets[s.particles.slot[i]] = groupFrame(s, group).applyInverse(def.position);
   s.particles.velocityX[i] = def.velocity.x, s.particles.velocityY[i] = def.velocity.y;
   return handleOfSlot(s, s.particles.slot[i]);
 }
@@ -259,6 +267,7 @@ void ParticleSystem::createParticles(const ParticleBatchDef& def, std::span<Part
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = first + k;
     s.particles.positionX[i] = def.positions[k].x, s.particles.positionY[i] = def.positions[k].y;
+    if (group != kNoGroup) s.restOffsets[s.particles.slot[i]] = groupFrame(s, group).applyInverse(def.positions[k]);
     const Vec2 v = def.velocities.empty() ? Vec2{} : def.velocities[k];
     s.particles.velocityX[i] = v.x, s.particles.velocityY[i] = v.y;
     if (!handlesOut.empty()) handlesOut[k] = handleOfSlot(s, s.particles.slot[i]);
@@ -323,6 +332,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   s.groupHandles.setIndex(slot, slot);
   detail::GroupRecord& group = s.groups[slot];
   group = detail::GroupRecord{def.flags, def.groupFlags, def.strength, def.userData, {}, true};
+  group.frameX = def.position.x, group.frameY = def.position.y, group.frameAngle = def.angle;
   ++s.liveGroupCount;
   const std::size_t first = appendParticles(s, points.size(), def.flags, def.color, def.userData, def.lifetime,
                                             static_cast<std::int32_t>(slot));
@@ -330,6 +340,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
     const std::size_t i = first + k;
     s.particles.positionX[i] = points[k].x, s.particles.positionY[i] = points[k].y;
     s.particles.velocityX[i] = velocities[k].x, s.particles.velocityY[i] = velocities[k].y;
+    s.restOffsets[s.particles.slot[i]] = xf.applyInverse(points[k]);
   }
   // Springs and elastic triads join the new particles as they were created.
   const detail::GroupRange range{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(points.size()),
@@ -457,6 +468,8 @@ ParticleGroupInfo ParticleSystem::groupInfo(GroupHandle group) const {
   ParticleGroupInfo info;
   info.flags = g.flags, info.groupFlags = g.groupFlags, info.strength = g.strength, info.userData = g.userData;
   info.count = static_cast<std::uint32_t>(g.memberSlots.size());
+  info.position = {static_cast<float>(g.frameX), static_cast<float>(g.frameY)};
+  info.angle = static_cast<float>(std::atan2(std::sin(g.frameAngle), std::cos(g.frameAngle)));
   // LiquidFun's group statistics, in double over the members.
   double n = 0, x = 0, y = 0, vx = 0, vy = 0, cross = 0, squares = 0;
   for (std::uint32_t slot : g.memberSlots) {
@@ -486,6 +499,26 @@ std::span<const ParticleSystem::ParticleContactEvent> ParticleSystem::particleCo
 std::span<const ParticleSystem::ParticleContactEvent> ParticleSystem::particleContactsEnded() const {
   return state_->particleContactsEnded;
 }
+
+Vec2 ParticleSystem::restOffset(ParticleHandle handle) const {
+  const SystemState& s = *state_;
+  findParticle(s, handle);  // Throws for a stale handle.
+  return handle.slot < s.restOffsets.size() ? s.restOffsets[handle.slot] : Vec2{};
+}
+
+void ParticleSystem::setParticleContactFilter(ParticleContactFilter filter) {
+  detail::requireBetweenSteps(*state_, "setParticleContactFilter");
+  state_->particleContactFilter = std::move(filter);
+}
+
+void ParticleSystem::setStuckThreshold(std::int32_t substeps) {
+  detail::requireBetweenSteps(*state_, "setStuckThreshold");
+  if (substeps < 0) fail(ErrorCode::kInvalidArgument, "setStuckThreshold: substeps must be >= 0");
+  state_->stuck.threshold = substeps;
+  if (substeps == 0) state_->stuck.candidates.clear();
+}
+
+std::span<const ParticleHandle> ParticleSystem::stuckCandidates() const { return state_->stuck.candidates; }
 
 std::vector<ParticleSystem::DestructionEvent> ParticleSystem::takeDestructionEvents() {
   checkNotStepping(*state_);

@@ -40,6 +40,15 @@ struct GroupRecord {
   std::vector<std::uint32_t> memberSlots;  // Particle handle slots, in creation order.
   bool alive = false;
   bool depthStale = false;  // Solid group: its particles' depth needs recomputing.
+  double frameX = 0, frameY = 0, frameAngle = 0;  // Its frame (LiquidFun's transform); moved by the rigid stage.
+};
+
+/// LiquidFun's stuck-particle count (setStuckThreshold), per handle slot.
+struct StuckCounts {
+  std::int32_t threshold = 0;  // Substeps; 0: off.
+  std::vector<std::uint32_t> contacts, consecutive;  // This substep's body contacts; substeps with two or more.
+  std::vector<std::uint64_t> countedIn, lastTouched;  // Substep numbers.
+  std::vector<ParticleHandle> candidates;             // The last substep's, by slot.
 };
 
 /// Buffers of the reactive stage (reactive.h), reused.
@@ -174,6 +183,10 @@ struct SystemState {
   std::vector<RigidMotion> rigidMotions;
   BarrierScratch barrier;
   ReactiveScratch reactive;
+  StuckCounts stuck;
+  std::uint64_t substepCount = 0;  // Substeps run since the system was made.
+  ParticleSystem::ParticleContactFilter particleContactFilter;
+  std::vector<Vec2> restOffsets;  // Per handle slot: the particle's place in its group's frame.
 
   // Set once per step, read by the stages.
   std::uint32_t features = 0;  // OR of particle flags + pseudo-flags (step/features.h).

@@ -38,13 +38,6 @@ enum ParticleFlag : std::uint32_t {
 /// Every particle flag Surge knows; others are rejected as invalid input.
 inline constexpr std::uint32_t kAllParticleFlags = (1u << 18) - 1u - 1u;
 
-/// LiquidFun flags Surge does not implement yet. Refused (kInvalidArgument, naming the flag)
-/// rather than accepted as plain water, so a ported scene cannot lose them silently.
-inline constexpr std::uint32_t kUnsupportedParticleFlags = kParticleContactFilterParticle;
-
-/// The flags a particle may have: kAllParticleFlags without kUnsupportedParticleFlags.
-inline constexpr std::uint32_t kSupportedParticleFlags = kAllParticleFlags & ~kUnsupportedParticleFlags;
-
 /// Flags of a particle group (bit set).
 enum ParticleGroupFlag : std::uint32_t {
   kSolidParticleGroup = 1u << 0,

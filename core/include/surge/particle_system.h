@@ -55,6 +55,11 @@ struct ParticleGroupInfo {
   Vec2 center;                   ///< Centre of mass (unit: metre).
   Vec2 linearVelocity;           ///< Of the centre of mass (unit: m/s).
   float angularVelocity = 0.0f;  ///< Angular momentum over inertia (unit: rad/s).
+  /// The group's frame (LiquidFun's transform): where createGroup placed it, moved with the
+  /// group's rigid motion every substep for a rigid group, fixed for others. A particle's
+  /// restOffset placed by this frame is where a renderer draws it on the group.
+  Vec2 position;
+  float angle = 0.0f;  ///< unit: radian, in (-pi, pi].
 };
 
 class SURGE_API ParticleSystem {
@@ -139,6 +144,10 @@ class SURGE_API ParticleSystem {
 
   /// Summary of a group; throws kInvalidHandle if stale.
   ParticleGroupInfo groupInfo(GroupHandle group) const;
+  /// Where the particle sits in its group's frame: its place at creation relative to the
+  /// group's position and angle then (after joinGroups, in the joined group's frame; after
+  /// splitGroup, the new groups' frames are the world's). Zero for a particle of no group.
+  Vec2 restOffset(ParticleHandle handle) const;
   /// The group's particles in the order they were created.
   std::vector<ParticleHandle> groupParticles(GroupHandle group) const;
 
@@ -188,6 +197,22 @@ class SURGE_API ParticleSystem {
   /// from the last substep's contacts, ordered by (a, b): the same for any thread count.
   std::span<const ParticleContactEvent> particleContactsBegun() const;
   std::span<const ParticleContactEvent> particleContactsEnded() const;
+
+  /// Decides whether two touching particles, one of them at least with
+  /// kParticleContactFilterParticle, are a contact (LiquidFun's ShouldCollide): false drops
+  /// the contact for that substep (no pressure, damping or material force between them).
+  /// Called during the step, once per such pair and substep, on one thread, in the contact
+  /// order (the same for any thread count); the handles are valid then, but the system must
+  /// not be used from it. An exception from it ends the step as a coupling's does. Wall
+  /// pairs (which exchange nothing) are not asked. Empty (the default): all collide.
+  using ParticleContactFilter = std::function<bool(ParticleHandle a, ParticleHandle b)>;
+  void setParticleContactFilter(ParticleContactFilter filter);
+
+  /// LiquidFun's stuck-particle candidates: particles that touched two or more body
+  /// fixtures in more than `substeps` consecutive substeps (0, the default, turns the count
+  /// off). The list is the last substep's, by handle slot.
+  void setStuckThreshold(std::int32_t substeps);
+  std::span<const ParticleHandle> stuckCandidates() const;
 
   /// The particles with kDestructionListenerParticle destroyed since the last call, however
   /// they went (destroyParticle, a lifetime, destroyParticlesInShape, destroyGroup), each

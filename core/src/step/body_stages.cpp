@@ -1,6 +1,8 @@
 // Bodies: the particle side of the exchange with a BodyCoupling (contacts, pressure,
 // damping, continuous collision). The coupling does the body side.
 
+#include <algorithm>
+
 #include "body_solve.h"
 #include "pressure.h"
 #include "stage_helpers.h"
@@ -75,6 +77,36 @@ bool stageBodyPowder(SystemState& s) {
 
 bool stageBodyExtraDamping(SystemState& s) {
   solveBodyExtraDamping(s.bodyContacts, particleArrays(s), s.bodies, 1.0f / s.substep.particleMass);
+  return true;
+}
+
+// LiquidFun's DetectStuckParticle, per handle slot (reached through the step's composed
+// order): a particle touching two or more fixtures in more than `threshold` consecutive
+// substeps is a candidate; a substep without any body contact starts its count again.
+bool stageStuckParticles(SystemState& s) {
+  StuckCounts& stuck = s.stuck;
+  if (stuck.threshold <= 0) return false;
+  const ParticleStore& p = s.particles;
+  const std::size_t slots = s.particleHandles.slotCount();
+  if (stuck.contacts.size() < slots) {
+    stuck.contacts.resize(slots, 0), stuck.consecutive.resize(slots, 0);
+    stuck.countedIn.resize(slots, 0), stuck.lastTouched.resize(slots, 0);
+  }
+  const std::uint32_t* coldIndex = s.cold.pending ? s.cold.order.data() : nullptr;
+  const std::uint64_t now = s.substepCount;
+  stuck.candidates.clear();
+  for (const std::uint32_t i : s.bodyContacts.particle) {
+    const std::uint32_t slot = p.slot[coldIndex != nullptr ? coldIndex[i] : i];
+    if (stuck.countedIn[slot] != now) {
+      stuck.countedIn[slot] = now, stuck.contacts[slot] = 0;
+      if (now > stuck.lastTouched[slot] + 1) stuck.consecutive[slot] = 0;
+    }
+    if (++stuck.contacts[slot] == 2 && ++stuck.consecutive[slot] > static_cast<std::uint32_t>(stuck.threshold))
+      stuck.candidates.push_back({slot, s.particleHandles.generation(slot)});
+    stuck.lastTouched[slot] = now;
+  }
+  std::sort(stuck.candidates.begin(), stuck.candidates.end(),
+            [](ParticleHandle a, ParticleHandle b) { return a.slot < b.slot; });
   return true;
 }
 

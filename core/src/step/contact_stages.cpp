@@ -47,6 +47,39 @@ bool stageContacts(SystemState& s) {
   return true;
 }
 
+// The user's should-collide filter, between the search and the weights, on this thread in
+// contact order. A refused contact becomes padding (a == b, zero weight and normal), which
+// every pass adds nothing for. Handles come through the step's composed order (the slots are
+// cold data).
+bool stageContactFilter(SystemState& s) {
+  if (!s.particleContactFilter) return false;
+  const ParticleStore& p = s.particles;
+  const std::uint32_t* coldIndex = s.cold.pending ? s.cold.order.data() : nullptr;
+  const auto handleOf = [&](std::uint32_t i) {
+    const std::uint32_t slot = p.slot[coldIndex != nullptr ? coldIndex[i] : i];
+    return ParticleHandle{slot, s.particleHandles.generation(slot)};
+  };
+  const std::uint32_t* flags = p.flags.data();
+  std::uint64_t dropped = 0;
+  for (ContactBuffer& c : s.tileContacts) {
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const std::uint32_t a = c.a[k], b = c.b[k];
+      if (isPaddingContact(a, b) || !((flags[a] | flags[b]) & kParticleContactFilterParticle)) continue;
+      if ((flags[a] & flags[b]) & kWallParticle) continue;  // Two walls exchange nothing.
+      if (s.particleContactFilter(handleOf(a), handleOf(b))) continue;
+      c.b[k] = a, c.weight[k] = 0.0f, c.normalX[k] = 0.0f, c.normalY[k] = 0.0f;
+      if (c.wallBits.size() > 0) {
+        std::uint32_t& word = c.wallBits[k / kSolveBatch];
+        word = (word & ~wallBit(k, true)) | ((word & wallBit(k, false)) ? wallBit(k, true) : 0u);
+      }
+      --c.realCount;
+      ++dropped;
+    }
+  }
+  s.profile.contactCount -= dropped;
+  return true;
+}
+
 bool stageWeights(SystemState& s) {
   ParticleStore& p = s.particles;
   float* weight = p.weight.data();

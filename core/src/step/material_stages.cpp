@@ -180,6 +180,19 @@ bool stageRigid(SystemState& s) {
   solveRigidGroups(p.group.span(), s.groupTables.rigidIndex, s.groupTables.rigidCount, p.flags.data(),
                    p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
                    s.rigidSums, s.rigidMotions);
+  // Each rigid group's frame moves with it over the substep (LiquidFun's transform):
+  // rotated by Omega dt about the centre, carried by V dt.
+  const double dt = s.substep.dt;
+  for (std::size_t g = 0; g < s.groupTables.rigidIndex.size(); ++g) {
+    const std::int32_t r = s.groupTables.rigidIndex[g];
+    if (r < 0 || s.rigidMotions[static_cast<std::size_t>(r)].count == 0) continue;
+    const RigidMotion& m = s.rigidMotions[static_cast<std::size_t>(r)];
+    GroupRecord& group = s.groups[g];
+    const double dx = group.frameX - m.centerX, dy = group.frameY - m.centerY;
+    group.frameX += m.cosMinusOne * dx - m.sine * dy + m.velocityX * dt;
+    group.frameY += m.sine * dx + m.cosMinusOne * dy + m.velocityY * dt;
+    group.frameAngle += m.angularVelocity * dt;
+  }
   return true;
 }
 

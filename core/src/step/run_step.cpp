@@ -140,6 +140,7 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
     try {
       for (std::int32_t k = 0; k < iterations; ++k) {
         s.substepIndex = static_cast<std::uint32_t>(k);
+        ++s.substepCount;
         s.substepGraph.run(s.executor);
       }
       if (s.coupling != nullptr) s.coupling->endStep(s.bodies);

@@ -26,6 +26,7 @@ constexpr std::pair<std::uint32_t, std::string_view> kFeatureNames[] = {
     {kRepulsiveParticle, "repulsive"},
     {kBarrierParticle, "barrier"},
     {kReactiveParticle, "reactive"},
+    {kParticleContactFilterParticle, "particle contact filter"},
     {kParticleContactListenerParticle, "particle contact listener"},
 };
 

@@ -87,6 +87,7 @@ bool stageReorderCold(SystemState& s);
 // Contacts (contact_stages.cpp).
 bool stageContacts(SystemState& s);
 bool stageWeights(SystemState& s);
+bool stageContactFilter(SystemState& s);
 // Materials (material_stages.cpp).
 bool stageDepth(SystemState& s);
 bool stageReactive(SystemState& s);
@@ -118,6 +119,7 @@ bool stageBodyCollision(SystemState& s);
 bool stageBodyViscous(SystemState& s);
 bool stageBodyPowder(SystemState& s);
 bool stageBodyExtraDamping(SystemState& s);
+bool stageStuckParticles(SystemState& s);
 
 inline constexpr std::uint32_t kMaterialListFeatures =
     kViscousParticle | kRepulsiveParticle | kPowderParticle | kTensileParticle | kFeatureSolidGroups;
@@ -172,7 +174,16 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kKeys | data::kPositions | data::kFlags | data::kBodies,
      /* writes */ data::kBodyContacts,
      "one task per fixture child"},
-    {"weights", stageWeights, Phase::kSubstep, 0, {"contacts", "bodyContacts"},
+    {"contactFilter", stageContactFilter, Phase::kSubstep, kParticleContactFilterParticle,
+     {"contacts", "composeColdOrder"},
+     /* reads */ data::kFlags | data::kTiles | data::kColdOrder | data::kColdArrays | data::kHandles,
+     /* writes */ data::kContacts,
+     "serial, in contact order (the user's filter)"},
+    {"stuckParticles", stageStuckParticles, Phase::kSubstep, kFeatureBodies, {"bodyContacts", "composeColdOrder"},
+     /* reads */ data::kBodyContacts | data::kColdOrder | data::kColdArrays | data::kHandles,
+     /* writes */ 0,
+     "serial, in body-contact order (with a stuck threshold; beside the chain)"},
+    {"weights", stageWeights, Phase::kSubstep, 0, {"contactFilter", "bodyContacts"},
      /* reads */ data::kTiles | data::kContacts | data::kBodyContacts | data::kFlags | data::kWallWeights,
      /* writes */ data::kWeights | data::kWallWeights,
      "even tiles, then odd tiles"},
@@ -270,9 +281,9 @@ inline constexpr StageSpec kStages[] = {
      "rays: one task per fixture child"},
     {"rigid", stageRigid, Phase::kSubstep, kFeatureRigidGroups, {"bodyCollision"},
      /* reads */ data::kGroupData | data::kFlags | data::kPositions,
-     /* writes */ data::kVelocities,
+     /* writes */ data::kVelocities | data::kGroupData,
      "fixed chunks; per-group sums folded in chunk order"},
-    {"integrate", stageIntegrate, Phase::kSubstep, 0, {"rigid"},
+    {"integrate", stageIntegrate, Phase::kSubstep, 0, {"rigid", "stuckParticles"},
      /* reads */ data::kVelocities,
      /* writes */ data::kPositions | data::kVelocities,
      "fixed chunks"},
