@@ -180,7 +180,7 @@ struct SystemState {
   AlignedArray<std::uint32_t> newIndexOfOld;  // Remapping scratch for pairs and triads.
   DepthScratch depthScratch;
   std::vector<RigidSums> rigidSums;
-  std::vector<RigidMotion> rigidMotions;
+  std::vector<RigidMotion> rigidMotions, rigidMotionsBefore;
   BarrierScratch barrier;
   ReactiveScratch reactive;
   StuckCounts stuck;

@@ -8,6 +8,7 @@
 #include "material_forces.h"
 #include "pairs_triads.h"
 #include "reactive.h"
+#include "rigid_damping.h"
 #include "rigid_groups.h"
 #include "solid_groups.h"
 #include "stage_helpers.h"
@@ -125,6 +126,9 @@ bool stageTensile(SystemState& s) {
 }
 
 bool stageReactive(SystemState& s) { return updateReactivePairsAndTriads(s); }
+
+// After the velocity limit, before the barrier (LiquidFun's order).
+bool stageRigidDamping(SystemState& s) { return solveRigidDamping(s); }
 
 bool stageEjection(SystemState& s) {
   ParticleStore& p = s.particles;

@@ -102,6 +102,7 @@ bool stageElastic(SystemState& s);
 bool stageSpring(SystemState& s);
 bool stageRigid(SystemState& s);
 bool stageBarrier(SystemState& s);
+bool stageRigidDamping(SystemState& s);
 // Water (water_stages.cpp).
 bool stageStaticPressure(SystemState& s);
 bool stagePressureField(SystemState& s);
@@ -271,7 +272,12 @@ inline constexpr StageSpec kStages[] = {
      /* reads */ data::kVelocities,
      /* writes */ data::kVelocities,
      "fixed chunks"},
-    {"barrier", stageBarrier, Phase::kSubstep, kBarrierParticle, {"limitVelocity"},
+    {"rigidDamping", stageRigidDamping, Phase::kSubstep, kFeatureRigidGroups, {"limitVelocity"},
+     /* reads */ data::kTiles | data::kContacts | data::kBodyContacts | data::kPositions | data::kFlags |
+         data::kGroupData,
+     /* writes */ data::kVelocities | data::kBodies,
+     "serial over the contacts, body contacts first; fixed chunks to give groups their change"},
+    {"barrier", stageBarrier, Phase::kSubstep, kBarrierParticle, {"rigidDamping"},
      /* reads */ data::kPairsTriads | data::kKeys | data::kPositions | data::kFlags | data::kGroupData,
      /* writes */ data::kVelocities,
      "serial, pairs in creation order"},
