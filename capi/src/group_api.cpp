@@ -112,7 +112,7 @@ surge_status surge_group_get_info(surge_world_id world, surge_group_id group, su
     *out = {info.flags,          info.groupFlags,        info.count,
             info.strength,       info.userData,          info.mass,
             info.inertia,        capi::toC(info.center), capi::toC(info.linearVelocity),
-            info.angularVelocity};
+            info.angularVelocity, capi::toC(info.position), info.angle};
   });
 }
 

@@ -173,6 +173,13 @@ surge_status surge_particle_get_position(surge_world_id world, surge_particle_id
   });
 }
 
+surge_status surge_particle_get_rest_offset(surge_world_id world, surge_particle_id particle, surge_vec2* out) {
+  return guard("surge_particle_get_rest_offset", [&] {
+    const ParticleSystem& system = readable(world).particles();
+    capi::out(out) = capi::toC(system.restOffset(requireParticle(system, particle)));
+  });
+}
+
 surge_status surge_particle_set_position(surge_world_id world, surge_particle_id particle, surge_vec2 position) {
   return guard("surge_particle_set_position", [&] {
     ParticleSystem& system = changeable(world).particles();

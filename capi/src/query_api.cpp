@@ -83,10 +83,14 @@ surge_status surge_world_query_particles(surge_world_id world, surge_aabb aabb, 
     World& w = readable(world);
     requireBox(aabb);
     requirePointer(fn, "fn");
-    const ActivityScope querying(w, Activity::kQuerying);
     const ParticleSystem& system = w.particles();
+    // The grid's query is strict; grown a little, then held to the inclusive box here.
+    const float grow = system.def().radius;
+    const std::vector<std::uint32_t> near = system.queryAabb(
+        Aabb{{aabb.lower.x - grow, aabb.lower.y - grow}, {aabb.upper.x + grow, aabb.upper.y + grow}});
+    const ActivityScope querying(w, Activity::kQuerying);
     const std::span<const float> x = system.positionX(), y = system.positionY();
-    for (std::uint32_t i = 0; i < x.size(); ++i) {
+    for (const std::uint32_t i : near) {
       if (x[i] >= aabb.lower.x && x[i] <= aabb.upper.x && y[i] >= aabb.lower.y && y[i] <= aabb.upper.y)
         if (!fn(context, capi::toC(system.handleAt(i)), i)) return;
     }

@@ -91,6 +91,8 @@ struct World {
   // Contact events: collected during a step, published when it succeeds.
   std::vector<surge_contact_event> beginEvents, endEvents;
   std::vector<surge_destruction_event> destructionEvents;  // The last surge_world_take_destruction_events.
+  std::vector<surge_particle_contact_event> particleBegin, particleEnd;  // The last step's, converted on request.
+  std::vector<surge_particle_id> stuckCandidates;                        // The last surge_world_get_stuck_candidates.
   std::vector<surge_contact_event> pendingBegin, pendingEnd;
 
   ParticleSystem::ContactList contacts;  ///< Held for surge_world_get_particle_contacts.

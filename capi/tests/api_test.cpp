@@ -736,3 +736,127 @@ TEST(CApi, JoinAndSplitGroupsMatchTheCppApi) {
 
 }  // namespace
 }  // namespace surge::capi_test
+
+namespace surge::capi_test {
+namespace {
+
+// The particle system's events, filter, stuck candidates, queries and frames through the C
+// API, against brute force over the world's arrays.
+TEST(CApi, ParticleEventsFilterQueriesAndFrames) {
+  TestWorld tw;
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  surge_float_array x, y;
+  SURGE_OK_OR_FAIL(surge_particles_get_positions(tw.world, &x, &y));
+  surge_particle_system_def system{};
+  SURGE_OK_OR_FAIL(surge_world_get_particle_system_def(tw.world, &system));
+  const float diameter = 2 * system.radius;
+
+  // Shape query: every particle well inside the circle is found, none well outside.
+  surge_shape circle{};
+  circle.type = SURGE_SHAPE_CIRCLE, circle.radius = 0.3f, circle.center = {-0.5f, 0.4f};
+  std::vector<uint32_t> inShape;
+  auto collect = [](void* context, surge_particle_id, uint32_t index) {
+    static_cast<std::vector<uint32_t>*>(context)->push_back(index);
+    return true;
+  };
+  SURGE_OK_OR_FAIL(surge_world_query_particles_in_shape(tw.world, &circle, {{0, 0}, 0}, collect, &inShape));
+  EXPECT_TRUE(std::is_sorted(inShape.begin(), inShape.end()));
+  for (uint32_t i = 0; i < x.count; ++i) {
+    const float d = std::hypot(x.data[i] + 0.5f, y.data[i] - 0.4f);
+    const bool found = std::find(inShape.begin(), inShape.end(), i) != inShape.end();
+    if (d < 0.299f) {
+      EXPECT_TRUE(found) << i;
+    } else if (d > 0.301f) {
+      EXPECT_FALSE(found) << i;
+    }
+  }
+  EXPECT_FALSE(inShape.empty());
+
+  // Ray cast: by fraction, each hit within a diameter of its particle.
+  struct RayHits {
+    const surge_float_array *x, *y;
+    float diameter;
+    std::vector<float> fractions;
+    bool near = true;
+  } rayHits{&x, &y, diameter, {}, true};
+  auto ray = [](void* context, surge_particle_id, uint32_t index, surge_vec2 point, surge_vec2, float fraction) {
+    auto& h = *static_cast<RayHits*>(context);
+    h.fractions.push_back(fraction);
+    h.near = h.near && std::hypot(point.x - h.x->data[index], point.y - h.y->data[index]) <= h.diameter * 1.001f;
+    return true;
+  };
+  SURGE_OK_OR_FAIL(surge_world_ray_cast_particles(tw.world, {-2.0f, 0.3f}, {2.0f, 0.3f}, ray, &rayHits));
+  EXPECT_FALSE(rayHits.fractions.empty());
+  EXPECT_TRUE(std::is_sorted(rayHits.fractions.begin(), rayHits.fractions.end()));
+  EXPECT_TRUE(rayHits.near);
+  EXPECT_EQ(surge_world_ray_cast_particles(tw.world, {0, 0}, {1, 0}, nullptr, nullptr), SURGE_ERROR_INVALID_ARGUMENT);
+
+  surge_aabb box{};
+  SURGE_OK_OR_FAIL(surge_world_compute_particle_aabb(tw.world, &box));
+  EXPECT_EQ(box.lower.x, *std::min_element(x.data, x.data + x.count) - diameter);
+  EXPECT_EQ(box.upper.y, *std::max_element(y.data, y.data + y.count) + diameter);
+  double energy = -1;
+  SURGE_OK_OR_FAIL(surge_world_get_collision_energy(tw.world, &energy));
+  EXPECT_GE(energy, 0.0);
+
+  // Particle contact events for a listened pair, and a filter that refuses everything.
+  surge_particle_def def = surge_default_particle_def();
+  def.flags = SURGE_PARTICLE_PARTICLE_CONTACT_LISTENER | SURGE_PARTICLE_PARTICLE_CONTACT_FILTER;
+  def.position = {5.0f, 5.0f};
+  surge_particle_id a{}, b{};
+  SURGE_OK_OR_FAIL(surge_particle_create(tw.world, &def, &a));
+  def.position = {5.06f, 5.0f};
+  SURGE_OK_OR_FAIL(surge_particle_create(tw.world, &def, &b));
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  surge_particle_contact_events events{};
+  SURGE_OK_OR_FAIL(surge_world_get_particle_contact_events(tw.world, &events));
+  ASSERT_EQ(events.begin_count, 1u);
+  EXPECT_EQ(events.begin_events[0].a.slot, std::min(a.slot, b.slot));
+  uint32_t asked = 0;
+  auto refuse = [](void* context, surge_particle_id, surge_particle_id) {
+    ++*static_cast<uint32_t*>(context);
+    return false;
+  };
+  SURGE_OK_OR_FAIL(surge_world_set_particle_contact_filter(tw.world, refuse, &asked));
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  EXPECT_GT(asked, 0u);
+  SURGE_OK_OR_FAIL(surge_world_get_particle_contact_events(tw.world, &events));
+  EXPECT_EQ(events.begin_count, 0u);
+  EXPECT_EQ(events.end_count, 1u) << "refused, the pair no longer touches";
+  SURGE_OK_OR_FAIL(surge_world_set_particle_contact_filter(tw.world, nullptr, nullptr));
+
+  // Stuck candidates: the call works and the threshold is checked.
+  EXPECT_EQ(surge_world_set_stuck_threshold(tw.world, -1), SURGE_ERROR_INVALID_ARGUMENT);
+  SURGE_OK_OR_FAIL(surge_world_set_stuck_threshold(tw.world, 1));
+  SURGE_OK_OR_FAIL(surge_world_step(tw.world, 1.0f / 60.0f));
+  const surge_particle_id* stuck = nullptr;
+  uint32_t stuckCount = 99;
+  SURGE_OK_OR_FAIL(surge_world_get_stuck_candidates(tw.world, &stuck, &stuckCount));
+  EXPECT_EQ(stuckCount, 0u) << "nothing is wedged between two fixtures";
+  EXPECT_EQ(stuck, nullptr);
+
+  // A rigid group's frame and a particle's rest offset.
+  surge_group_def group = surge_default_group_def();
+  surge_shape square{};
+  square.type = SURGE_SHAPE_BOX, square.half_width = 0.1f, square.half_height = 0.1f;
+  group.shape = &square, group.group_flags = SURGE_GROUP_RIGID, group.position = {-5.0f, 5.0f}, group.angle = 0.5f;
+  surge_group_id g{};
+  SURGE_OK_OR_FAIL(surge_group_create(tw.world, &group, &g));
+  surge_group_info info{};
+  SURGE_OK_OR_FAIL(surge_group_get_info(tw.world, g, &info));
+  EXPECT_EQ(info.position.x, -5.0f);
+  EXPECT_FLOAT_EQ(info.angle, 0.5f);
+  surge_particle_id first{};
+  uint32_t count = 0;
+  SURGE_OK_OR_FAIL(surge_group_get_particles(tw.world, g, &first, 1, &count));
+  surge_vec2 offset{}, at{};
+  SURGE_OK_OR_FAIL(surge_particle_get_rest_offset(tw.world, first, &offset));
+  SURGE_OK_OR_FAIL(surge_particle_get_position(tw.world, first, &at));
+  const Vec2 placed = Transform{{info.position.x, info.position.y}, info.angle}.apply({offset.x, offset.y});
+  EXPECT_NEAR(placed.x, at.x, 1e-5f);
+  EXPECT_NEAR(placed.y, at.y, 1e-5f);
+  EXPECT_LE(std::abs(offset.x), 0.1f + 1e-5f);
+}
+
+}  // namespace
+}  // namespace surge::capi_test

@@ -13,7 +13,7 @@ import ctypes.util
 import os
 import sys
 
-HEADER_VERSION = 1000  # SURGE_VERSION of the surge.h these structures mirror: 0.1.0.
+HEADER_VERSION = 2000  # SURGE_VERSION of the surge.h these structures mirror: 0.2.0.
 
 
 def load_library():

@@ -191,16 +191,16 @@ typedef struct surge_fixture_id {
 #define SURGE_PARTICLE_TENSILE (1u << 7)
 #define SURGE_PARTICLE_COLOR_MIXING (1u << 8)
 #define SURGE_PARTICLE_DESTRUCTION_LISTENER (1u << 9) /**< Reported when destroyed (C++ takeDestructionEvents). */
-#define SURGE_PARTICLE_BARRIER (1u << 10) /**< Not implemented: refused. */
+#define SURGE_PARTICLE_BARRIER (1u << 10) /**< Stops other groups' particles passing between its group's pairs (groups only). */
 #define SURGE_PARTICLE_STATIC_PRESSURE (1u << 11)
-#define SURGE_PARTICLE_REACTIVE (1u << 12) /**< Not implemented: refused. */
+#define SURGE_PARTICLE_REACTIVE (1u << 12) /**< Pairs and triads with what it touches, once (needs spring, elastic or wall). */
 #define SURGE_PARTICLE_REPULSIVE (1u << 13)
 /** Reports begin/end contacts with fixtures (surge_world_get_contact_events). */
 #define SURGE_PARTICLE_FIXTURE_CONTACT_LISTENER (1u << 14)
 #define SURGE_PARTICLE_PARTICLE_CONTACT_LISTENER (1u << 15) /**< Its particle contacts are reported (C++ particleContactsBegun). */
 /** Asks surge_world_def.fixture_filter whether to touch each fixture. */
 #define SURGE_PARTICLE_FIXTURE_CONTACT_FILTER (1u << 16)
-#define SURGE_PARTICLE_PARTICLE_CONTACT_FILTER (1u << 17) /**< Not implemented: refused. */
+#define SURGE_PARTICLE_PARTICLE_CONTACT_FILTER (1u << 17) /**< Its contacts are asked of surge_world_set_particle_contact_filter's fn. */
 
 /* Particle group flags. */
 #define SURGE_GROUP_SOLID (1u << 0)
@@ -659,6 +659,8 @@ typedef struct surge_group_info {
   surge_vec2 center;          /**< Centre of mass (metre). */
   surge_vec2 linear_velocity; /**< Of the centre of mass (m/s). */
   float angular_velocity;     /**< rad/s. */
+  surge_vec2 position;        /**< The group's frame: where it was created, moved with a rigid group (metre). */
+  float angle;                /**< The frame's angle (radian, in (-pi, pi]). */
 } surge_group_info;
 
 /** LiquidFun's JoinParticleGroups: b's particles join a, the flags unite, springs and
@@ -675,6 +677,11 @@ SURGE_API surge_status surge_group_apply_force(surge_world_id world, surge_group
 /** surge_particle_apply_linear_impulse shared the same way: the group's momentum changes by `impulse`. */
 SURGE_API surge_status surge_group_apply_linear_impulse(surge_world_id world, surge_group_id group,
                                                         surge_vec2 impulse);
+/** Where the particle sits in its group's frame (surge_group_info's position and angle):
+ *  placed by the frame, it is where a renderer draws the particle on a rigid group. Zero for
+ *  a particle of no group. */
+SURGE_API surge_status surge_particle_get_rest_offset(surge_world_id world, surge_particle_id particle,
+                                                      surge_vec2* out);
 /** A group's summary (count, mass, centre, inertia, velocities), computed now. */
 SURGE_API surge_status surge_group_get_info(surge_world_id world, surge_group_id group, surge_group_info* out);
 /** The group's particles in creation order: writes min(count, capacity) handles to `out`
@@ -855,6 +862,40 @@ typedef struct surge_destruction_event {
 SURGE_API surge_status surge_world_take_destruction_events(surge_world_id world, const surge_destruction_event** events,
                                                            uint32_t* count);
 
+/** Two particles, one of them at least with SURGE_PARTICLE_PARTICLE_CONTACT_LISTENER, that
+ *  began or ended touching; `a` has the smaller slot. */
+typedef struct surge_particle_contact_event {
+  surge_particle_id a, b;
+} surge_particle_contact_event;
+
+typedef struct surge_particle_contact_events {
+  const surge_particle_contact_event* begin_events;
+  uint32_t begin_count;
+  const surge_particle_contact_event* end_events;
+  uint32_t end_count;
+} surge_particle_contact_events;
+
+/** The particle-particle events of the last step, each list ordered by (a, b) (the same for
+ *  any thread count). Arrays held by the world until its next step or destruction. */
+SURGE_API surge_status surge_world_get_particle_contact_events(surge_world_id world,
+                                                               surge_particle_contact_events* out);
+
+/** Should two touching particles (one at least with SURGE_PARTICLE_PARTICLE_CONTACT_FILTER)
+ *  be a contact? Called during the step on one thread, in contact order, once per pair and
+ *  substep; it must not call the API. */
+typedef bool surge_particle_filter_fn(void* context, surge_particle_id a, surge_particle_id b);
+/** Sets (or, with NULL, clears) the particle contact filter. */
+SURGE_API surge_status surge_world_set_particle_contact_filter(surge_world_id world, surge_particle_filter_fn* fn,
+                                                               void* context);
+
+/** LiquidFun's stuck-particle count: particles touching two or more fixtures in more than
+ *  `substeps` consecutive substeps (0 turns it off; negative is INVALID_ARGUMENT). */
+SURGE_API surge_status surge_world_set_stuck_threshold(surge_world_id world, int32_t substeps);
+/** The last substep's stuck candidates, by slot: *particles points at *count handles held by
+ *  the world until its next step (NULL when *count is 0). */
+SURGE_API surge_status surge_world_get_stuck_candidates(surge_world_id world, const surge_particle_id** particles,
+                                                        uint32_t* count);
+
 /* ==== Queries ============================================================================ */
 /* During a query callback the world may be read (getters, arrays, nested queries) but not
  * changed: every changing call, step and destroy returns SURGE_ERROR_INVALID_STATE. The
@@ -863,9 +904,33 @@ SURGE_API surge_status surge_world_take_destruction_events(surge_world_id world,
 /** Return false to stop the query. */
 typedef bool surge_particle_query_fn(void* context, surge_particle_id particle, uint32_t index);
 /** Calls `fn` for every particle whose centre lies in `aabb` (boundary included), in array
- *  index order. Errors: INVALID_ARGUMENT (NULL fn, non-finite or inverted box). */
+ *  index order, through the particle grid. Errors: INVALID_ARGUMENT (NULL fn, non-finite or
+ *  inverted box). */
 SURGE_API surge_status surge_world_query_particles(surge_world_id world, surge_aabb aabb, surge_particle_query_fn* fn,
                                                    void* context);
+
+/** Calls `fn` for every particle whose centre lies in `shape` placed by `transform` (with
+ *  the shape test's small tolerance), in index order, through the particle grid. Errors:
+ *  INVALID_SHAPE, INVALID_ARGUMENT (NULL fn, non-finite transform). */
+SURGE_API surge_status surge_world_query_particles_in_shape(surge_world_id world, const surge_shape* shape,
+                                                            surge_transform transform, surge_particle_query_fn* fn,
+                                                            void* context);
+
+/** A particle the ray reaches: the segment comes within a diameter of its centre at `point`
+ *  (fraction of the segment), `normal` from the centre to the point. Return false to stop. */
+typedef bool surge_particle_ray_fn(void* context, surge_particle_id particle, uint32_t index, surge_vec2 point,
+                                   surge_vec2 normal, float fraction);
+/** Calls `fn` for every particle the segment p1-p2 reaches (LiquidFun's rule: one whose
+ *  reach holds p1 is not hit), by fraction then index, so the first call is the closest.
+ *  Errors: INVALID_ARGUMENT (NULL fn, non-finite points). */
+SURGE_API surge_status surge_world_ray_cast_particles(surge_world_id world, surge_vec2 p1, surge_vec2 p2,
+                                                      surge_particle_ray_fn* fn, void* context);
+
+/** The box of every particle centre grown by a diameter (LiquidFun's ComputeAABB); with no
+ *  particles lower is +inf and upper -inf. */
+SURGE_API surge_status surge_world_compute_particle_aabb(surge_world_id world, surge_aabb* out);
+/** LiquidFun's ComputeCollisionEnergy over the last substep's contacts (J per metre of depth). */
+SURGE_API surge_status surge_world_get_collision_energy(surge_world_id world, double* out);
 
 /** Return false to stop the query. */
 typedef bool surge_fixture_query_fn(void* context, surge_fixture_id fixture);
