@@ -196,6 +196,12 @@ TEST(Barrier, UnpairableBarriersAreRefusedByName) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("kBarrierParticle"), std::string::npos) << e.what();
   }
+  {
+    const Shape line = Shape::edge({-1.0f, 0.0f}, {1.0f, 0.0f});
+    ParticleGroupDef sparse;
+    sparse.shape = &line, sparse.flags = kWallParticle | kBarrierParticle, sparse.stride = 1.5f * kDiameter;
+    EXPECT_THROW(s.createGroup(sparse), Error) << "particles too far apart to be paired";
+  }
   EXPECT_EQ(s.particleCount(), 0u) << "a refusal changes nothing";
   const ParticleHandle water = s.createParticle(ParticleDef{});
   EXPECT_THROW(s.setFlags(water, kBarrierParticle), Error);

@@ -47,6 +47,20 @@ void checkReactiveConnects(std::uint32_t flags, bool rigidGroup, const char* whe
                               "rigid group, to be connected (LiquidFun's rule); it would make nothing");
 }
 
+// A barrier group whose particles are all a diameter or more apart would get no pair.
+void checkBarrierPairs(const std::vector<Vec2>& points, std::uint32_t flags, float diameter) {
+  std::vector<float> x(points.size()), y(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) x[k] = points[k].x, y[k] = points[k].y;
+  const std::vector<std::uint32_t> allFlags(points.size(), flags);
+  detail::ParticlePairs pairs;
+  detail::appendPairs(x.data(), y.data(), allFlags.data(), {0, static_cast<std::uint32_t>(points.size()), 1.0f},
+                      diameter, detail::kPairFlags, pairs);
+  if (pairs.size() == 0)
+    fail(ErrorCode::kInvalidArgument,
+         "createGroup: kBarrierParticle: no two of the group's particles are closer than a diameter, so none is "
+         "paired (a stride below the diameter pairs neighbours); unpaired they would act as plain water");
+}
+
 void checkLifetime(float lifetime, const char* where) {
   if (!std::isfinite(lifetime) || lifetime < 0.0f)
     fail(ErrorCode::kInvalidArgument, std::string(where) + ": lifetime must be finite and >= 0");
@@ -317,6 +331,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
     }
   }
   checkCapacity(s, points.size());
+  if (def.flags & kBarrierParticle) checkBarrierPairs(points, def.flags, 2.0f * s.def.radius);
   // Velocities from the group's rigid motion about its origin.
   std::vector<Vec2> velocities(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
