@@ -58,6 +58,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(surge_cli_commands STATIC
   cli/assignments.cpp
   cli/bench_command.cpp
+  cli/bench_table.cpp
   cli/body_outlines.cpp
   cli/demo_command.cpp
   cli/progress.cpp
@@ -73,6 +74,7 @@ target_include_directories(surge_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(surge_cli_commands PUBLIC surge_parts surge_scenes surge_scene_file surge_render surge_dump
                       surge_bench_compare surge_validation CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where `surge bench` finds the bundled scenes by name.
+# (LiquidFun's figures come from surge_validation's SURGE_DATA_DIR.)
 target_compile_definitions(surge_cli_commands PRIVATE SURGE_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 add_executable(surge_cli cli/main.cpp)
 set_target_properties(surge_cli PROPERTIES OUTPUT_NAME surge)
