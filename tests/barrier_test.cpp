@@ -10,6 +10,7 @@
 
 #include "barrier.h"
 #include "surge/error.h"
+#include "motion_state.h"
 #include "surge/particle_system.h"
 
 namespace surge {
@@ -154,10 +155,7 @@ Sweep sweep(std::uint32_t lineFlags, std::uint32_t groupFlags, std::int32_t thre
       result.behind += w.y < lineY;
     }
   }
-  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
-    result.state.push_back(s.positionX()[i]), result.state.push_back(s.positionY()[i]);
-    result.state.push_back(s.velocityX()[i]), result.state.push_back(s.velocityY()[i]);
-  }
+  result.state = motionState(s);
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "motion_state.h"
 #include "surge/particle_system.h"
 
 namespace surge {
@@ -87,10 +88,7 @@ FilteredRun run(std::int32_t threads, bool filter, bool refuseSome) {
     });
   }
   for (int k = 0; k < 20; ++k) s.step(kDt, 3);
-  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
-    r.state.push_back(s.positionX()[i]), r.state.push_back(s.positionY()[i]);
-    r.state.push_back(s.velocityX()[i]), r.state.push_back(s.velocityY()[i]);
-  }
+  r.state = motionState(s);
   return r;
 }
 

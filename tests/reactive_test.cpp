@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "surge/error.h"
+#include "motion_state.h"
 #include "surge/particle_system.h"
 
 namespace surge {
@@ -147,17 +148,13 @@ std::vector<float> stateAfter(std::int32_t threads) {
   s.createGroup(g);
   g.flags = kSpringParticle, g.position = {0.45f, 0.3f};
   s.createGroup(g);
-  std::vector<float> state;
   for (int k = 0; k < 40; ++k) {
     s.step(kDt, 3);
     if (k == 20) {
       for (std::uint32_t i = 0; i < s.particleCount(); i += 7) s.setFlags(s.handleAt(i), s.flags()[i] | kReactiveParticle);
     }
   }
-  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
-    state.push_back(s.positionX()[i]), state.push_back(s.positionY()[i]);
-    state.push_back(s.velocityX()[i]), state.push_back(s.velocityY()[i]);
-  }
+  std::vector<float> state = motionState(s);
   state.push_back(float(s.pairs().a.size())), state.push_back(float(s.triads().a.size()));
   return state;
 }

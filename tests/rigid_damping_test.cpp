@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "surge/box2d/bridge.h"
+#include "motion_state.h"
 #include "surge/particle_system.h"
 
 namespace surge {
@@ -97,11 +98,7 @@ std::vector<float> stateAfter(std::int32_t threads) {
   g.shape = &water, g.position = {0.0f, 0.0f};
   s.createGroup(g);
   for (int k = 0; k < 20; ++k) s.step(kDt, 3);
-  std::vector<float> state;
-  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
-    state.push_back(s.positionX()[i]), state.push_back(s.positionY()[i]);
-    state.push_back(s.velocityX()[i]), state.push_back(s.velocityY()[i]);
-  }
+  std::vector<float> state = motionState(s);
   return state;
 }
 
