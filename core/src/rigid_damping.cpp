@@ -39,7 +39,14 @@ bool solveRigidDamping(SystemState& s) {
   const float damping = s.def.dampingStrength;
   bool changed = false;
 
-  const auto rigidOf = [&](std::uint32_t i) { return rigidGroupOf(group[i], flags[i], rigidIndex); };
+  // Each particle's rigid group (or -1), once, so the contact scan below is cheap.
+  RigidDampingScratch& scratch = s.rigidDamping;
+  scratch.rigidOf.resize(p.size());
+  std::int32_t* rigidOfParticle = scratch.rigidOf.data();
+  parallel::forEachChunk(p.size(), kWriteBackChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) rigidOfParticle[i] = rigidGroupOf(group[i], flags[i], rigidIndex);
+  });
+  const auto rigidOf = [&](std::uint32_t i) { return rigidOfParticle[i]; };
   const auto groupSide = [&](const RigidMotion& m, double px, double py, float nx, float ny) {
     Side side;
     side.inverseMass = m.count > 0 ? static_cast<float>(1.0 / (m.count * particleMass)) : 0.0f;
@@ -90,13 +97,33 @@ bool solveRigidDamping(SystemState& s) {
     }
   }
 
-  // Particle contacts between groups, one of them at least rigid.
-  for (const ContactBuffer& contacts : s.tileContacts) {
+  // Particle contacts between groups, one of them at least rigid: listed per tile in
+  // parallel (they are few), then solved serially in tile and slot order.
+  // A tile's contacts join its particles to its own and the next tile's: a tile without a
+  // rigid particle in either has none to list (most of them, in most scenes).
+  const std::size_t tileCount = s.tileContacts.size();
+  if (scratch.listed.size() < tileCount) scratch.listed.resize(tileCount);
+  scratch.tileHasRigid.assign(tileCount, 0);
+  parallel::forEachTask(tileCount, [&](std::size_t t) {
+    for (std::uint32_t i = s.tiles[t].begin; i < s.tiles[t].end && !scratch.tileHasRigid[t]; ++i)
+      scratch.tileHasRigid[t] = rigidOfParticle[i] >= 0;
+  });
+  parallel::forEachTask(tileCount, [&](std::size_t t) {
+    const ContactBuffer& contacts = s.tileContacts[t];
+    std::vector<std::uint32_t>& listed = scratch.listed[t];
+    listed.clear();
+    if (!scratch.tileHasRigid[t] && (t + 1 == tileCount || !scratch.tileHasRigid[t + 1])) return;
     for (std::size_t k = 0; k < contacts.size(); ++k) {
       const std::uint32_t a = contacts.a[k], b = contacts.b[k];
-      if (group[a] == group[b] || isPaddingContact(a, b)) continue;
+      if ((rigidOfParticle[a] >= 0 || rigidOfParticle[b] >= 0) && group[a] != group[b])
+        listed.push_back(static_cast<std::uint32_t>(k));
+    }
+  });
+  for (std::size_t t = 0; t < tileCount; ++t) {
+    const ContactBuffer& contacts = s.tileContacts[t];
+    for (const std::uint32_t k : scratch.listed[t]) {
+      const std::uint32_t a = contacts.a[k], b = contacts.b[k];
       const std::int32_t ra = rigidOf(a), rb = rigidOf(b);
-      if (ra < 0 && rb < 0) continue;
       const float nx = contacts.normalX[k], ny = contacts.normalY[k];
       const float px = 0.5f * (x[a] + x[b]), py = 0.5f * (y[a] + y[b]);
       float vax = vx[a], vay = vy[a], vbx = vx[b], vby = vy[b];

@@ -29,12 +29,6 @@ RigidMotion motionOf(const RigidSums& s, double dt) {
 
 }  // namespace
 
-// Wall particles stay walls (the wall stage already stopped them) and do not take part.
-std::int32_t rigidGroupOf(std::int32_t g, std::uint32_t flags, std::span<const std::int32_t> rigidIndex) {
-  if (g == kNoGroup || (flags & kWallParticle) || static_cast<std::size_t>(g) >= rigidIndex.size()) return -1;
-  return rigidIndex[static_cast<std::size_t>(g)];
-}
-
 void computeRigidMotions(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
                          std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y,
                          const float* vx, const float* vy, float dt, std::vector<RigidSums>& chunkSums,

@@ -11,6 +11,8 @@
 #include <span>
 #include <vector>
 
+#include "surge/particle_flags.h"
+
 namespace surge::detail {
 
 struct RigidSums {
@@ -37,8 +39,12 @@ void computeRigidMotions(std::span<const std::int32_t> group, std::span<const st
                          const float* vx, const float* vy, float dt, std::vector<RigidSums>& chunkSums,
                          std::vector<RigidMotion>& motions);
 
-/// The rigid group of a particle (its index among rigid groups), or -1; wall particles have none.
-std::int32_t rigidGroupOf(std::int32_t group, std::uint32_t flags, std::span<const std::int32_t> rigidIndex);
+/// The rigid group of a particle (its index among rigid groups), or -1. Wall particles stay
+/// walls (the wall stage already stopped them) and take no part.
+inline std::int32_t rigidGroupOf(std::int32_t group, std::uint32_t flags, std::span<const std::int32_t> rigidIndex) {
+  if (group < 0 || (flags & kWallParticle) || static_cast<std::size_t>(group) >= rigidIndex.size()) return -1;
+  return rigidIndex[static_cast<std::size_t>(group)];
+}
 
 /// computeRigidMotions, then the velocities of particles of rigid groups (other than wall
 /// particles) are replaced by their group's motion.

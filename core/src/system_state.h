@@ -63,6 +63,13 @@ struct ReactiveScratch {
   ParticleTriads triads;
 };
 
+/// Buffers of the rigid-damping stage (rigid_damping.h), reused.
+struct RigidDampingScratch {
+  std::vector<std::int32_t> rigidOf;               // Per particle: its rigid group, or -1.
+  std::vector<std::vector<std::uint32_t>> listed;  // Per tile: the contact slots to damp.
+  std::vector<std::uint8_t> tileHasRigid;
+};
+
 /// Values derived from the def and the substep, shared by the stages of one substep.
 struct SubstepConstants {
   float dt = 0.0f;
@@ -183,6 +190,7 @@ struct SystemState {
   std::vector<RigidMotion> rigidMotions, rigidMotionsBefore;
   BarrierScratch barrier;
   ReactiveScratch reactive;
+  RigidDampingScratch rigidDamping;
   StuckCounts stuck;
   std::uint64_t substepCount = 0;  // Substeps run since the system was made.
   ParticleSystem::ParticleContactFilter particleContactFilter;
