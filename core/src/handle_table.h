@@ -44,6 +44,9 @@ class HandleTable {
   void setIndex(std::uint32_t slot, std::uint32_t index) { index_[slot] = index; }
   std::uint32_t* indexData() { return index_.data(); }
   std::size_t slotCount() const { return index_.size(); }
+  std::size_t reservedBytes() const {
+    return (index_.capacity() + generation_.capacity() + free_.capacity()) * sizeof(std::uint32_t);
+  }
   /// Room for n slots. Grows geometrically (std::vector::reserve allocates exactly n), so
   /// creating particles one at a time costs amortised O(1) per particle.
   void reserve(std::size_t n) {

@@ -434,6 +434,13 @@ void RadixSorter::ScratchBlock::Release::operator()(void* memory) const noexcept
 
 RadixSorter::RadixSorter() = default;
 RadixSorter::~RadixSorter() = default;
+
+std::size_t RadixSorter::reservedBytes() const {
+  std::size_t bytes = pairsA_.capacity() + pairsB_.capacity() + digitTable_.capacity() * sizeof(std::uint32_t) +
+                      surveys_.capacity() * sizeof(ChunkSurvey);
+  for (const ScratchBlock& block : bucketBuffers_) bytes += block.capacity();
+  return bytes;
+}
 RadixSorter::RadixSorter(RadixSorter&&) noexcept = default;
 RadixSorter& RadixSorter::operator=(RadixSorter&&) noexcept = default;
 

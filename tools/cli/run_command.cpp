@@ -159,7 +159,8 @@ int runCommand(const RunOptions& o, const std::string& searchPath, std::ostream&
 // StepProfile::cappedContactParticles), particles_stopped_at_grid_edge (summed over the run,
 // StepProfile::particlesStoppedAtGridEdge), worst_over_run (the largest NaN count, escaped
 // count, speed, kinetic energy and body penetration after any step), body_poses (every
-// body, scene_metrics.h), observables {name: value} (docs/scene-format.md); with emitters, emitted
+// body, scene_metrics.h), observables {name: value} (docs/scene-format.md), memory_bytes {buffer:
+// bytes held at the end (ParticleSystem::memoryUse), total, per_particle}; with emitters, emitted
 // and dropped (particles due but beyond maxCount), summed over them.
 nlohmann::ordered_json runScene(const RunOptions& o) {
   if (!o.frames.empty() && !std::filesystem::is_directory(o.frames))
@@ -278,6 +279,16 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
       {"body_poses", bodyPoses(*scene.world)},
       {"observables", observables},
   };
+  // What the particle system holds at the end, by buffer (memoryUse), and per particle.
+  nlohmann::ordered_json memory = nlohmann::ordered_json::object();
+  std::size_t totalBytes = 0;
+  for (const ParticleSystem::MemoryUse& use : p.memoryUse()) {
+    memory[std::string(use.name)] = use.bytes;
+    totalBytes += use.bytes;
+  }
+  memory["total"] = totalBytes;
+  memory["per_particle"] = tidy(p.particleCount() > 0 ? double(totalBytes) / p.particleCount() : 0.0);
+  summary["memory_bytes"] = memory;
   if (!scene.emitters.empty()) {
     std::uint64_t emitted = 0, dropped = 0;
     for (const scenes::Emitter& e : scene.emitters) emitted += e.emitted(), dropped += e.dropped();

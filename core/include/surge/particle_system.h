@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <tuple>
+#include <string_view>
 #include <vector>
 
 #include "surge/body_coupling.h"
@@ -279,6 +280,14 @@ class SURGE_API ParticleSystem {
   bool paused() const;
   /// Figures of the last step.
   const StepProfile& profile() const;
+  /// The memory the system holds, by what it is for (bytes reserved: buffers only grow, so
+  /// after the first steps of a scene this is its steady state). Sums to the heap memory of
+  /// the particle system, not counting the C++ objects themselves.
+  struct MemoryUse {
+    std::string_view name;
+    std::size_t bytes = 0;
+  };
+  std::vector<MemoryUse> memoryUse() const;
 
   // ---- Settings -------------------------------------------------------------------------
   /// Worker threads (>= 1); takes effect from the next step. Results do not depend on it.

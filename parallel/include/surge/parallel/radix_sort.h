@@ -74,12 +74,16 @@ class RadixSorter {
   /// As above for 64-bit keys; keyBits must be in [0, 64].
   void sort(std::span<std::uint64_t> keys, std::span<std::uint32_t> values, int keyBits);
 
+  /// Bytes of scratch memory held (it only grows, so sorts after the first allocate nothing).
+  std::size_t reservedBytes() const;
+
  private:
   /// Grow-only block of raw memory; its contents do not survive a growth.
   class ScratchBlock {
    public:
     /// Returns storage for at least `bytes` bytes, allocating only to grow.
     void* reserve(std::size_t bytes);
+    std::size_t capacity() const { return capacity_; }
 
    private:
     struct Release {
