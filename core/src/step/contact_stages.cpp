@@ -9,8 +9,10 @@
 namespace surge::detail {
 namespace {
 
-// Room per particle of the largest tile in the search scratch and the contact buffers.
-constexpr std::size_t kReservedContactsPerParticle = 8;
+// Contact room per particle reserved ahead of the search: settled water has about 4.8, a
+// flowing scene's densest tiles a little more. The room grows with headroom when a tile
+// needs more, so a steady state reallocates nothing.
+constexpr std::size_t kReservedContactsPerParticle = 5;
 
 }  // namespace
 
@@ -22,19 +24,20 @@ bool stageContacts(SystemState& s) {
   inputs.skipWallPairs =
       wallFlags != nullptr && s.wallWeights.valid && !(s.features & (kColorMixingParticle | kTensileParticle));
   s.wallWeights.skippedThisSubstep = inputs.skipWallPairs;
-  // Every tile gets the room of the largest: rows move between tiles as the flow changes,
-  // so sizing each by its own particles would keep reallocating.
+  // The search output is scratch: one buffer per worker is enough (with the room of the
+  // largest tile), and which worker searches a tile does not change the tile's result.
   std::size_t largestTileRoom = 0;
   for (const Tile& tile : s.tiles)
     largestTileRoom = std::max<std::size_t>(largestTileRoom, kReservedContactsPerParticle * (tile.end - tile.begin));
-  // The search output is scratch: one buffer per worker is enough, and which worker
-  // searches a tile does not change the tile's result.
   reserveWorkerScratch(s.workers.search, static_cast<std::size_t>(s.executor.threadCount()), largestTileRoom);
   parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
     SearchHits& scratch = s.workers.search[currentWorker()];
     const parallel::TsanSlotScratch slotScratch(&scratch);
-    s.tileContacts[t].reserve(largestTileRoom);
-    if (wallFlags != nullptr) s.tileContacts[t].reserveWallBits(largestTileRoom);
+    // A tile's own room: rows move between tiles as the flow changes, and a buffer grows
+    // (with headroom) only past its largest tile so far.
+    const std::size_t room = kReservedContactsPerParticle * (s.tiles[t].end - s.tiles[t].begin);
+    s.tileContacts[t].reserve(room);
+    if (wallFlags != nullptr) s.tileContacts[t].reserveWallBits(room);
     s.kernels->findTileContacts(s.grid, s.keys, inputs, s.tiles[t], scratch, s.tileContacts[t]);
   });
   std::uint64_t total = 0, capped = 0;
