@@ -178,9 +178,9 @@ typedef struct surge_fixture_id {
 
 /* ==== Flags ============================================================================== */
 
-/* Particle flags (LiquidFun's bit values). A particle with no flag is water. The flags marked
- * "not implemented" are refused (SURGE_ERROR_INVALID_ARGUMENT, naming the flag) rather than
- * accepted as plain water. */
+/* Particle flags (LiquidFun's bit values). A particle with no flag is water. Every flag acts;
+ * a combination that could do nothing (a barrier or reactive particle that cannot be paired)
+ * is refused (SURGE_ERROR_INVALID_ARGUMENT, naming the flag) rather than accepted as plain water. */
 #define SURGE_PARTICLE_WATER 0u
 #define SURGE_PARTICLE_ZOMBIE (1u << 1) /**< Removed at the start of the next step. */
 #define SURGE_PARTICLE_WALL (1u << 2)   /**< Never moves (zero velocity, infinite mass). */
