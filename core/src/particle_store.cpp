@@ -17,6 +17,8 @@ constexpr std::size_t kGatherChunk = 16384;
 template <class T>
 void gatherArray(AlignedArray<T>& array, AlignedArray<T>& spare, std::span<const std::uint32_t> order) {
   const std::size_t n = order.size();
+  // The two swap roles, so the spare takes the array's room: no more, no less.
+  spare.reserveExact(std::max(n, array.capacity()));
   spare.resize(n);
   const T* source = array.data();
   T* target = spare.data();
@@ -68,6 +70,15 @@ void compactArray(AlignedArray<T>& array, std::span<const std::uint8_t> keep) {
 std::size_t ParticleStore::grow(std::size_t n) {
   const std::size_t first = size();
   const std::size_t total = first + n;
+  // The first particles of a store (a scene's initial fill, often all it will have) get
+  // exactly their room; later growth keeps its headroom, so emitters append cheaply.
+  if (first == 0) {
+    positionX.reserveExact(total), positionY.reserveExact(total), velocityX.reserveExact(total);
+    velocityY.reserveExact(total), flags.reserveExact(total), weight.reserveExact(total);
+    staticWeight.reserveExact(total), slot.reserveExact(total), group.reserveExact(total);
+    depth.reserveExact(total), staticPressure.reserveExact(total), color.reserveExact(total);
+    userData.reserveExact(total), lifetime.reserveExact(total);
+  }
   positionX.resize(total), positionY.resize(total), velocityX.resize(total), velocityY.resize(total);
   flags.resize(total), weight.resize(total), staticWeight.resize(total), slot.resize(total), group.resize(total),
       depth.resize(total), staticPressure.resize(total), color.resize(total);
