@@ -44,7 +44,8 @@ void addPairs(SystemState& s, const Connectivity& link) {
   for (std::size_t k = 0; k < s.pairs.size(); ++k) scratch.existingPairs.push_back(pairKey(s.pairs.a[k], s.pairs.b[k]));
   std::sort(scratch.existingPairs.begin(), scratch.existingPairs.end());
   scratch.newPairs.clear();
-  for (const ContactBuffer& contacts : s.tileContacts) {
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {  // Buffers past the tiles are stale.
+    const ContactBuffer& contacts = s.tileContacts[t];
     for (std::size_t k = 0; k < contacts.size(); ++k) {
       const std::uint32_t a = contacts.a[k], b = contacts.b[k];
       const std::uint32_t united = p.flags[a] | p.flags[b];

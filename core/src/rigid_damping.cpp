@@ -101,7 +101,7 @@ bool solveRigidDamping(SystemState& s) {
   // parallel (they are few), then solved serially in tile and slot order.
   // A tile's contacts join its particles to its own and the next tile's: a tile without a
   // rigid particle in either has none to list (most of them, in most scenes).
-  const std::size_t tileCount = s.tileContacts.size();
+  const std::size_t tileCount = s.tiles.size();  // Buffers past it are stale.
   if (scratch.listed.size() < tileCount) scratch.listed.resize(tileCount);
   scratch.tileHasRigid.assign(tileCount, 0);
   parallel::forEachTask(tileCount, [&](std::size_t t) {

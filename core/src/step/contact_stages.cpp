@@ -64,7 +64,8 @@ bool stageContactFilter(SystemState& s) {
   };
   const std::uint32_t* flags = p.flags.data();
   std::uint64_t dropped = 0;
-  for (ContactBuffer& c : s.tileContacts) {
+  for (std::size_t t = 0; t < s.tiles.size(); ++t) {  // Buffers past the tiles are stale.
+    ContactBuffer& c = s.tileContacts[t];
     for (std::size_t k = 0; k < c.size(); ++k) {
       const std::uint32_t a = c.a[k], b = c.b[k];
       if (isPaddingContact(a, b) || !((flags[a] | flags[b]) & kParticleContactFilterParticle)) continue;
