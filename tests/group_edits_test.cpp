@@ -138,3 +138,27 @@ TEST(GroupEdits, SplittingWaterLeavesEveryParticleAlone) {
 
 }  // namespace
 }  // namespace surge
+
+namespace surge {
+namespace {
+
+// A group kept alive with no particles (kParticleGroupCanBeEmpty) splits into nothing, and
+// joins as a group of none (found by api_sequence_fuzz: the split indexed an empty table).
+TEST(GroupEdits, AnEmptyGroupSplitsIntoNothingAndJoins) {
+  ParticleSystem s = emptySystem();
+  const GroupHandle empty = boxGroup(s, {0.0f, 0.0f}, 0, kParticleGroupCanBeEmpty);
+  const GroupHandle other = boxGroup(s, {1.0f, 0.0f}, kSpringParticle);
+  s.destroyParticlesInShape(Shape::box(0.5f, 0.5f), Transform{});
+  s.step(1.0f / 60.0f, 1);
+  ASSERT_TRUE(s.isValid(empty));
+  ASSERT_EQ(s.groupInfo(empty).count, 0u);
+  EXPECT_TRUE(s.splitGroup(empty).empty());
+  EXPECT_TRUE(s.isValid(empty));
+  const std::uint32_t count = s.groupInfo(other).count;
+  s.joinGroups(other, empty);
+  EXPECT_EQ(s.groupInfo(other).count, count);
+  EXPECT_FALSE(s.isValid(empty));
+}
+
+}  // namespace
+}  // namespace surge

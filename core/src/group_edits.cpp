@@ -104,6 +104,7 @@ std::vector<GroupHandle> ParticleSystem::splitGroup(GroupHandle group) {
   detail::requireBetweenSteps(s, "splitGroup");
   const std::uint32_t g = liveGroup(s, group, "splitGroup");
   const std::vector<std::uint32_t> indices = memberIndices(s, s.groups[g]);
+  if (indices.empty()) return {};  // An empty group (kParticleGroupCanBeEmpty) has no parts.
   const bool solid = (s.groups[g].groupFlags & kSolidParticleGroup) != 0;
   // Particles that can connect get the spring flag in the copy, so the pair maker lists
   // every close pair with one of them; a connection needs both.

@@ -81,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<GroupHandle> groups;
   for (int call = 0; call < 48 && in.remaining_bytes() > 0; ++call) {
     try {
-      switch (in.ConsumeIntegralInRange(0, 18)) {
+      switch (in.ConsumeIntegralInRange(0, 23)) {
         case 0: {
           ParticleDef p;
           p.position = anyVec(in), p.velocity = anyVec(in);
@@ -126,6 +126,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         case 15: system.applyLinearImpulse(anyParticle(in, particles), anyVec(in)); break;
         case 16: system.applyForce(anyGroup(in, groups), anyVec(in)); break;
         case 17: system.setPaused(in.ConsumeBool()); break;
+        case 18: system.joinGroups(anyGroup(in, groups), anyGroup(in, groups)); break;
+        case 19:
+          for (const GroupHandle made : system.splitGroup(anyGroup(in, groups))) groups.push_back(made);
+          break;
+        case 20:
+          if (in.ConsumeBool()) {
+            system.setParticleContactFilter([](ParticleHandle a, ParticleHandle b) { return ((a.slot ^ b.slot) & 3) != 0; });
+          } else {
+            system.setParticleContactFilter({});
+          }
+          break;
+        case 21: system.setStuckThreshold(in.ConsumeIntegralInRange(-1, 5)); break;
+        case 22:
+          (void)system.rayCast(anyVec(in), anyVec(in));
+          (void)system.queryShape(anyShape(in), Transform{anyVec(in), anyFloat(in)});
+          break;
         default: system.setVelocity(anyParticle(in, particles), anyVec(in)); break;
       }
     } catch (const Error&) {
