@@ -82,7 +82,7 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
     t.restBX.push_back(triads.restBX[k]), t.restBY.push_back(triads.restBY[k]);
     t.restCX.push_back(triads.restCX[k]), t.restCY.push_back(triads.restCY[k]);
   }
-  // b's particles take their places in a's frame, where they are now.
+  // b's particles get rest offsets in a's frame, from their current positions.
   const Transform frame{{static_cast<float>(into.frameX), static_cast<float>(into.frameY)},
                         static_cast<float>(into.frameAngle)};
   for (std::size_t k = firstOfB; k < indices.size(); ++k) {

@@ -47,18 +47,22 @@ void checkReactiveConnects(std::uint32_t flags, bool rigidGroup, const char* whe
                               "rigid group, to be connected (LiquidFun's rule); it would make nothing");
 }
 
-// A barrier group whose particles are all a diameter or more apart would get no pair.
-void checkBarrierPairs(const std::vector<Vec2>& points, std::uint32_t flags, float diameter) {
+// The pairs (springs, barriers) among a new group's points, indexed from 0 and made before
+// any particle exists, so a barrier group that would get none is refused before it changes
+// anything.
+detail::ParticlePairs groupPairs(const std::vector<Vec2>& points, std::uint32_t flags, float strength, float diameter) {
+  detail::ParticlePairs pairs;
+  if (!(flags & detail::kPairFlags)) return pairs;
   std::vector<float> x(points.size()), y(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) x[k] = points[k].x, y[k] = points[k].y;
   const std::vector<std::uint32_t> allFlags(points.size(), flags);
-  detail::ParticlePairs pairs;
-  detail::appendPairs(x.data(), y.data(), allFlags.data(), {0, static_cast<std::uint32_t>(points.size()), 1.0f},
+  detail::appendPairs(x.data(), y.data(), allFlags.data(), {0, static_cast<std::uint32_t>(points.size()), strength},
                       diameter, detail::kPairFlags, pairs);
-  if (pairs.size() == 0)
+  if ((flags & kBarrierParticle) && pairs.size() == 0)
     fail(ErrorCode::kInvalidArgument,
          "createGroup: kBarrierParticle: no two of the group's particles are closer than a diameter, so none is "
          "paired (a stride below the diameter pairs neighbours); unpaired they would act as plain water");
+  return pairs;
 }
 
 void checkLifetime(float lifetime, const char* where) {
@@ -331,7 +335,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
     }
   }
   checkCapacity(s, points.size());
-  if (def.flags & kBarrierParticle) checkBarrierPairs(points, def.flags, 2.0f * s.def.radius);
+  const detail::ParticlePairs pairs = groupPairs(points, def.flags, def.strength, 2.0f * s.def.radius);
   // Velocities from the group's rigid motion about its origin.
   std::vector<Vec2> velocities(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -361,9 +365,11 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   const detail::GroupRange range{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(points.size()),
                                  def.strength};
   const float diameter = 2.0f * s.def.radius;
-  if (def.flags & detail::kPairFlags)
-    detail::appendPairs(s.particles.positionX.data(), s.particles.positionY.data(), s.particles.flags.data(), range,
-                        diameter, detail::kPairFlags, s.pairs);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    s.pairs.a.push_back(range.first + pairs.a[k]), s.pairs.b.push_back(range.first + pairs.b[k]);
+    s.pairs.flags.push_back(pairs.flags[k]), s.pairs.strength.push_back(pairs.strength[k]);
+    s.pairs.restLength.push_back(pairs.restLength[k]);
+  }
   if (def.flags & kElasticParticle)
     detail::appendElasticTriads(s.particles.positionX.data(), s.particles.positionY.data(),
                                 s.particles.flags.data(), range, detail::kMaxTriadDiameters * diameter, s.triads);

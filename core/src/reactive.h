@@ -6,7 +6,7 @@
 // wall, spring or elastic, or of a rigid group), and then loses the flag. Pairs already
 // there are kept, not doubled.
 //
-// New pairs come from this substep's contacts (rest length: the distance now; strength: the
+// New pairs come from this substep's contacts (rest length: the current distance; strength: the
 // smaller of the two groups', 1 without a group), sorted by index pair; new triads from a
 // Delaunay triangulation of the connectable particles within 4 D of a reactive one (a triad's
 // edges are shorter than 2 D, so its empty circle lies inside), each with a reactive vertex.
@@ -16,7 +16,7 @@ namespace surge::detail {
 
 struct SystemState;
 
-/// The reactive stage: returns false when no particle was reactive.
+/// The reactive stage: false when no particle has the flag (nothing to do).
 bool updateReactivePairsAndTriads(SystemState& s);
 
 }  // namespace surge::detail

@@ -33,7 +33,7 @@ inline void rigidVelocityAt(const RigidMotion& m, double x, double y, float& vx,
 }
 
 /// rigidIndex[g] is the index among rigid groups of group slot g, or -1. `motions` gets one
-/// entry per rigid group: the rigid motion of its particles (other than wall particles) now.
+/// entry per rigid group: the rigid motion of its particles' current velocities (wall particles excluded).
 void computeRigidMotions(std::span<const std::int32_t> group, std::span<const std::int32_t> rigidIndex,
                          std::size_t rigidCount, const std::uint32_t* flags, const float* x, const float* y,
                          const float* vx, const float* vy, float dt, std::vector<RigidSums>& chunkSums,

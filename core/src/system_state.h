@@ -192,7 +192,7 @@ struct SystemState {
   ReactiveScratch reactive;
   RigidDampingScratch rigidDamping;
   StuckCounts stuck;
-  std::uint64_t substepCount = 0;  // Substeps run since the system was made.
+  std::uint64_t substepCount = 0;  // Substep stamp: the stuck count tells consecutive substeps by it.
   ParticleSystem::ParticleContactFilter particleContactFilter;
   std::vector<Vec2> restOffsets;  // Per handle slot: the particle's place in its group's frame.
 

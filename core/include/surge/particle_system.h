@@ -248,7 +248,7 @@ class SURGE_API ParticleSystem {
   /// The first of rayCast's hits, if any.
   std::optional<RayHit> rayCastClosest(Vec2 from, Vec2 to) const;
   /// LiquidFun's ComputeCollisionEnergy: m / 2 x the sum over the last substep's contacts of
-  /// vn^2 for the pairs closing in (vn = (v_b - v_a) . n < 0), with the velocities now (unit:
+  /// vn^2 for the pairs closing in (vn = (v_b - v_a) . n < 0), with the current velocities (unit:
   /// J per metre of depth). Summed in double, in contact order.
   double collisionEnergy() const;
 
