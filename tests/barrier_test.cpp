@@ -53,14 +53,6 @@ constexpr float kRadius = 0.05f;
 constexpr float kDiameter = 2 * kRadius;
 constexpr float kDt = 1.0f / 60.0f;
 
-ParticleSystemDef quietDef(std::int32_t threads = 1) {
-  ParticleSystemDef def;
-  def.radius = kRadius;
-  def.gravity = {0.0f, 0.0f};
-  def.threadCount = threads;
-  return def;
-}
-
 // A barrier along y = 0 from x = -1 to 1: a stroked edge of wall+barrier particles
 // (paired: walls connect), or wall particles alone.
 GroupHandle addLine(ParticleSystem& s, std::uint32_t flags, std::uint32_t groupFlags = 0, Vec2 velocity = {}) {
@@ -74,7 +66,7 @@ GroupHandle addLine(ParticleSystem& s, std::uint32_t flags, std::uint32_t groupF
 // Water particles above the line, fired straight down at the speed limit; how many end up
 // below it.
 int crossedAfter(std::uint32_t lineFlags, int steps) {
-  ParticleSystemDef def = quietDef();
+  ParticleSystemDef def = zeroGravityDef();
   def.pressureStrength = 0.0f;  // Nothing but the barrier (and the walls' damping) between them.
   ParticleSystem s(def);
   addLine(s, lineFlags);
@@ -101,7 +93,7 @@ TEST(Barrier, TheChangeLastsForTheMoveOnly) {
   // A lone particle fast enough to be stopped more than D from the line (12 m/s: it would
   // reach the line within 2.5 substeps from 0.117 m) is held there, out of reach of any
   // contact, and keeps the velocity it had: the barrier stores no momentum.
-  ParticleSystem s(quietDef());
+  ParticleSystem s(zeroGravityDef());
   addLine(s, kWallParticle | kBarrierParticle);
   ParticleDef p;
   p.position = {0.0f, 0.25f};
@@ -124,7 +116,7 @@ struct Sweep {
 };
 
 Sweep sweep(std::uint32_t lineFlags, std::uint32_t groupFlags, std::int32_t threads) {
-  ParticleSystemDef def = quietDef(threads);
+  ParticleSystemDef def = zeroGravityDef(threads);
   ParticleSystem s(def);
   const float speed = 8.0f;
   // The line is driven: its particles get the sweep's velocity before every step.
@@ -180,7 +172,7 @@ TEST(Barrier, SameBitsOnAnyThreadCount) {
 }
 
 TEST(Barrier, UnpairableBarriersAreRefusedByName) {
-  ParticleSystem s(quietDef());
+  ParticleSystem s(zeroGravityDef());
   ParticleDef lone;
   lone.flags = kBarrierParticle;
   EXPECT_THROW(s.createParticle(lone), Error);

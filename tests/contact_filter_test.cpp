@@ -16,17 +16,9 @@ namespace {
 
 constexpr float kDt = 1.0f / 60.0f;
 
-ParticleSystemDef quiet(std::int32_t threads = 1) {
-  ParticleSystemDef def;
-  def.radius = 0.05f;
-  def.gravity = {0.0f, 0.0f};
-  def.threadCount = threads;
-  return def;
-}
-
 TEST(ContactFilter, ARefusedPairExchangesNothing) {
   for (const bool collide : {false, true}) {
-    ParticleSystem s(quiet());
+    ParticleSystem s(zeroGravityDef());
     // Two particles closing in on each other: damping slows them if they are a contact.
     ParticleDef d;
     d.flags = kParticleContactFilterParticle;
@@ -62,7 +54,7 @@ struct FilteredRun {
 };
 
 FilteredRun run(std::int32_t threads, bool filter, bool refuseSome) {
-  ParticleSystemDef def = quiet(threads);
+  ParticleSystemDef def = zeroGravityDef(threads);
   def.gravity = {0.0f, -10.0f};
   ParticleSystem s(def);
   const Shape floor = Shape::box(1.0f, 0.05f);
@@ -112,7 +104,7 @@ TEST(ContactFilter, AskedOnlyForFlaggedPairsInTheSameOrderOnAnyThreadCount) {
 }
 
 TEST(ContactFilter, AThrowingFilterEndsTheStepAndTheSystemGoesOn) {
-  ParticleSystem s(quiet(2));
+  ParticleSystem s(zeroGravityDef(2));
   ParticleDef d;
   d.flags = kParticleContactFilterParticle;
   s.createParticle(d);

@@ -7,19 +7,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "motion_state.h"
 #include "surge/particle_system.h"
 
 namespace surge {
 namespace {
 
 constexpr float kDt = 1.0f / 60.0f;
-
-ParticleSystemDef quiet() {
-  ParticleSystemDef def;
-  def.radius = 0.05f;
-  def.gravity = {0.0f, 0.0f};
-  return def;
-}
 
 GroupHandle spinningBox(ParticleSystem& s, std::uint32_t groupFlags) {
   const Shape box = Shape::box(0.3f, 0.2f);
@@ -35,7 +29,7 @@ float angleDifference(float a, float b) {
 }
 
 TEST(GroupFrame, RestOffsetsAreTheCreationLocalPlaces) {
-  ParticleSystem s(quiet());
+  ParticleSystem s(zeroGravityDef());
   const GroupHandle g = spinningBox(s, kRigidParticleGroup);
   const ParticleGroupInfo info = s.groupInfo(g);
   EXPECT_EQ(info.position.x, 1.0f);
@@ -56,7 +50,7 @@ TEST(GroupFrame, RestOffsetsAreTheCreationLocalPlaces) {
 }
 
 TEST(GroupFrame, ARigidGroupsFrameCarriesItsParticles) {
-  ParticleSystem s(quiet());
+  ParticleSystem s(zeroGravityDef());
   const GroupHandle g = spinningBox(s, kRigidParticleGroup);
   for (int k = 0; k < 90; ++k) s.step(kDt, 3);
   const ParticleGroupInfo info = s.groupInfo(g);
@@ -72,7 +66,7 @@ TEST(GroupFrame, ARigidGroupsFrameCarriesItsParticles) {
 }
 
 TEST(GroupFrame, OtherGroupsKeepTheirCreationFrame) {
-  ParticleSystem s(quiet());
+  ParticleSystem s(zeroGravityDef());
   const GroupHandle g = spinningBox(s, 0);
   for (int k = 0; k < 30; ++k) s.step(kDt, 3);
   const ParticleGroupInfo info = s.groupInfo(g);
@@ -82,7 +76,7 @@ TEST(GroupFrame, OtherGroupsKeepTheirCreationFrame) {
 }
 
 TEST(GroupFrame, SplitPartsGetTheWorldsFrameAndJoinsTheJoinedGroups) {
-  ParticleSystem s(quiet());
+  ParticleSystem s(zeroGravityDef());
   // Two separate blocks of spring particles in one group (positions given), split apart.
   std::vector<Vec2> points;
   for (int i = 0; i < 4; ++i)

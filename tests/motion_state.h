@@ -1,6 +1,6 @@
 #pragma once
-// Every particle's position and velocity, in index order, as one array: what tests compare
-// between runs that must give the same bits (thread counts, a filter that accepts all).
+// Helpers of the tests that step small scenes and compare runs bit for bit (thread counts, a
+// filter that accepts all): a zero-gravity system, and its whole motion state.
 
 #include <vector>
 
@@ -8,6 +8,16 @@
 
 namespace surge {
 
+/// r = 0.05 (LiquidFun's comparison radius), no gravity, `threads` workers.
+inline ParticleSystemDef zeroGravityDef(std::int32_t threads = 1) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  def.gravity = {0.0f, 0.0f};
+  def.threadCount = threads;
+  return def;
+}
+
+/// Every particle's position and velocity, in index order, as one array.
 inline std::vector<float> motionState(const ParticleSystem& s) {
   std::vector<float> state;
   state.reserve(4 * s.particleCount());

@@ -17,14 +17,6 @@ namespace {
 
 constexpr float kDt = 1.0f / 60.0f;
 
-ParticleSystemDef quiet(std::int32_t threads = 1) {
-  ParticleSystemDef def;
-  def.radius = 0.05f;
-  def.gravity = {0.0f, 0.0f};
-  def.threadCount = threads;
-  return def;
-}
-
 GroupHandle rigidBox(ParticleSystem& s, Vec2 at, Vec2 velocity) {
   const Shape box = Shape::box(0.2f, 0.2f);
   ParticleGroupDef g;
@@ -39,7 +31,7 @@ struct Meeting {
 };
 
 Meeting meet(float dampingStrength) {
-  ParticleSystemDef def = quiet();
+  ParticleSystemDef def = zeroGravityDef();
   def.dampingStrength = dampingStrength;
   ParticleSystem s(def);
   const GroupHandle a = rigidBox(s, {-0.3f, 0.0f}, {1.0f, 0.0f});
@@ -77,7 +69,7 @@ TEST(RigidDamping, ARigidGroupAndABodyKeepTheirTotalMomentum) {
   b2PolygonShape square;
   square.SetAsBox(0.2f, 0.2f);
   body->CreateFixture(&square, 1.0f);
-  ParticleSystem s(quiet());
+  ParticleSystem s(zeroGravityDef());
   const GroupHandle g = rigidBox(s, {0.0f, 0.0f}, {1.0f, 0.0f});
   box2d::Bridge bridge(s, world);
   const float before = s.groupInfo(g).mass * 1.0f;
@@ -90,7 +82,7 @@ TEST(RigidDamping, ARigidGroupAndABodyKeepTheirTotalMomentum) {
 }
 
 std::vector<float> stateAfter(std::int32_t threads) {
-  ParticleSystem s(quiet(threads));
+  ParticleSystem s(zeroGravityDef(threads));
   rigidBox(s, {-0.3f, 0.0f}, {1.0f, 0.1f});
   rigidBox(s, {0.3f, 0.05f}, {-1.0f, 0.0f});
   const Shape water = Shape::box(0.1f, 0.3f);
