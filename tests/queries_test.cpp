@@ -183,3 +183,31 @@ TEST(Queries, CollisionEnergyIsLiquidFunsSumOverClosingContacts) {
 
 }  // namespace
 }  // namespace surge
+
+namespace surge {
+namespace {
+
+// Removing particles moves the survivors, so the last substep's contacts (which name indices)
+// are dropped until the next step: no query reads a removed particle's slot.
+TEST(Queries, ContactsAndCollisionEnergyForgetContactsOfRemovedParticles) {
+  ParticleSystemDef def;
+  def.radius = 0.05f;
+  ParticleSystem s(def);
+  const Shape box = Shape::box(0.5f, 0.5f);
+  ParticleGroupDef g;
+  g.shape = &box, g.linearVelocity = {0.0f, -1.0f};
+  s.createGroup(g);
+  s.step(1.0f / 60.0f, 3);
+  ASSERT_FALSE(s.contacts().a.empty());
+  ASSERT_GT(s.collisionEnergy(), 0.0);
+  s.destroyParticlesInShape(Shape::box(0.4f, 0.5f), Transform{});
+  EXPECT_TRUE(s.contacts().a.empty());
+  EXPECT_EQ(s.collisionEnergy(), 0.0);
+  s.step(1.0f / 60.0f, 3);
+  const auto after = s.contacts();
+  ASSERT_FALSE(after.a.empty());
+  for (std::size_t k = 0; k < after.a.size(); ++k) EXPECT_LT(after.b[k], s.particleCount());
+}
+
+}  // namespace
+}  // namespace surge

@@ -25,9 +25,12 @@ void invalidateCaches(SystemState& s, Change change) {
       s.wallWeights.invalidate();
       break;
     case Change::kParticlesRemoved:
-      // Compaction moved the survivors: the last sort's keys no longer line up with them.
+      // Compaction moved the survivors: the last sort's keys no longer line up with them,
+      // and the last substep's contacts name indices that now hold other particles or none.
       s.sortCache.invalidate();
       s.wallWeights.invalidate();
+      s.tiles.clear();
+      for (ContactBuffer& contacts : s.tileContacts) contacts.clear();
       break;
     case Change::kPositionsSet:  // A wall may have moved (the sort finds changed keys itself).
     case Change::kFlagsSet:      // A particle may have become, or stopped being, a wall.

@@ -116,6 +116,9 @@ bool stageComposeColdOrder(SystemState& s) {
 bool stageTiles(SystemState& s) {
   buildTiles(s.grid, s.keys, s.keys.order.size(), kTileTargetParticles, s.tiles);
   if (s.tileContacts.size() < s.tiles.size()) s.tileContacts.resize(s.tiles.size());
+  // Buffers past the tiles keep their room for later steps but no contacts: what they held
+  // names particles of an earlier order, perhaps gone.
+  for (std::size_t t = s.tiles.size(); t < s.tileContacts.size(); ++t) s.tileContacts[t].clear();
   s.profile.tileCount = static_cast<std::uint32_t>(s.tiles.size());
   return true;
 }
