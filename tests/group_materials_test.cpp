@@ -259,6 +259,25 @@ TEST(GroupMaterials, SpringPairsFollowTheirParticlesAndKeepTheirLength) {
   EXPECT_LT(width[1], 0.5f * width[0]);
 }
 
+// The springs run beside the elastic triads only while no particle is in both; joining the
+// blocks, or one block with both flags, links them.
+TEST(GroupMaterials, SpringsRunBesideElasticTriadsOnlyWhileTheyShareNoParticle) {
+  ParticleSystem apart = emptySystem({0.0f, 0.0f}, 2);
+  const GroupHandle springs = addBox(apart, 0.3f, 0.3f, {-0.3f - 0.5f * kStride, 0.0f}, kSpringParticle);
+  const GroupHandle elastic = addBox(apart, 0.3f, 0.3f, {0.3f + 0.5f * kStride, 0.0f}, kElasticParticle);
+  apart.step(kTimeStep, 3);
+  EXPECT_EQ(apart.profile().springsBesideElastic, 3u);
+  apart.joinGroups(springs, elastic);  // Pairs across the seam touch the elastic block.
+  apart.step(kTimeStep, 3);
+  EXPECT_EQ(apart.profile().springsBesideElastic, 0u);
+
+  ParticleSystem both = emptySystem({0.0f, 0.0f}, 2);
+  addBox(both, 0.3f, 0.3f, {0.0f, 0.0f}, kSpringParticle | kElasticParticle);
+  both.step(kTimeStep, 3);
+  EXPECT_EQ(both.profile().springsBesideElastic, 0u);
+  EXPECT_EQ(both.profile().runs("spring"), 3u);
+}
+
 TEST(GroupMaterials, SpringPairsFollowTheirParticlesThroughTheSort) {
   scenes::WaterBoxOptions o;
   o.boxWidth = 2.0f, o.boxHeight = 2.0f, o.waterWidth = 0.2f, o.waterHeight = 0.2f;

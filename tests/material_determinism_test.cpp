@@ -269,7 +269,7 @@ TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar)
     ASSERT_TRUE(diff.empty()) << name(k) << ": initial states differ: " << diff;
   }
   std::uint32_t fewestTiles = ~0u, fewestParticles = ~0u;
-  std::uint64_t bodyContacts = 0;
+  std::uint64_t bodyContacts = 0, springsBesideElastic = 0;
   for (int step = 1; step <= kSteps; ++step) {
     const auto [k, diff] = stepAllAndCompare(scenes, step);
     ASSERT_TRUE(diff.empty()) << name(k) << " diverges from " << name(0) << " at step " << step << ": " << diff;
@@ -277,6 +277,7 @@ TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar)
     fewestTiles = std::min(fewestTiles, profile.tileCount);
     fewestParticles = std::min(fewestParticles, profile.particleCount);
     bodyContacts += profile.bodyContactCount;
+    springsBesideElastic += profile.springsBesideElastic;
     if (step == 1) {
       EXPECT_EQ(profile.runs("depth"), 1u);
     }
@@ -290,6 +291,7 @@ TEST(Determinism, EveryMaterialAndBodyBitIdenticalOnOneTwoSevenThreadsAndScalar)
     EXPECT_EQ(reference.profile().runs(stage), static_cast<std::uint32_t>(kSubsteps)) << stage;
   }
   EXPECT_GT(bodyContacts, 0u);
+  EXPECT_GT(springsBesideElastic, 0u);  // The springs' second task ran (and ThreadSanitizer saw it).
   EXPECT_FALSE(reference.isValid(scenes[0].lifetime)) << "the group whose lifetime ran out is still there";
   EXPECT_FALSE(scenes[0].events->empty());
   EXPECT_LT(reference.particleCount(), initialCount);

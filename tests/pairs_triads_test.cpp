@@ -642,5 +642,29 @@ TEST(PairsTriads, ElasticSolveNeedsTheElasticFlag) {
   EXPECT_NE(s.p.vx, old.vx);
 }
 
+TEST(PairsTriads, SpringsAndElasticTriadsAreDisjointUnlessAParticleIsInBoth) {
+  Particles p;
+  addLattice(p, 6, 6, kSpringParticle);
+  addLattice(p, 6, 6, kElasticParticle, 1.0f, 0.0f);
+  const ParticlePairs pairs = pairsOf(p, {0, 36, 1.0f});
+  const ParticleTriads triads = triadsOf(p, {36, 36, 1.0f});
+  ASSERT_GT(pairs.size(), 0u);
+  ASSERT_GT(triads.size(), 0u);
+  AlignedArray<std::uint8_t> marks;
+  EXPECT_TRUE(springsAndElasticDisjoint(pairs, triads, p.size(), marks));
+  // One pair reaching into the elastic block.
+  ParticlePairs crossing = pairs;
+  crossing.a.push_back(5), crossing.b.push_back(36), crossing.flags.push_back(kSpringParticle);
+  crossing.strength.push_back(1.0f), crossing.restLength.push_back(0.1f);
+  EXPECT_FALSE(springsAndElasticDisjoint(crossing, triads, p.size(), marks));
+  // Entries without their solve's flag move nothing, so they do not count.
+  crossing.flags[crossing.size() - 1] = kElasticParticle;
+  EXPECT_TRUE(springsAndElasticDisjoint(crossing, triads, p.size(), marks));
+  ParticleTriads inert = triads;
+  for (std::uint32_t& f : inert.flags) f = kSpringParticle;
+  crossing.flags[crossing.size() - 1] = kSpringParticle;
+  EXPECT_TRUE(springsAndElasticDisjoint(crossing, inert, p.size(), marks));
+}
+
 }  // namespace
 }  // namespace surge::detail

@@ -66,6 +66,7 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
   detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), range, diameter, detail::kPairFlags, pairs);
   detail::appendElasticTriads(u.x.data(), u.y.data(), u.flags.data(), range, detail::kMaxTriadDiameters * diameter, triads);
   const auto inB = [&](std::uint32_t k) { return k >= firstOfB; };
+  ++s.linksAdded;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (inB(pairs.a[k]) == inB(pairs.b[k])) continue;  // Within one group: it has them already.
     s.pairs.a.push_back(indices[pairs.a[k]]), s.pairs.b.push_back(indices[pairs.b[k]]);

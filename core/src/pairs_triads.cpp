@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "surge/parallel/parallel_for.h"
 #include "surge/particle_flags.h"
 #include "triangulation.h"
 
@@ -216,6 +217,19 @@ void remapPairs(ParticlePairs& pairs, std::span<const std::uint32_t> newIndexOfO
   pairs.restLength.resize(kept);
 }
 
+void permutePairsAndTriads(ParticlePairs& pairs, ParticleTriads& triads, std::span<const std::uint32_t> newIndexOfOld) {
+  constexpr std::size_t kChunk = 16384;
+  const std::uint32_t* newIndex = newIndexOfOld.data();
+  const auto permute = [&](AlignedArray<std::uint32_t>& indices) {
+    std::uint32_t* values = indices.data();
+    parallel::forEachChunk(indices.size(), kChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) values[i] = newIndex[values[i]];
+    });
+  };
+  permute(pairs.a), permute(pairs.b);
+  permute(triads.a), permute(triads.b), permute(triads.c);
+}
+
 void remapTriads(ParticleTriads& triads, std::span<const std::uint32_t> newIndexOfOld) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < triads.size(); ++i) {
@@ -304,6 +318,21 @@ void solveElastic(const ParticleTriads& triads, const float* x, const float* y, 
     vx[c] += k * ((co * ocx - s * ocy) - pcx);
     vy[c] += k * ((s * ocx + co * ocy) - pcy);
   }
+}
+
+bool springsAndElasticDisjoint(const ParticlePairs& pairs, const ParticleTriads& triads, std::size_t particleCount,
+                               AlignedArray<std::uint8_t>& marks) {
+  marks.resize(particleCount);
+  std::fill(marks.begin(), marks.end(), std::uint8_t{0});
+  for (std::size_t i = 0; i < triads.size(); ++i) {
+    if ((triads.flags[i] & kElasticParticle) == 0) continue;
+    marks[triads.a[i]] = marks[triads.b[i]] = marks[triads.c[i]] = 1;
+  }
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if ((pairs.flags[i] & kSpringParticle) == 0) continue;
+    if (marks[pairs.a[i]] || marks[pairs.b[i]]) return false;
+  }
+  return true;
 }
 
 }  // namespace surge::detail

@@ -81,6 +81,10 @@ void appendElasticTriads(const float* x, const float* y, const std::uint32_t* fl
 void remapPairs(ParticlePairs& pairs, std::span<const std::uint32_t> newIndexOfOld);
 void remapTriads(ParticleTriads& triads, std::span<const std::uint32_t> newIndexOfOld);
 
+/// After a reorder that removed nothing (newIndexOfOld a permutation of its indices):
+/// the same rewrite without the checks and moves, in parallel chunks.
+void permutePairsAndTriads(ParticlePairs& pairs, ParticleTriads& triads, std::span<const std::uint32_t> newIndexOfOld);
+
 /// Springs, serially in creation order, for pairs whose flags have kSpringParticle:
 /// d = (p_b + dt v_b) - (p_a + dt v_a), r = |d|, f = (springStrength / dt) * strength *
 /// (restLength - r) * d / r; v_a -= f, v_b += f. A pair whose predicted particles coincide
@@ -94,5 +98,11 @@ void solveSprings(const ParticlePairs& pairs, const float* x, const float* y, fl
 /// v += (elasticStrength / dt) * strength * (R o - p) for each vertex. dt <= 0 does nothing.
 void solveElastic(const ParticleTriads& triads, const float* x, const float* y, float* vx, float* vy, float dt,
                   float elasticStrength);
+
+/// Whether no particle is in both a pair with kSpringParticle and a triad with
+/// kElasticParticle (the pairs and triads solveSprings and solveElastic move), so the two
+/// solves touch disjoint velocities. `marks` is scratch, resized to particleCount.
+bool springsAndElasticDisjoint(const ParticlePairs& pairs, const ParticleTriads& triads, std::size_t particleCount,
+                               AlignedArray<std::uint8_t>& marks);
 
 }  // namespace surge::detail

@@ -365,6 +365,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   const detail::GroupRange range{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(points.size()),
                                  def.strength};
   const float diameter = 2.0f * s.def.radius;
+  ++s.linksAdded;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     s.pairs.a.push_back(range.first + pairs.a[k]), s.pairs.b.push_back(range.first + pairs.b[k]);
     s.pairs.flags.push_back(pairs.flags[k]), s.pairs.strength.push_back(pairs.strength[k]);

@@ -136,6 +136,7 @@ bool updateReactivePairsAndTriads(SystemState& s) {
   const Connectivity link{s};
   addPairs(s, link);
   addTriads(s, link);
+  ++s.linksAdded;
   for (const std::uint32_t r : scratch.reactiveIndices) p.flags[r] &= ~static_cast<std::uint32_t>(kReactiveParticle);
   return true;
 }

@@ -150,6 +150,15 @@ struct PendingForce {
   Vec2 force;
 };
 
+/// Whether the spring pairs and the elastic triads share no particle, as of linksAdded ==
+/// checkedAt: then the two serial solves can run side by side with the same bits.
+struct LinkOverlap {
+  std::uint64_t checkedAt = ~std::uint64_t{0};
+  bool disjoint = false;
+  AlignedArray<std::uint8_t> marks;  // Per particle, scratch of the check.
+  std::uint64_t springsSolvedAt = 0;  // substepCount of the last substep whose springs ran beside the triads.
+};
+
 struct SystemState {
   explicit SystemState(const ParticleSystemDef& d);
 
@@ -164,6 +173,10 @@ struct SystemState {
   // Springs and elastic triads, by current particle index (remapped on every reorder).
   ParticlePairs pairs;
   ParticleTriads triads;
+  // Bumped whenever pairs or triads gain entries (removal and reordering cannot make the
+  // springs and the elastic triads share a particle); the stage that checks compares it.
+  std::uint64_t linksAdded = 0;
+  LinkOverlap linkOverlap;
 
   // Caches kept across substeps and steps; invalidateCaches says when each goes stale.
   SortCache sortCache;

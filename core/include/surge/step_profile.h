@@ -43,6 +43,10 @@ struct SURGE_API StepProfile {
   /// Particles this step carried beyond kGridExtent diameters (surge/limits.h) and stopped
   /// at it, summed over substeps. 0 in every ordinary scene.
   std::uint64_t particlesStoppedAtGridEdge = 0;
+  /// Substeps of this step whose springs were solved beside the elastic triads, on a
+  /// second task (no particle is in both, so the order between the two changes no bit);
+  /// the spring stage then found them done.
+  std::uint32_t springsBesideElastic = 0;
 
   /// The figures of the stage named `name`; throws surge::Error(kInvalidArgument) for a
   /// name that is not in stageNames().

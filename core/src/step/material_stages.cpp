@@ -153,17 +153,42 @@ bool stageColorMixing(SystemState& s) {
 }
 
 // Pairs and triads are solved serially in creation order (LiquidFun's Gauss-Seidel); they
-// are few next to the contacts.
+// are few next to the contacts. When no particle is in both a spring and an elastic triad,
+// the springs run beside the triads (their order against each other then changes no bit),
+// and the spring stage finds them done (StepProfile::springsBesideElastic counts it).
 bool stageElastic(SystemState& s) {
   if (s.triads.size() == 0) return false;
   ParticleStore& p = s.particles;
-  solveElastic(s.triads, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
-               s.def.elasticStrength);
+  LinkOverlap& overlap = s.linkOverlap;
+  const bool withSprings = (s.features & kSpringParticle) != 0 && s.pairs.size() != 0;
+  if (withSprings && overlap.checkedAt != s.linksAdded) {
+    overlap.disjoint = springsAndElasticDisjoint(s.pairs, s.triads, p.size(), overlap.marks);
+    overlap.checkedAt = s.linksAdded;
+  }
+  const auto elastic = [&] {
+    solveElastic(s.triads, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(),
+                 s.substep.dt, s.def.elasticStrength);
+  };
+  if (!(withSprings && overlap.disjoint)) {
+    elastic();
+    return true;
+  }
+  overlap.springsSolvedAt = s.substepCount;
+  ++s.profile.springsBesideElastic;
+  parallel::forEachTask(2, [&](std::size_t task) {
+    if (task == 0) {
+      elastic();
+    } else {
+      solveSprings(s.pairs, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(),
+                   s.substep.dt, s.def.springStrength);
+    }
+  });
   return true;
 }
 
 bool stageSpring(SystemState& s) {
   if (s.pairs.size() == 0) return false;
+  if (s.linkOverlap.springsSolvedAt == s.substepCount) return true;  // Beside the elastic triads.
   ParticleStore& p = s.particles;
   solveSprings(s.pairs, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
                s.def.springStrength);

@@ -76,10 +76,11 @@ bool stageReorderHot(SystemState& s) {
     s.newIndexOfOld.resize(n);
     const std::uint32_t* order = s.keys.order.data();
     std::uint32_t* newIndex = s.newIndexOfOld.data();
-    // Serial: the writes scatter over the whole array, so threads would share cache lines.
-    for (std::size_t i = 0; i < n; ++i) newIndex[order[i]] = static_cast<std::uint32_t>(i);
-    remapPairs(s.pairs, s.newIndexOfOld.span());
-    remapTriads(s.triads, s.newIndexOfOld.span());
+    // A permutation: chunks write disjoint entries (near their own, the order being local).
+    forEachParticleChunk(n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) newIndex[order[i]] = static_cast<std::uint32_t>(i);
+    });
+    permutePairsAndTriads(s.pairs, s.triads, s.newIndexOfOld.span());
   }
   return true;
 }
