@@ -156,7 +156,7 @@ TEST(NoSilentSettings, EverySupportedFlagChangesSomething) {
 
 TEST(NoSilentSettings, EveryDefFieldChangesSomethingButTheThreadCount) {
   // Sized for the fields below; a new field changes it and must get its line here.
-  static_assert(sizeof(ParticleSystemDef) == 92, "a ParticleSystemDef field without a line in this test");
+  static_assert(sizeof(ParticleSystemDef) == 96, "a ParticleSystemDef field without a line in this test");
   const ParticleSystemDef def = baseDef();
   const Observation plain = observe(def, 0);
   ASSERT_TRUE(plain.refused.empty()) << plain.refused;
@@ -189,6 +189,12 @@ TEST(NoSilentSettings, EveryDefFieldChangesSomethingButTheThreadCount) {
     edit(changed);
     EXPECT_NE(observe(changed, 0), plain) << name;
   }
+  // The body contact offset acts on body contacts: a body is needed.
+  Coupling withBodies;
+  withBodies.bodies = true;
+  ParticleSystemDef offset = def;
+  offset.bodyContactOffset = 0.5f;
+  EXPECT_NE(observe(offset, 0, withBodies), observe(def, 0, withBodies)) << "bodyContactOffset";
   ParticleSystemDef otherThreads = def;
   otherThreads.threadCount = 3;
   EXPECT_EQ(observe(otherThreads, 0), plain) << "threadCount changes nothing, by design";

@@ -64,7 +64,8 @@ struct Snapshot {
              a.ejectionStrength == b.ejectionStrength && a.staticPressureStrength == b.staticPressureStrength &&
              a.staticPressureRelaxation == b.staticPressureRelaxation &&
              a.staticPressureIterations == b.staticPressureIterations &&
-             a.colorMixingStrength == b.colorMixingStrength && a.threadCount == b.threadCount;
+             a.colorMixingStrength == b.colorMixingStrength && a.bodyContactOffset == b.bodyContactOffset &&
+             a.threadCount == b.threadCount;
     };
     return count == o.count && groups == o.groups && time == o.time && x == o.x && y == o.y && vx == o.vx &&
            vy == o.vy && weight == o.weight && flags == o.flags && slots == o.slots && generations == o.generations &&

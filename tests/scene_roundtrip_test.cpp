@@ -184,7 +184,7 @@ void expectSameScene(const LoadedScene& a, const LoadedScene& b) {
 // Strings a scene file may hold that are not expressions: names, types, flags, observables.
 bool isNameField(const std::string& key) {
   return key == "format" || key == "name" || key == "description" || key == "type" || key == "flags" ||
-         key == "groupFlags" || key == "observables";
+         key == "groupFlags" || key == "observables" || key == "preset";
 }
 
 // Every string of `json` (at `path`) outside a "motion": it must be under a name field
@@ -317,8 +317,10 @@ TEST(SceneResolve, AbsentFieldsAppearWithTheirDefaults) {
   // particleSystem: every field of ParticleSystemDef (but gravity and threadCount), its defaults.
   const Json& ps = r["particleSystem"];
   const ParticleSystemDef def;
-  EXPECT_EQ(ps.size(), 21u);
+  EXPECT_EQ(ps.size(), 23u);
   const auto f = [&](const char* key) { return static_cast<float>(ps.at(key).get<double>()); };
+  EXPECT_EQ(ps["preset"], "liquidFun");
+  EXPECT_EQ(f("bodyContactOffset"), def.bodyContactOffset);
   EXPECT_EQ(f("radius"), def.radius);
   EXPECT_EQ(f("density"), def.density);
   EXPECT_EQ(f("gravityScale"), def.gravityScale);

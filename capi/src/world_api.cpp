@@ -41,6 +41,7 @@ surge_particle_system_def toC(const ParticleSystemDef& d) {
   c.static_pressure_relaxation = d.staticPressureRelaxation;
   c.static_pressure_iterations = d.staticPressureIterations;
   c.color_mixing_strength = d.colorMixingStrength;
+  c.body_contact_offset = d.bodyContactOffset;
   return c;
 }
 
@@ -68,6 +69,7 @@ ParticleSystemDef toSurge(const surge_world_def& w) {
   d.staticPressureRelaxation = c.static_pressure_relaxation;
   d.staticPressureIterations = c.static_pressure_iterations;
   d.colorMixingStrength = c.color_mixing_strength;
+  d.bodyContactOffset = c.body_contact_offset;
   d.threadCount = w.thread_count;
   return d;
 }
@@ -109,6 +111,21 @@ void requireIterations(std::int32_t velocity, std::int32_t position, std::int32_
 extern "C" {
 
 surge_version surge_get_version(void) { return {SURGE_VERSION_MAJOR, SURGE_VERSION_MINOR, SURGE_VERSION_PATCH}; }
+
+surge_status surge_apply_preset(surge_particle_system_def* def, int32_t preset) {
+  return guard("surge_apply_preset", [&] {
+    requirePointer(def, "def");
+    if (preset != SURGE_PRESET_LIQUIDFUN && preset != SURGE_PRESET_ACCURATE_WATER)
+      refuse(SURGE_ERROR_INVALID_ARGUMENT, "preset: " + std::to_string(preset) +
+                                               " is not a surge_model_preset (SURGE_PRESET_LIQUIDFUN, SURGE_PRESET_ACCURATE_WATER)");
+    ParticleSystemDef d;
+    d.pressureStrength = def->pressure_strength;
+    d.bodyContactOffset = def->body_contact_offset;
+    applyPreset(d, preset == SURGE_PRESET_ACCURATE_WATER ? ModelPreset::kAccurateWater : ModelPreset::kLiquidFun);
+    def->pressure_strength = d.pressureStrength;
+    def->body_contact_offset = d.bodyContactOffset;
+  });
+}
 
 surge_world_def surge_default_world_def(void) {
   const ParticleSystemDef particles;

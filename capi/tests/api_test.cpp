@@ -54,6 +54,27 @@ TEST(CApi, DefaultDefsAreTheCppDefaults) {
   EXPECT_EQ(surge_default_group_def().strength, ParticleGroupDef{}.strength);
 }
 
+TEST(CApi, PresetWritesTheCppPresetsValues) {
+  surge_world_def w = surge_default_world_def();
+  EXPECT_EQ(w.particle_system.body_contact_offset, ParticleSystemDef{}.bodyContactOffset);
+  w.particle_system.radius = 0.02f;
+  ASSERT_EQ(surge_apply_preset(&w.particle_system, SURGE_PRESET_ACCURATE_WATER), SURGE_OK);
+  EXPECT_EQ(w.particle_system.pressure_strength, kAccurateWaterPressureStrength);
+  EXPECT_EQ(w.particle_system.body_contact_offset, kAccurateWaterBodyContactOffset);
+  EXPECT_EQ(w.particle_system.radius, 0.02f);
+  ASSERT_EQ(surge_apply_preset(&w.particle_system, SURGE_PRESET_LIQUIDFUN), SURGE_OK);
+  EXPECT_EQ(w.particle_system.pressure_strength, ParticleSystemDef{}.pressureStrength);
+  EXPECT_EQ(w.particle_system.body_contact_offset, 0.0f);
+  EXPECT_EQ(surge_apply_preset(&w.particle_system, 2), SURGE_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(surge_last_error()).find("preset"), std::string::npos) << surge_last_error();
+  EXPECT_EQ(surge_apply_preset(nullptr, SURGE_PRESET_LIQUIDFUN), SURGE_ERROR_INVALID_ARGUMENT);
+  w.particle_system.body_contact_offset = 1.0f;
+  surge_world_id world{};
+  EXPECT_EQ(surge_world_create(&w, &world), SURGE_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(surge_last_error()).find("def.particle_system.body_contact_offset"), std::string::npos)
+      << surge_last_error();
+}
+
 TEST(CApi, ParticleRoundTripsAndZeroCopyArrays) {
   TestWorld tw;
   surge_particle_def def = surge_default_particle_def();

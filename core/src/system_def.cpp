@@ -50,9 +50,28 @@ void validate(const ParticleSystemDef& def) {
   requireStrength(def.staticPressureStrength, "staticPressureStrength");
   requireStrength(def.staticPressureRelaxation, "staticPressureRelaxation");
   requireStrength(def.colorMixingStrength, "colorMixingStrength");
+  require(std::isfinite(def.bodyContactOffset) && def.bodyContactOffset >= 0.0f && def.bodyContactOffset < 1.0f,
+          "bodyContactOffset", "must be in [0, 1)");
   require(def.staticPressureIterations >= 0 && def.staticPressureIterations <= 1024, "staticPressureIterations",
           "must be within [0, 1024]");
   require(def.threadCount >= 1 && def.threadCount <= 256, "threadCount", "must be in [1, 256]");
+}
+
+void applyPreset(ParticleSystemDef& def, ModelPreset preset) {
+  const ParticleSystemDef liquidFun;
+  switch (preset) {
+    case ModelPreset::kLiquidFun:
+      def.pressureStrength = liquidFun.pressureStrength;
+      def.bodyContactOffset = liquidFun.bodyContactOffset;
+      return;
+    case ModelPreset::kAccurateWater:
+      // Measured in bench/README.md ("Accurate water"): the stiffest pressure that stays
+      // still at rest, and the offset that floats bodies at Archimedes' depth.
+      def.pressureStrength = kAccurateWaterPressureStrength;
+      def.bodyContactOffset = kAccurateWaterBodyContactOffset;
+      return;
+  }
+  throw Error(ErrorCode::kInvalidArgument, "applyPreset: unknown preset " + std::to_string(static_cast<int>(preset)));
 }
 
 std::int32_t recommendedParticleIterations(Vec2 gravity, float radius, float timeStep) {

@@ -190,7 +190,8 @@ const Json& section(const ObjectReader& top, std::string_view key) {
 ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& top,
                                         box2d::BridgeOptions& bridgeOptions) {
   const ObjectReader ps(ctx, section(top, "particleSystem"), "particleSystem",
-                        {"radius",
+                        {"preset",
+                         "radius",
                          "density",
                          "gravityScale",
                          "maxCount",
@@ -210,8 +211,16 @@ ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& 
                          "staticPressureStrength",
                          "staticPressureRelaxation",
                          "staticPressureIterations",
-                         "colorMixingStrength"});
+                         "colorMixingStrength",
+                         "bodyContactOffset"});
   ParticleSystemDef def;
+  // First, so the keys below override its values.
+  const std::string preset = ps.getString("preset", "liquidFun");
+  if (preset == "accurateWater") {
+    applyPreset(def, ModelPreset::kAccurateWater);
+  } else if (preset != "liquidFun") {
+    ctx.fail(member("particleSystem", "preset"), "must be \"liquidFun\" or \"accurateWater\", not \"" + preset + "\"");
+  }
   def.radius = ps.getFloat("radius", def.radius);
   def.density = ps.getFloat("density", def.density);
   def.gravityScale = ps.getFloat("gravityScale", def.gravityScale);
@@ -239,6 +248,7 @@ ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& 
   def.staticPressureIterations =
       static_cast<std::int32_t>(ps.getInteger("staticPressureIterations", def.staticPressureIterations, 0, kInt32Max));
   def.colorMixingStrength = ps.getFloat("colorMixingStrength", def.colorMixingStrength);
+  def.bodyContactOffset = ps.getFloat("bodyContactOffset", def.bodyContactOffset);
   return def;
 }
 

@@ -260,7 +260,18 @@ typedef struct surge_particle_system_def {
   float static_pressure_relaxation;
   int32_t static_pressure_iterations; /**< >= 0. */
   float color_mixing_strength;
+  float body_contact_offset; /**< In [0, 1); default 0 (LiquidFun); see surge_apply_preset. */
 } surge_particle_system_def;
+
+/** Sets of particle system values (surge::ModelPreset). */
+typedef enum surge_model_preset {
+  SURGE_PRESET_LIQUIDFUN = 0,      /**< LiquidFun's defaults. */
+  SURGE_PRESET_ACCURATE_WATER = 1, /**< Water that keeps its volume at rest and floats bodies at Archimedes' depth. */
+} surge_model_preset;
+
+/** Writes the preset's values into `def` (pressure_strength and body_contact_offset; the
+ *  other fields stay). SURGE_ERROR_INVALID_ARGUMENT for a NULL def or an unknown preset. */
+SURGE_API surge_status surge_apply_preset(surge_particle_system_def* def, int32_t preset);
 
 /** Box2D collision filter bits (b2Filter). */
 typedef struct surge_filter {

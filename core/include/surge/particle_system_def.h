@@ -44,10 +44,29 @@ struct ParticleSystemDef {
   float staticPressureRelaxation = 0.2f;
   std::int32_t staticPressureIterations = 8;  ///< >= 0.
   float colorMixingStrength = 0.5f;
+  /// Moves the particles' view of every body surface out by this fraction of a diameter:
+  /// a particle-body contact weighs max(0, 1 - d / D - bodyContactOffset) for a particle
+  /// centre d from the surface (LiquidFun: 0, so the water stands about a diameter off a
+  /// body and bodies float high). In [0, 1). The accurate-water preset sets it.
+  float bodyContactOffset = 0.0f;
 
   /// Worker threads of the system's own task arena; >= 1. Results do not depend on it.
   std::int32_t threadCount = 1;
 };
+
+/// The accurate-water preset's values (applyPreset).
+inline constexpr float kAccurateWaterPressureStrength = 0.5f;
+inline constexpr float kAccurateWaterBodyContactOffset = 0.5f;
+
+/// Sets of ParticleSystemDef values (docs/architecture.md, "Accurate water").
+enum class ModelPreset : std::uint8_t {
+  kLiquidFun,      ///< LiquidFun's defaults: pressureStrength 0.05, bodyContactOffset 0.
+  kAccurateWater,  ///< Water that keeps its volume at rest and floats bodies at Archimedes' depth.
+};
+
+/// Writes the preset's values into `def` (only pressureStrength and bodyContactOffset; the
+/// rest stays as it is, so set other fields after, or before, as you like).
+SURGE_API void applyPreset(ParticleSystemDef& def, ModelPreset preset);
 
 /// Throws surge::Error(kInvalidArgument) naming the first invalid field.
 SURGE_API void validate(const ParticleSystemDef& def);

@@ -49,6 +49,10 @@ ParticleArrays particleArrays(SystemState& s) {
 // Beside the particle contact search: both only read the sorted positions.
 bool stageBodyContacts(SystemState& s) {
   s.coupling->findContacts(substepParticles(s), s.bodies, s.bodyContacts);
+  // After the coupling's own use of the weights (they give it the distances).
+  if (const float offset = s.def.bodyContactOffset; offset > 0.0f) {
+    for (float& w : s.bodyContacts.weight) w = std::max(0.0f, w - offset);
+  }
   s.profile.bodyContactCount = s.bodyContacts.size();
   return true;
 }
