@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "buoyancy.h"
 #include "scene_file.h"
 #include "scene_text.h"
 #include "state_hash.h"
@@ -53,20 +54,8 @@ void run(LoadedScene& scene, double seconds) {
   for (int k = 0; k < static_cast<int>(std::lround(seconds / scene.dt)); ++k) scene.step();
 }
 
-// Mean height of the highest row's worth of water particles with x in [lo, hi], plus half
-// a pitch: the top particles' centres sit half a row below the water's surface.
 double waterLevel(const ParticleSystem& particles, double lo, double hi) {
-  std::vector<float> heights;
-  const auto x = particles.positionX(), y = particles.positionY();
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (x[i] >= lo && x[i] <= hi) heights.push_back(y[i]);
-  const std::size_t row = std::max<std::size_t>(1, static_cast<std::size_t>((hi - lo) / kStride));
-  if (heights.size() < row) return 0.0;
-  std::partial_sort(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(row), heights.end(),
-                    std::greater<float>());
-  double sum = 0.0;
-  for (std::size_t k = 0; k < row; ++k) sum += heights[k];
-  return sum / static_cast<double>(row) + 0.5 * kStride;
+  return validation::waterLevel(particles, lo, hi, kStride);
 }
 
 // The surface over the whole tank over its height at the lattice packing (N s^2 / W): 1 for
@@ -74,6 +63,22 @@ double waterLevel(const ParticleSystem& particles, double lo, double hi) {
 double volumeKept(const ParticleSystem& particles) {
   const double lattice = particles.particleCount() * kStride * kStride / kTankWidth;  // Of tank()'s default width.
   return waterLevel(particles, 0.0, kTankWidth) / lattice;
+}
+
+b2Body* addBody(b2World& world, bool circle, b2Vec2 position, float density) {
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position = position;
+  b2Body* body = world.CreateBody(&bd);
+  b2PolygonShape box;
+  box.SetAsBox(0.5f * kBodySize, 0.5f * kBodySize);
+  b2CircleShape disc;
+  disc.m_radius = 0.5f * kBodySize;
+  b2FixtureDef fd;
+  fd.shape = circle ? static_cast<const b2Shape*>(&disc) : static_cast<const b2Shape*>(&box);
+  fd.density = density;
+  body->CreateFixture(&fd);
+  return body;
 }
 
 TEST(AccurateWater, PresetSetsItsTwoValuesAndLeavesTheRest) {
@@ -114,6 +119,31 @@ TEST(AccurateWater, SceneKeywordAppliesThePresetAndLaterKeysOverrideIt) {
 
 // A 3 m layer settled 12 s: the preset keeps its volume within 3% and its surface still;
 // LiquidFun's model loses about 30%.
+TEST(AccurateWater, SubmergedFractionOfSquaresAndCirclesAtAnyAngle) {
+  b2World world({0.0f, 0.0f});
+  for (const bool circle : {false, true}) {
+    for (const float angle : {0.0f, 0.3f, 0.7853982f}) {
+      b2Body* body = addBody(world, circle, {1.0f, 2.0f}, 1.0f);
+      body->SetTransform(body->GetPosition(), angle);
+      EXPECT_NEAR(validation::submergedFraction(*body, 2.0), 0.5, 1e-6);  // Through the centre.
+      EXPECT_EQ(validation::submergedFraction(*body, 1.0), 0.0);          // Below it.
+      EXPECT_NEAR(validation::submergedFraction(*body, 3.0), 1.0, 1e-6);  // Above it.
+      world.DestroyBody(body);
+    }
+  }
+  // An upright square a quarter under; a diamond (45 degrees) to a quarter of its height
+  // holds 2 (h/2)^2 / 2 of its (h^2 / 2) area, h its diagonal: 1/8.
+  b2Body* square = addBody(world, false, {0.0f, 0.0f}, 1.0f);
+  EXPECT_NEAR(validation::submergedFraction(*square, -0.25 * kBodySize), 0.25, 1e-6);
+  square->SetTransform({0.0f, 0.0f}, 0.7853982f);
+  const double diagonal = std::sqrt(2.0) * kBodySize;
+  EXPECT_NEAR(validation::submergedFraction(*square, -0.25 * diagonal), 0.125, 1e-5);
+  // A circle to 1 - cos(60 degrees) of its radius: (pi/3 - sin(120 degrees)/2) / pi.
+  b2Body* disc = addBody(world, true, {0.0f, 0.0f}, 1.0f);
+  EXPECT_NEAR(validation::submergedFraction(*disc, -0.25 * kBodySize),
+              (std::numbers::pi / 3.0 - 0.5 * std::sin(2.0 * std::numbers::pi / 3.0)) / std::numbers::pi, 1e-6);
+}
+
 TEST(AccurateWater, SettledLayerKeepsItsVolumeAndItsSurfaceStill) {
   for (const char* preset : {"accurateWater", "liquidFun"}) {
     SCOPED_TRACE(preset);
@@ -181,48 +211,6 @@ TEST(AccurateWater, ContactWeightGrowsLinearlyWithDepth) {
   EXPECT_GE(layers, 8);
 }
 
-b2Body* addBody(b2World& world, bool circle, b2Vec2 position, float density) {
-  b2BodyDef bd;
-  bd.type = b2_dynamicBody;
-  bd.position = position;
-  b2Body* body = world.CreateBody(&bd);
-  b2PolygonShape box;
-  box.SetAsBox(0.5f * kBodySize, 0.5f * kBodySize);
-  b2CircleShape disc;
-  disc.m_radius = 0.5f * kBodySize;
-  b2FixtureDef fd;
-  fd.shape = circle ? static_cast<const b2Shape*>(&disc) : static_cast<const b2Shape*>(&box);
-  fd.density = density;
-  body->CreateFixture(&fd);
-  return body;
-}
-
-// Share of the body's area below the horizontal line y = level.
-double submergedFraction(const b2Body* body, bool circle, double level) {
-  const double r = 0.5 * kBodySize;
-  if (circle) {
-    const double h = std::clamp(level - body->GetPosition().y, -r, r);  // Line above the centre.
-    const double segmentAbove = r * r * std::acos(h / r) - h * std::sqrt(r * r - h * h);
-    return 1.0 - segmentAbove / (std::numbers::pi * r * r);
-  }
-  // The square's corners, clipped to the half-plane below the line (Sutherland-Hodgman).
-  std::vector<b2Vec2> corners, below;
-  for (const b2Vec2 c : {b2Vec2(-r, -r), b2Vec2(r, -r), b2Vec2(r, r), b2Vec2(-r, r)})
-    corners.push_back(body->GetWorldPoint(c));
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    const b2Vec2 a = corners[i], b = corners[(i + 1) % corners.size()];
-    const bool aIn = a.y <= level, bIn = b.y <= level;
-    if (aIn) below.push_back(a);
-    if (aIn != bIn) {
-      const float t = static_cast<float>((level - a.y) / (b.y - a.y));
-      below.push_back(a + t * (b - a));
-    }
-  }
-  double area = 0;
-  for (std::size_t i = 0; i < below.size(); ++i) area += b2Cross(below[i], below[(i + 1) % below.size()]);
-  return 0.5 * std::abs(area) / (double{kBodySize} * kBodySize);
-}
-
 struct Floating {
   double fraction = 0;       // Mean submerged fraction of the bodies over the last 4 s.
   double highestBottom = 0;  // Highest bottom of a body over those 4 s (m).
@@ -262,7 +250,7 @@ Floating floatBodies(const char* preset, bool circle, double densityRatio, int c
     const double level = 0.5 * (waterLevel(*scene.particles, left - kBodySize, left) +
                                 waterLevel(*scene.particles, right, right + kBodySize));
     for (const b2Body* body : bodies) {
-      result.fraction += submergedFraction(body, circle, level) / (steps * static_cast<double>(bodies.size()));
+      result.fraction += validation::submergedFraction(*body, level) / (steps * static_cast<double>(bodies.size()));
       result.highestBottom = std::max(result.highestBottom, bottomOf(body));
     }
   }

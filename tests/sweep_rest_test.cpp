@@ -176,45 +176,56 @@ std::size_t column(const Csv& csv, const std::string& name) {
   return 0;
 }
 
-TEST(SweepRest, CsvHasTheRestColumnsOneFigurePerSubstep) {
+TEST(SweepRest, CsvHasTheRestColumnsOneFigurePerSubstepAndModel) {
   const Csv csv = runSweep("--rest-time 2", "sweep_rest.csv");
-  ASSERT_EQ(csv.rows.size(), 16u);
-  const std::vector<std::string> tail(csv.header.end() - 4, csv.header.end());
-  EXPECT_EQ(tail, (std::vector<std::string>{"rest_compression", "E_rest", "rest_drift", "rest_particles"}));
+  ASSERT_EQ(csv.rows.size(), 32u);  // 16 per model.
+  const std::vector<std::string> tail(csv.header.end() - 6, csv.header.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"rest_compression", "E_rest", "rest_drift", "rest_particles", "model",
+                                            "E_buoyancy"}));
   ASSERT_EQ(csv.comments.size(), 1u);
   EXPECT_NE(csv.comments[0].find("settled 2 s"), std::string::npos) << csv.comments[0];
   const std::size_t c = column(csv, "rest_compression"), e = column(csv, "E_rest"), n = column(csv, "rest_particles");
-  const std::size_t substep = column(csv, "substep");
-  std::map<std::string, std::string> bySubstep;  // substep -> compression text
+  const std::size_t substep = column(csv, "substep"), model = column(csv, "model"), b = column(csv, "E_buoyancy");
+  std::map<std::string, std::string> bySubstep;  // model and substep -> compression and buoyancy text
   for (const auto& row : csv.rows) {
     ASSERT_EQ(row.size(), csv.header.size());
+    EXPECT_TRUE(row[model] == "liquidFun" || row[model] == "accurateWater") << row[model];
     const double compression = std::stod(row[c]);
     EXPECT_GT(compression, 0.2);
     EXPECT_LT(compression, 1.5);
     EXPECT_NEAR(std::stod(row[e]), std::abs(compression - 1.0), 1e-5);
     EXPECT_GE(std::stod(row[column(csv, "rest_drift")]), 0.0);
-    const auto [known, added] = bySubstep.emplace(row[substep], row[c]);
-    EXPECT_EQ(known->second, row[c]) << "substep " << row[substep] << ": threads and kernels share the figure";
+    EXPECT_LE(std::abs(std::stod(row[b])), 0.5);
+    const auto [known, added] = bySubstep.emplace(row[model] + " " + row[substep], row[c] + " " + row[b]);
+    EXPECT_EQ(known->second, row[c] + " " + row[b]) << "substep " << row[substep] << ": threads and kernels share the figures";
   }
-  EXPECT_EQ(bySubstep.size(), 3u) << "substeps 1/30, 1/60, 1/120";
-  EXPECT_NE(bySubstep["1/30"], bySubstep["1/120"]);
-  // The figure is the rest tank's: settle it here the same way.
-  scenes::LoadedScene tank = cli::loadRestTank(kDamBreak, {{"N", 200}}, 2);
-  const cli::RestResult direct = cli::settleRestTank(tank, 1.0 / 60.0, 2, true, 2.0);
-  EXPECT_NEAR(std::stod(bySubstep["1/120"]), direct.compression, 1e-5 * direct.compression);
-  EXPECT_EQ(std::stoul(csv.rows[0][n]), direct.particles);
+  EXPECT_EQ(bySubstep.size(), 6u) << "substeps 1/30, 1/60, 1/120 for each model";
+  EXPECT_NE(bySubstep["liquidFun 1/30"], bySubstep["liquidFun 1/120"]);
+  EXPECT_NE(bySubstep["liquidFun 1/60"], bySubstep["accurateWater 1/60"]);
+  // The figures are the rest tank's: settle it and float the box here the same way.
+  for (const char* name : {"liquidFun", "accurateWater"}) {
+    scenes::LoadedScene tank = cli::loadRestTank(kDamBreak, {{"N", 200}}, 2, name);
+    const cli::RestResult direct = cli::settleRestTank(tank, 1.0 / 60.0, 2, true, 2.0);
+    const std::string key = std::string(name) + " 1/120";
+    EXPECT_NEAR(std::stod(bySubstep[key]), direct.compression, 1e-5 * direct.compression) << name;
+    const double buoyancy = cli::floatRestBox(tank);
+    EXPECT_NEAR(std::stod(bySubstep[key].substr(bySubstep[key].find(' ') + 1)), buoyancy, 1e-5) << name;
+    EXPECT_EQ(std::stoul(csv.rows[0][n]), direct.particles);
+  }
 }
 
 TEST(SweepRest, NoRestLeavesTheRestColumnsEmpty) {
-  const Csv csv = runSweep("--no-rest", "sweep_no_rest.csv");
+  const Csv csv = runSweep("--no-rest --models liquidFun", "sweep_no_rest.csv");
   ASSERT_EQ(csv.rows.size(), 16u);
   ASSERT_EQ(csv.comments.size(), 1u);
   EXPECT_NE(csv.comments[0].find("--no-rest"), std::string::npos);
   const std::size_t first = column(csv, "rest_compression");
-  EXPECT_EQ(first, csv.header.size() - 4);
+  EXPECT_EQ(first, csv.header.size() - 6);
   for (const auto& row : csv.rows) {
     ASSERT_EQ(row.size(), csv.header.size());
-    for (std::size_t k = first; k < row.size(); ++k) EXPECT_EQ(row[k], "") << csv.header[k];
+    for (std::size_t k = first; k < first + 4; ++k) EXPECT_EQ(row[k], "") << csv.header[k];
+    EXPECT_EQ(row[column(csv, "model")], "liquidFun");
+    EXPECT_EQ(row[column(csv, "E_buoyancy")], "");
     EXPECT_FALSE(row[column(csv, "E_MM")].empty()) << "the dam break still runs";
   }
 }

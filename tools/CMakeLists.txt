@@ -17,7 +17,7 @@ target_link_libraries(surge_scene_file PUBLIC surge_parts PRIVATE nlohmann_json:
 
 # Validation measures shared by `surge sweep` and the tests: the dam-break front against
 # Martin & Moyce (tools/data) and the compression of water at rest.
-add_library(surge_validation STATIC validation/rest_compression.cpp validation/surge_front.cpp)
+add_library(surge_validation STATIC validation/rest_compression.cpp validation/surge_front.cpp validation/buoyancy.cpp)
 target_include_directories(surge_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation)
 target_link_libraries(surge_validation PUBLIC surge_parts surge_options)
 target_compile_definitions(surge_validation PUBLIC SURGE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,5 +1,7 @@
 #include "sweep_command.h"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -13,10 +15,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "assignments.h"
+#include "buoyancy.h"
 #include "rest_compression.h"
 #include "scene_file.h"
 #include "scene_metrics.h"
@@ -36,6 +40,7 @@ struct SweepOptions {
   std::string csv = "time_vs_error.csv";
   bool noRest = false;
   double restTime = 12.0;  // Simulated seconds the rest tank settles.
+  std::vector<std::string> models = {"liquidFun", "accurateWater"};
 };
 
 // "1/60" or "0.0166".
@@ -56,9 +61,28 @@ struct Trace {
   std::uint32_t particles = 0, escaped = 0;
 };
 
-Trace runTrace(const SweepOptions& o, const std::map<std::string, double>& overrides, double dt, int iterations,
-               int threads, bool simd, double endT) {
-  scenes::LoadedScene scene = scenes::loadScene(o.scene, overrides, threads);
+// The scene file as JSON, under the named model (its particleSystem.preset).
+nlohmann::ordered_json sceneUnder(const std::filesystem::path& sceneFile, const std::string& model) {
+  std::ifstream in(sceneFile);
+  if (!in) throw scenes::SceneError(sceneFile.filename().string() + ": cannot read the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::ordered_json scene;
+  try {
+    scene = nlohmann::ordered_json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw scenes::SceneError(sceneFile.filename().string() + ": invalid JSON: " + e.what());
+  }
+  if (!scene.is_object()) throw scenes::SceneError(sceneFile.filename().string() + ": not a JSON object");
+  if (!scene.contains("particleSystem")) scene["particleSystem"] = nlohmann::ordered_json::object();
+  if (scene["particleSystem"].is_object()) scene["particleSystem"]["preset"] = model;  // Else the loader says why.
+  return scene;
+}
+
+Trace runTrace(const SweepOptions& o, const std::string& model, const std::map<std::string, double>& overrides,
+               double dt, int iterations, int threads, bool simd, double endT) {
+  scenes::LoadedScene scene =
+      scenes::parseScene(sceneUnder(o.scene, model).dump(), std::filesystem::path(o.scene).filename().string(), overrides, threads);
   scene.dt = static_cast<float>(dt);
   scene.particleIterations = iterations;
   scene.particles->setSimdEnabled(simd);
@@ -108,26 +132,17 @@ double pathRms(const Trace& a, const Trace& b) {
 // iterations in float (step_pipeline.cpp) and its results depend on that substep alone, so
 // e.g. 1/30 s x 4, 1/60 s x 2 and 1/120 s x 1 end in the same bits (tests/sweep_rest_test.cpp
 // checks it). The key: the float substep's bits and the number of substeps.
-using RestKey = std::pair<std::uint32_t, long>;
+// And the model.
+using RestKey = std::tuple<std::string, std::uint32_t, long>;
 
-RestKey restKey(double dt, int iterations, double seconds) {
+RestKey restKey(const std::string& model, double dt, int iterations, double seconds) {
   const float substep = static_cast<float>(dt) / static_cast<float>(iterations);
-  return {std::bit_cast<std::uint32_t>(substep), std::lround(seconds / dt) * iterations};
+  return {model, std::bit_cast<std::uint32_t>(substep), std::lround(seconds / dt) * iterations};
 }
 
 // The scene file with its particles replaced by the rest tank's layer.
-std::string restTankJson(const std::filesystem::path& sceneFile) {
-  std::ifstream in(sceneFile);
-  if (!in) throw scenes::SceneError(sceneFile.filename().string() + ": cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::ordered_json scene;
-  try {
-    scene = nlohmann::ordered_json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    throw scenes::SceneError(sceneFile.filename().string() + ": invalid JSON: " + e.what());
-  }
-  if (!scene.is_object()) throw scenes::SceneError(sceneFile.filename().string() + ": not a JSON object");
+std::string restTankJson(const std::filesystem::path& sceneFile, const std::string& model) {
+  nlohmann::ordered_json scene = sceneUnder(sceneFile, model);
   scene.erase("particles");
   scene.erase("emitters");
   scene["groups"] = nlohmann::ordered_json::array(
@@ -150,57 +165,67 @@ int runSweep(const SweepOptions& o) {
     csv << "rest_compression: layer [0, 4w] x [0, w/2] settled " << o.restTime
         << " s, surface (99th percentile of y) over N s^2 / (4w), one run per substep dt / iterations "
            "(equal substeps give the same bits); E_rest = |rest_compression - 1|; rest_drift: (max - min) of the "
-           "surface over the last second (every step) / the final surface; rest_particles: the layer's count\n";
+           "surface over the last second (every step) / the final surface; rest_particles: the layer's count; "
+           "E_buoyancy: submerged fraction - 0.5 of a box of side w/10 and half the water's density floating 8 s on "
+           "the settled layer (mean over the last 4 s); ";
   else
-    csv << "rest tank not run (--no-rest): rest columns empty\n";
+    csv << "rest tank not run (--no-rest): rest columns empty; ";
+  csv << "model: the scene's particleSystem.preset (liquidFun: LiquidFun's model; accurateWater: the accurate-water "
+         "preset)\n";
   csv << "N,particles,dt,iterations,substep,threads,simd,ms_per_step,ms_per_sim_second,E_MM,E_fast_front,E_fast_ke,"
-         "E_fast_com,escaped,rest_compression,E_rest,rest_drift,rest_particles\n";
+         "E_fast_com,escaped,rest_compression,E_rest,rest_drift,rest_particles,model,E_buoyancy\n";
   // The rest tank runs with the fastest variant the sweep lists: all give the same bits.
   const int restThreads = *std::max_element(o.threads.begin(), o.threads.end());
   const bool restSimd = std::find(o.kernels.begin(), o.kernels.end(), "simd") != o.kernels.end();
   std::map<RestKey, RestResult> restRuns;
-  for (const std::string& dtText : o.dts) {
-    const double dt = parseTime(dtText);
-    for (int iterations : o.iterations) {
-      const Trace exact = runTrace(o, overrides, dt, iterations, 1, false, endT);
-      std::optional<RestResult> rest;
-      if (!o.noRest) {
-        const RestKey key = restKey(dt, iterations, o.restTime);
-        const auto known = restRuns.find(key);
-        if (known != restRuns.end()) {
-          rest = known->second;
-          std::cerr << "dt " << dtText << " iterations " << iterations << ": rest compression " << rest->compression
-                    << " (the same substeps as an earlier rest run)\n";
-        } else {
-          const auto start = std::chrono::steady_clock::now();
-          scenes::LoadedScene tank = loadRestTank(o.scene, overrides, restThreads);
-          rest = settleRestTank(tank, dt, iterations, restSimd, o.restTime);
-          restRuns.emplace(key, *rest);
-          std::cerr << "dt " << dtText << " iterations " << iterations << ": rest compression " << rest->compression
-                    << " (surface range over the last second " << rest->drift << "), "
-                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+  for (const std::string& model : o.models) {
+    for (const std::string& dtText : o.dts) {
+      const double dt = parseTime(dtText);
+      for (int iterations : o.iterations) {
+        const std::string label = model + " dt " + dtText + " iterations " + std::to_string(iterations);
+        const Trace exact = runTrace(o, model, overrides, dt, iterations, 1, false, endT);
+        std::optional<RestResult> rest;
+        if (!o.noRest) {
+          const RestKey key = restKey(model, dt, iterations, o.restTime);
+          const auto known = restRuns.find(key);
+          if (known != restRuns.end()) {
+            rest = known->second;
+            std::cerr << label << ": rest compression " << rest->compression
+                      << " (the same substeps as an earlier rest run)\n";
+          } else {
+            const auto start = std::chrono::steady_clock::now();
+            scenes::LoadedScene tank = loadRestTank(o.scene, overrides, restThreads, model);
+            rest = settleRestTank(tank, dt, iterations, restSimd, o.restTime);
+            rest->buoyancyError = floatRestBox(tank);
+            restRuns.emplace(key, *rest);
+            std::cerr << label << ": rest compression " << rest->compression << " (surface range over the last second "
+                      << rest->drift << "), floating box " << rest->buoyancyError << ", "
+                      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+          }
         }
-      }
-      for (int threads : o.threads) {
-        for (const std::string& kernels : o.kernels) {
-          const bool simd = kernels == "simd";
-          const Trace t = (threads == 1 && !simd) ? exact : runTrace(o, overrides, dt, iterations, threads, simd, endT);
-          const double msPerStep = quantile(t.stepMs, 0.5);
-          const double wallZ = 3.9;  // The container is 4w wide: the front stops there.
-          csv << (overrides.count("N") ? overrides.at("N") : 0.0) << ',' << t.particles << ',' << dtText << ','
-              << iterations << ",1/" << std::lround(iterations / dt) << ',' << threads << ',' << (simd ? 1 : 0) << ','
-              << msPerStep << ',' << msPerStep / dt << ',' << validation::frontRmsError(t.front, experiment, wallZ)
-              << ',' << relativeRms(frontZ(t), frontZ(exact)) << ','
-              << relativeRms(t.kineticEnergy, exact.kineticEnergy) << ',' << pathRms(t, exact) << ',' << t.escaped
-              << ',';
-          if (rest)
-            csv << rest->compression << ',' << std::abs(rest->compression - 1.0) << ',' << rest->drift << ','
-                << rest->particles;
-          else
-            csv << ",,,";
-          csv << '\n';
-          std::cerr << "dt " << dtText << " iterations " << iterations << " threads " << threads << ' ' << kernels
-                    << ": " << msPerStep << " ms/step\n";
+        for (int threads : o.threads) {
+          for (const std::string& kernels : o.kernels) {
+            const bool simd = kernels == "simd";
+            const Trace t = (threads == 1 && !simd) ? exact
+                                                    : runTrace(o, model, overrides, dt, iterations, threads, simd, endT);
+            const double msPerStep = quantile(t.stepMs, 0.5);
+            const double wallZ = 3.9;  // The container is 4w wide: the front stops there.
+            csv << (overrides.count("N") ? overrides.at("N") : 0.0) << ',' << t.particles << ',' << dtText << ','
+                << iterations << ",1/" << std::lround(iterations / dt) << ',' << threads << ',' << (simd ? 1 : 0)
+                << ',' << msPerStep << ',' << msPerStep / dt << ','
+                << validation::frontRmsError(t.front, experiment, wallZ) << ',' << relativeRms(frontZ(t), frontZ(exact))
+                << ',' << relativeRms(t.kineticEnergy, exact.kineticEnergy) << ',' << pathRms(t, exact) << ','
+                << t.escaped << ',';
+            if (rest)
+              csv << rest->compression << ',' << std::abs(rest->compression - 1.0) << ',' << rest->drift << ','
+                  << rest->particles;
+            else
+              csv << ",,,";
+            csv << ',' << model << ',';
+            if (rest) csv << rest->buoyancyError;
+            csv << '\n';
+            std::cerr << label << " threads " << threads << ' ' << kernels << ": " << msPerStep << " ms/step\n";
+          }
         }
       }
     }
@@ -211,8 +236,35 @@ int runSweep(const SweepOptions& o) {
 }  // namespace
 
 scenes::LoadedScene loadRestTank(const std::filesystem::path& sceneFile, const std::map<std::string, double>& overrides,
-                                 int threads) {
-  return scenes::parseScene(restTankJson(sceneFile), sceneFile.filename().string(), overrides, threads);
+                                 int threads, const std::string& model) {
+  return scenes::parseScene(restTankJson(sceneFile, model), sceneFile.filename().string(), overrides, threads);
+}
+
+double floatRestBox(scenes::LoadedScene& tank) {
+  const double w = tank.parameters.at("w");
+  const float side = static_cast<float>(w / 10.0);
+  const double stride = 1.5 * tank.particles->def().radius;  // The lattice pitch.
+  const double middle = 2.0 * w;                             // The layer spans [0, 4w].
+  const double surface = validation::waterLevel(*tank.particles, 0.0, 4.0 * w, stride);
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position.Set(static_cast<float>(middle), static_cast<float>(surface) + 0.5f * side);
+  b2Body* box = tank.world->CreateBody(&bd);
+  b2PolygonShape shape;
+  shape.SetAsBox(0.5f * side, 0.5f * side);
+  box->CreateFixture(&shape, 0.5f * tank.particles->def().density);
+  const long steps = std::lround(8.0 / tank.dt), measured = steps / 2;
+  double sum = 0.0;
+  for (long step = 1; step <= steps; ++step) {
+    tank.step();
+    if (step <= steps - measured) continue;
+    // The water a box side wide on either side, a few diameters clear of it.
+    const double x = box->GetPosition().x, clear = 0.5 * side + 4.0 * tank.particles->def().radius;
+    const double level = 0.5 * (validation::waterLevel(*tank.particles, x - clear - side, x - clear, stride) +
+                                validation::waterLevel(*tank.particles, x + clear, x + clear + side, stride));
+    sum += validation::submergedFraction(*box, level);
+  }
+  return sum / static_cast<double>(measured) - 0.5;
 }
 
 RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds) {
@@ -262,6 +314,10 @@ Command addSweepCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   sweep->add_flag("--no-rest", o->noRest, "Skip the rest tank (rest columns left empty)");
+  sweep->add_option("--models", o->models, "liquidFun (LiquidFun's model) and/or accurateWater (the preset)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"liquidFun", "accurateWater"}))
+      ->capture_default_str();
   return {sweep, [o] { return runSweep(*o); }};
 }
 

@@ -6,8 +6,11 @@
 /// RMS error against Martin & Moyce, and the fast path's error against the exact path (the
 /// scalar, one-thread run with the same dt and iterations). Unless `--no-rest`, it also
 /// settles a rest tank (loadRestTank, settleRestTank) and adds its compression to the rows
-/// of that dt and iteration count. One rest run serves every thread count and kernel choice,
-/// and every configuration with the same substep: those all give the same bits.
+/// of that dt and iteration count, and the error of a floating box's submerged fraction
+/// (floatRestBox). One rest run serves every thread count and kernel choice, and every
+/// configuration with the same substep: those all give the same bits. Every row is run for
+/// each model (`--models`: LiquidFun's and the accurate-water preset, the scene file's
+/// particleSystem.preset set to it).
 
 #include <cstdint>
 #include <filesystem>
@@ -27,8 +30,10 @@ Command addSweepCommand(CLI::App& app);
 /// block [0, w] x [0, 2w] holds N s^2 = 2 w^2), the shape of LiquidFun's bodies scene without
 /// the bodies. `threads` (> 0) replaces world.threads. Throws scenes::SceneError as loadScene
 /// does (a file without the parameter w fails on the layer's expressions).
+/// `model` is a particleSystem.preset name ("liquidFun", "accurateWater") it runs under.
 scenes::LoadedScene loadRestTank(const std::filesystem::path& sceneFile,
-                                 const std::map<std::string, double>& overrides = {}, int threads = 0);
+                                 const std::map<std::string, double>& overrides = {}, int threads = 0,
+                                 const std::string& model = "liquidFun");
 
 /// What settling the rest tank gives.
 struct RestResult {
@@ -37,10 +42,18 @@ struct RestResult {
   /// surface; 0 for a run shorter than 1 s.
   double drift = 0.0;
   std::uint32_t particles = 0;
+  /// floatRestBox's result: submerged fraction - 0.5 (0 when not run).
+  double buoyancyError = 0.0;
 };
 
 /// Steps the rest tank for `seconds` of simulated time (round(seconds / dt) steps of dt with
 /// `iterations` particle iterations; SIMD kernels as `simd`) and measures it.
 RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds);
+
+/// On the settled rest tank: a box of side w/10 (as the bodies scene's) and half the water's
+/// density let down onto the surface at the tank's middle, 8 s of floating, and its mean
+/// submerged fraction over the last 4 s (validation::submergedFraction, against the water
+/// level beside it) minus Archimedes' 0.5.
+double floatRestBox(scenes::LoadedScene& tank);
 
 }  // namespace surge::cli

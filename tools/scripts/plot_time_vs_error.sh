@@ -4,7 +4,8 @@
 # one's Pareto front (no other run of it is both faster and more accurate). When the sweep
 # has rest-tank figures (its rest_compression and E_rest columns are filled), a second plot
 # OUT_rest.png shows ms per simulated second against E_rest = |rest compression - 1|, with
-# Surge's Pareto front and LiquidFun's measured compression at its default settings.
+# Surge's Pareto front and LiquidFun's measured compression at its default settings. Runs of
+# the accurate-water preset (model column accurateWater) get their own series and front.
 #   tools/scripts/plot_time_vs_error.sh SWEEP.csv PARTICLES OUT.png [LABEL]
 # PARTICLES selects LiquidFun's rows (10082 or 100352); LABEL names Surge's runs in the key.
 # Needs gnuplot (Debian: gnuplot-nox).
@@ -17,19 +18,30 @@ liquidfun="$here/tools/data/liquidfun_time_vs_error.csv"
 command -v gnuplot >/dev/null || { echo "$0: gnuplot is missing (apt-get install gnuplot-nox)" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Columns by header name, so older sweeps (without the rest columns) still plot.
-# error, ms per simulated second, label.
-awk -F, '/^#/ { next } !header { for (k = 1; k <= NF; ++k) col[$k] = k; header = 1; next }
-  { print $col["E_MM"], $col["ms_per_sim_second"], $col["substep"] "x" $col["threads"] "t" ($col["simd"] ? "" : "s") }' \
-  "$sweep" > "$work/surge.dat"
-awk -F, '/^#/ { next } !header { for (k = 1; k <= NF; ++k) col[$k] = k; header = 1; next }
-  "E_rest" in col && $col["E_rest"] != "" {
-    print $col["E_rest"], $col["ms_per_sim_second"], $col["substep"] "x" $col["threads"] "t" ($col["simd"] ? "" : "s") }' \
-  "$sweep" > "$work/surge_rest.dat"
+# Columns by header name, so older sweeps (without the rest or model columns) still plot.
+# error, ms per simulated second, label; LiquidFun's model (or no model column) to NAME.dat,
+# the accurate-water preset to NAME_accurate.dat.
+split_models() {  # ERROR_COLUMN NAME
+  awk -F, -v e="$1" -v out="$work/$2" '/^#/ { next } !header { for (k = 1; k <= NF; ++k) col[$k] = k; header = 1; next }
+    (e in col) && $col[e] != "" {
+      file = ("model" in col && $col["model"] == "accurateWater") ? out "_accurate.dat" : out ".dat"
+      print $col[e], $col["ms_per_sim_second"], $col["substep"] "x" $col["threads"] "t" ($col["simd"] ? "" : "s") > file }' \
+    "$sweep"
+  touch "$work/$2.dat" "$work/$2_accurate.dat"
+}
+split_models E_MM surge
+split_models E_rest surge_rest
 awk -F, -v n="$particles" '!/^#/ && $1 == n { print $7, $6, $4 }' "$liquidfun" > "$work/liquidfun.dat"
 pareto() { sort -g -k2 "$1" | awk 'BEGIN { best = 1e300 } $1 < best { best = $1; print }'; }
 pareto "$work/surge.dat" > "$work/surge_front.dat"
+pareto "$work/surge_accurate.dat" > "$work/surge_accurate_front.dat"
 pareto "$work/liquidfun.dat" > "$work/liquidfun_front.dat"
+# The preset's series, when the sweep ran it.
+accurate_plot() {  # NAME
+  [ -s "$work/$1_accurate.dat" ] || return 0
+  echo ", \"$work/$1_accurate.dat\" using 1:2 with points pt 9 ps 1 lc rgb \"#20a050\" title \"Surge, accurate-water preset\", \
+     \"$work/$1_accurate_front.dat\" using 1:2 with linespoints lw 2 pt 9 lc rgb \"#108030\" title \"preset Pareto front\""
+}
 gnuplot <<GNUPLOT
 set terminal png size 1000,700
 set output "$out"
@@ -42,15 +54,16 @@ set key top right
 plot "$work/surge.dat" using 1:2 with points pt 7 ps 1 lc rgb "#3070d0" title "$label", \
      "$work/surge_front.dat" using 1:2 with linespoints lw 2 pt 7 lc rgb "#1040a0" title "Surge Pareto front", \
      "$work/liquidfun.dat" using 1:2 with points pt 5 ps 1 lc rgb "#d06030" title "LiquidFun 1.1 (one thread, measured)", \
-     "$work/liquidfun_front.dat" using 1:2 with linespoints lw 2 pt 5 lc rgb "#a03010" title "LiquidFun Pareto front"
+     "$work/liquidfun_front.dat" using 1:2 with linespoints lw 2 pt 5 lc rgb "#a03010" title "LiquidFun Pareto front" $(accurate_plot surge)
 GNUPLOT
 echo "wrote $out"
 
-if [ ! -s "$work/surge_rest.dat" ]; then
+if [ ! -s "$work/surge_rest.dat" ] && [ ! -s "$work/surge_rest_accurate.dat" ]; then
   echo "$sweep has no rest figures (an older sweep, or --no-rest): no $rest_out"
   exit 0
 fi
 pareto "$work/surge_rest.dat" > "$work/surge_rest_front.dat"
+pareto "$work/surge_rest_accurate.dat" > "$work/surge_rest_accurate_front.dat"
 # LiquidFun's compression at rest (bench/README.md, "LiquidFun's figures"), measured once at its
 # defaults (dt 1/60, 3 iterations): the bodies scene's layer (30,380 particles) settled 10 s,
 # surface 2.98 against a lattice height of 4.65; and 0.74 at 10k, t = 30 s (the baseline of
@@ -76,6 +89,6 @@ set logscale y
 set grid
 set key top right
 plot "$work/surge_rest.dat" using 1:2 with points pt 7 ps 1 lc rgb "#3070d0" title "$label", \
-     "$work/surge_rest_front.dat" using 1:2 with linespoints lw 2 pt 7 lc rgb "#1040a0" title "Surge Pareto front" $lf_plot
+     "$work/surge_rest_front.dat" using 1:2 with linespoints lw 2 pt 7 lc rgb "#1040a0" title "Surge Pareto front" $lf_plot $(accurate_plot surge_rest)
 GNUPLOT
 echo "wrote $rest_out"
