@@ -186,7 +186,7 @@ TEST(SweepRest, CsvHasTheRestColumnsOneFigurePerSubstepAndModel) {
   EXPECT_NE(csv.comments[0].find("settled 2 s"), std::string::npos) << csv.comments[0];
   const std::size_t c = column(csv, "rest_compression"), e = column(csv, "E_rest"), n = column(csv, "rest_particles");
   const std::size_t substep = column(csv, "substep"), model = column(csv, "model"), b = column(csv, "E_buoyancy");
-  std::map<std::string, std::string> bySubstep;  // model and substep -> compression and buoyancy text
+  std::map<std::string, std::string> bySubstep, byStep;  // model and substep -> compression; model, dt, iterations -> buoyancy
   for (const auto& row : csv.rows) {
     ASSERT_EQ(row.size(), csv.header.size());
     EXPECT_TRUE(row[model] == "liquidFun" || row[model] == "accurateWater") << row[model];
@@ -196,20 +196,24 @@ TEST(SweepRest, CsvHasTheRestColumnsOneFigurePerSubstepAndModel) {
     EXPECT_NEAR(std::stod(row[e]), std::abs(compression - 1.0), 1e-5);
     EXPECT_GE(std::stod(row[column(csv, "rest_drift")]), 0.0);
     EXPECT_LE(std::abs(std::stod(row[b])), 0.5);
-    const auto [known, added] = bySubstep.emplace(row[model] + " " + row[substep], row[c] + " " + row[b]);
-    EXPECT_EQ(known->second, row[c] + " " + row[b]) << "substep " << row[substep] << ": threads and kernels share the figures";
+    const auto [known, added] = bySubstep.emplace(row[model] + " " + row[substep], row[c]);
+    EXPECT_EQ(known->second, row[c]) << "substep " << row[substep] << ": dt, iterations, threads and kernels share it";
+    const std::string step = row[model] + " " + row[column(csv, "dt")] + " " + row[column(csv, "iterations")];
+    const auto [same, fresh] = byStep.emplace(step, row[b]);
+    EXPECT_EQ(same->second, row[b]) << step << ": threads and kernels share the floating box";
   }
   EXPECT_EQ(bySubstep.size(), 6u) << "substeps 1/30, 1/60, 1/120 for each model";
   EXPECT_NE(bySubstep["liquidFun 1/30"], bySubstep["liquidFun 1/120"]);
   EXPECT_NE(bySubstep["liquidFun 1/60"], bySubstep["accurateWater 1/60"]);
+  EXPECT_EQ(byStep.size(), 8u);
+  EXPECT_NE(byStep["liquidFun 1/30 2"], byStep["liquidFun 1/60 1"]) << "the same substep, not the same box";
   // The figures are the rest tank's: settle it and float the box here the same way.
   for (const char* name : {"liquidFun", "accurateWater"}) {
     scenes::LoadedScene tank = cli::loadRestTank(kDamBreak, {{"N", 200}}, 2, name);
     const cli::RestResult direct = cli::settleRestTank(tank, 1.0 / 60.0, 2, true, 2.0);
-    const std::string key = std::string(name) + " 1/120";
-    EXPECT_NEAR(std::stod(bySubstep[key]), direct.compression, 1e-5 * direct.compression) << name;
-    const double buoyancy = cli::floatRestBox(tank);
-    EXPECT_NEAR(std::stod(bySubstep[key].substr(bySubstep[key].find(' ') + 1)), buoyancy, 1e-5) << name;
+    EXPECT_NEAR(std::stod(bySubstep[std::string(name) + " 1/120"]), direct.compression, 1e-5 * direct.compression)
+        << name;
+    EXPECT_NEAR(std::stod(byStep[std::string(name) + " 1/60 2"]), cli::floatRestBox(tank), 1e-5) << name;
     EXPECT_EQ(std::stoul(csv.rows[0][n]), direct.particles);
   }
 }

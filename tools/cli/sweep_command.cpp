@@ -15,7 +15,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -128,18 +127,6 @@ double pathRms(const Trace& a, const Trace& b) {
   return n > 0 ? std::sqrt(sum / n) : 0.0;
 }
 
-// Rest runs with the same substeps are the same run: Surge's step divides dt by the
-// iterations in float (step_pipeline.cpp) and its results depend on that substep alone, so
-// e.g. 1/30 s x 4, 1/60 s x 2 and 1/120 s x 1 end in the same bits (tests/sweep_rest_test.cpp
-// checks it). The key: the float substep's bits and the number of substeps.
-// And the model.
-using RestKey = std::tuple<std::string, std::uint32_t, long>;
-
-RestKey restKey(const std::string& model, double dt, int iterations, double seconds) {
-  const float substep = static_cast<float>(dt) / static_cast<float>(iterations);
-  return {model, std::bit_cast<std::uint32_t>(substep), std::lround(seconds / dt) * iterations};
-}
-
 // The scene file with its particles replaced by the rest tank's layer.
 std::string restTankJson(const std::filesystem::path& sceneFile, const std::string& model) {
   nlohmann::ordered_json scene = sceneUnder(sceneFile, model);
@@ -163,8 +150,8 @@ int runSweep(const SweepOptions& o) {
       << "(front and kinetic energy: RMS difference over the reference's RMS; com: RMS distance / w); ";
   if (!o.noRest)
     csv << "rest_compression: layer [0, 4w] x [0, w/2] settled " << o.restTime
-        << " s, surface (99th percentile of y) over N s^2 / (4w), one run per substep dt / iterations "
-           "(equal substeps give the same bits); E_rest = |rest_compression - 1|; rest_drift: (max - min) of the "
+        << " s, surface (99th percentile of y) over N s^2 / (4w), one run per model, dt and iterations "
+           "(equal substeps give the same compression); E_rest = |rest_compression - 1|; rest_drift: (max - min) of the "
            "surface over the last second (every step) / the final surface; rest_particles: the layer's count; "
            "E_buoyancy: submerged fraction - 0.5 of a box of side w/10 and half the water's density floating 8 s on "
            "the settled layer (mean over the last 4 s); ";
@@ -177,31 +164,24 @@ int runSweep(const SweepOptions& o) {
   // The rest tank runs with the fastest variant the sweep lists: all give the same bits.
   const int restThreads = *std::max_element(o.threads.begin(), o.threads.end());
   const bool restSimd = std::find(o.kernels.begin(), o.kernels.end(), "simd") != o.kernels.end();
-  std::map<RestKey, RestResult> restRuns;
   for (const std::string& model : o.models) {
     for (const std::string& dtText : o.dts) {
       const double dt = parseTime(dtText);
       for (int iterations : o.iterations) {
         const std::string label = model + " dt " + dtText + " iterations " + std::to_string(iterations);
         const Trace exact = runTrace(o, model, overrides, dt, iterations, 1, false, endT);
+        // One rest run per model, dt and iteration count: equal substeps settle the layer
+        // to the same bits (tests/sweep_rest_test.cpp checks it), but Box2D steps the
+        // floating box by dt.
         std::optional<RestResult> rest;
         if (!o.noRest) {
-          const RestKey key = restKey(model, dt, iterations, o.restTime);
-          const auto known = restRuns.find(key);
-          if (known != restRuns.end()) {
-            rest = known->second;
-            std::cerr << label << ": rest compression " << rest->compression
-                      << " (the same substeps as an earlier rest run)\n";
-          } else {
-            const auto start = std::chrono::steady_clock::now();
-            scenes::LoadedScene tank = loadRestTank(o.scene, overrides, restThreads, model);
-            rest = settleRestTank(tank, dt, iterations, restSimd, o.restTime);
-            rest->buoyancyError = floatRestBox(tank);
-            restRuns.emplace(key, *rest);
-            std::cerr << label << ": rest compression " << rest->compression << " (surface range over the last second "
-                      << rest->drift << "), floating box " << rest->buoyancyError << ", "
-                      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
-          }
+          const auto start = std::chrono::steady_clock::now();
+          scenes::LoadedScene tank = loadRestTank(o.scene, overrides, restThreads, model);
+          rest = settleRestTank(tank, dt, iterations, restSimd, o.restTime);
+          rest->buoyancyError = floatRestBox(tank);
+          std::cerr << label << ": rest compression " << rest->compression << " (surface range over the last second "
+                    << rest->drift << "), floating box " << rest->buoyancyError << ", "
+                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
         }
         for (int threads : o.threads) {
           for (const std::string& kernels : o.kernels) {

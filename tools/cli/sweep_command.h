@@ -7,8 +7,9 @@
 /// scalar, one-thread run with the same dt and iterations). Unless `--no-rest`, it also
 /// settles a rest tank (loadRestTank, settleRestTank) and adds its compression to the rows
 /// of that dt and iteration count, and the error of a floating box's submerged fraction
-/// (floatRestBox). One rest run serves every thread count and kernel choice, and every
-/// configuration with the same substep: those all give the same bits. Every row is run for
+/// (floatRestBox). One rest run per model, dt and iteration count serves every thread count
+/// and kernel choice (they give the same bits; equal substeps give the same compression, but
+/// Box2D steps the box by dt). Every row is run for
 /// each model (`--models`: LiquidFun's and the accurate-water preset, the scene file's
 /// particleSystem.preset set to it).
 
