@@ -321,6 +321,34 @@ TEST(AccurateWater, BodyAsDenseAsTheWaterHoversWhereItIsPut) {
   }
 }
 
+// Momentum exchange with a moving body: a circle of 7.8 times the water's density, 0.4 m
+// across, shot at 8 m/s (below the speed cap, 18 m/s at these substeps) into a still block of
+// water in zero gravity. Estimate: every slice of water it sweeps (mass density x diameter
+// per metre) leaves at the body's speed, M dv = -v density B dx, so v = v0 exp(-density B x / M)
+// after x metres. After a metre in the water the loss is within 30% of that estimate's.
+TEST(AccurateWater, DenseBodyShotThroughWaterLosesSpeedAsItsSweptWaterPredicts) {
+  const std::string json = scenes::testing::scene(R"(
+    "world": {"gravity": [0, 0], "dt": "1/60", "particleIterations": 3, "threads": 2},
+    "particleSystem": {"radius": 0.05, "preset": "accurateWater"},
+    "groups": [{"shape": {"type": "box", "halfWidth": 4, "halfHeight": 1.5, "center": [4, 0]}, "flags": ["water"]}],
+    "bodies": [{"type": "dynamic", "position": [-0.5, 0], "linearVelocity": [8, 0],
+                "fixtures": [{"shape": {"type": "circle", "radius": 0.2}, "density": 7.8}]}])");
+  LoadedScene scene = scenes::parseScene(json, "shot.json");
+  const b2Body* body = scene.world->GetBodyList();
+  while (body != nullptr && body->GetType() != b2_dynamicBody) body = body->GetNext();
+  ASSERT_NE(body, nullptr);
+  const double v0 = 8.0, diameter = 0.4, density = scene.particles->def().density;
+  const double mass = body->GetMass(), entry = -0.5 * diameter;  // Its front reaches the water.
+  for (int k = 0; k < 120 && body->GetPosition().x - entry < 1.0; ++k) scene.step();
+  const double travelled = body->GetPosition().x - entry;
+  ASSERT_GE(travelled, 1.0) << "the body stopped";
+  const double predicted = v0 - v0 * std::exp(-density * diameter * travelled / mass);
+  const double lost = v0 - body->GetLinearVelocity().x;
+  report("speed lost over the first metre (m/s)", lost);
+  report("swept-water estimate (m/s)", predicted);
+  EXPECT_NEAR(lost, predicted, 0.3 * predicted);
+}
+
 TEST(AccurateWater, SameBitsOnEveryThreadCountAndKernelWidth) {
   std::vector<std::uint64_t> hashes;
   for (const int threads : {1, 2, 3}) {
