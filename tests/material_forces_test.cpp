@@ -391,6 +391,49 @@ TEST(MaterialForces, ListedContactsGiveTheSameBitsAsEveryContact) {
   }
 }
 
+// Rigid damping's list: the contacts between different groups with a rigid particle on
+// either side, in slot order, against a scan of every slot; and a list the scene cannot fill
+// (here repulsive, without its flag) stays empty.
+TEST(MaterialForces, RigidListHoldsTheContactsBetweenGroupsWithARigidSide) {
+  constexpr std::uint32_t kCount = 200;
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), angle(0.0f, 6.2831853f);
+  std::uniform_int_distribution<std::uint32_t> index(0, kCount - 1), groupId(0, 4);
+  Particles cloud(kCount);
+  std::vector<std::int32_t> rigidOf(kCount, -1);
+  for (std::uint32_t i = 0; i < kCount; ++i) {
+    const std::uint32_t g = groupId(rng);
+    cloud.group[i] = g == 0 ? kNoGroup : static_cast<std::int32_t>(g);
+    if (g == 1 || g == 3) rigidOf[i] = static_cast<std::int32_t>(g / 2);  // Groups 1 and 3 are rigid.
+    if (unit(rng) < 0.3f) cloud.flags[i] |= kViscousParticle;
+  }
+  std::vector<RawContact> list;
+  while (list.size() < 600) {
+    std::uint32_t a = index(rng), b = index(rng);
+    if (a == b) continue;
+    if (a > b) std::swap(a, b);
+    const float t = angle(rng);
+    list.push_back({a, b, unit(rng), unitX(t), unitY(t)});
+  }
+  const ContactBuffer c = batchedLayout(list, 0);
+  MaterialContacts lists;
+  listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), nullptr, kViscousParticle, lists, rigidOf.data());
+  std::vector<std::uint32_t> expected;
+  for (std::uint32_t k = 0; k < c.size(); ++k) {
+    const std::uint32_t a = c.a[k], b = c.b[k];
+    if (a == b) continue;  // Padding.
+    if (cloud.group[a] != cloud.group[b] && (rigidOf[a] >= 0 || rigidOf[b] >= 0)) expected.push_back(k);
+  }
+  ASSERT_GT(expected.size(), 50u);
+  EXPECT_EQ(std::vector<std::uint32_t>(lists.rigid.begin(), lists.rigid.end()), expected);
+  EXPECT_EQ(lists.repulsive.size(), 0u);
+  EXPECT_EQ(lists.ejection.size(), 0u);  // No depth given.
+  EXPECT_GT(lists.viscous.size(), 0u);
+  // Without rigidOf, no rigid list.
+  listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), nullptr, kViscousParticle, lists);
+  EXPECT_EQ(lists.rigid.size(), 0u);
+}
+
 TEST(MaterialForces, PaddingContributesNothing) {
   const MaterialParams p = testParams();
   Particles base(40);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 
 #include "surge/particle_flags.h"
 
@@ -58,22 +59,29 @@ constexpr bool ejectionGate(bool otherGroup, float depthSum) { return otherGroup
 }  // namespace
 
 void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group,
-                          const float* depth, std::uint32_t features, MaterialContacts& out) {
+                          const float* depth, std::uint32_t features, MaterialContacts& out,
+                          const std::int32_t* rigidOf) {
   // Room for every contact up front (the lists only grow), then plain stores: this pass
-  // runs every substep over every contact.
+  // runs every substep over every contact. A list the scene cannot fill keeps one element of
+  // room: its gate is false for every contact, so every store lands on its first.
   const std::size_t n = contacts.size();
-  AlignedArray<std::uint32_t>* lists[] = {&out.viscous, &out.powder, &out.repulsive, &out.tensile, &out.ejection};
+  const bool solids = group != nullptr && depth != nullptr;
+  const bool rigids = group != nullptr && rigidOf != nullptr;
+  const std::pair<AlignedArray<std::uint32_t>*, bool> lists[] = {
+      {&out.viscous, (features & kViscousParticle) != 0}, {&out.powder, (features & kPowderParticle) != 0},
+      {&out.repulsive, (features & kRepulsiveParticle) != 0}, {&out.tensile, (features & kTensileParticle) != 0},
+      {&out.ejection, solids}, {&out.rigid, rigids}};
   // The tile buffer's capacity, not its size: rows move between tiles as the flow changes,
   // and the contact stage sizes every tile for the largest (so steady steps never allocate).
-  for (AlignedArray<std::uint32_t>* list : lists) list->reserve(std::max(n, contacts.a.capacity()));
+  for (const auto& [list, filled] : lists) list->reserve(filled ? std::max(n, contacts.a.capacity()) : 1);
   std::uint32_t* viscous = out.viscous.data();
   std::uint32_t* powder = out.powder.data();
   std::uint32_t* repulsive = out.repulsive.data();
   std::uint32_t* tensile = out.tensile.data();
   std::uint32_t* ejection = out.ejection.data();
-  std::size_t nv = 0, np = 0, nr = 0, nt = 0, ne = 0;
-  const bool solids = group != nullptr && depth != nullptr;
-  const bool wantsGroups = solids || (features & kRepulsiveParticle) != 0;
+  std::uint32_t* rigid = out.rigid.data();
+  std::size_t nv = 0, np = 0, nr = 0, nt = 0, ne = 0, ng = 0;
+  const bool wantsGroups = solids || rigids || (features & kRepulsiveParticle) != 0;
   forEachContact(contacts, ContactSelection{}, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
     const auto slot = static_cast<std::uint32_t>(c);
     // Each particle's flags read once; every list written unconditionally, kept by its gate.
@@ -89,12 +97,15 @@ void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* fl
     nt += tensileGate(either);
     ejection[ne] = slot;
     ne += solids && ejectionGate(otherGroup, depth[a] + depth[b]);
+    rigid[ng] = slot;
+    ng += rigids && otherGroup && (rigidOf[a] >= 0 || rigidOf[b] >= 0);
   });
   out.viscous.resize(nv);
   out.powder.resize(np);
   out.repulsive.resize(nr);
   out.tensile.resize(nt);
   out.ejection.resize(ne);
+  out.rigid.resize(ng);
 }
 
 void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,

@@ -27,16 +27,19 @@ struct ContactSelection {
   static ContactSelection of(const AlignedArray<std::uint32_t>& list) { return {list.data(), list.size(), false}; }
 };
 
-/// Per tile, the contact slots of each material stage, in slot order.
+/// Per tile, the contact slots of each material stage, in slot order. `rigid`: contacts
+/// between different groups with a rigid group's particle on either side (rigid damping's).
 struct MaterialContacts {
-  AlignedArray<std::uint32_t> viscous, powder, repulsive, tensile, ejection;
+  AlignedArray<std::uint32_t> viscous, powder, repulsive, tensile, ejection, rigid;
 };
 
 /// One pass over a tile's contacts: fills the lists of the stages whose flag is in
 /// `features` (kViscousParticle, kPowderParticle, kRepulsiveParticle, kTensileParticle;
-/// `ejection` when group and depth are given), with the same gates as the kernels below.
+/// `ejection` when group and depth are given; `rigid` when `rigidOf`, each particle's rigid
+/// group or -1, is given with group), with the same gates as the kernels below.
 void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group,
-                          const float* depth, std::uint32_t features, MaterialContacts& out);
+                          const float* depth, std::uint32_t features, MaterialContacts& out,
+                          const std::int32_t* rigidOf = nullptr);
 
 struct MaterialParams {
   float viscousStrength = 0.0f;    // def.viscousStrength (dimensionless per substep)

@@ -32,7 +32,8 @@ std::size_t bytes(const detail::ContactBuffer& c) {
 std::size_t bytes(const detail::SearchHits& h) { return bytes(h.a) + bytes(h.b) + bytes(h.dx) + bytes(h.dy); }
 
 std::size_t bytes(const detail::MaterialContacts& m) {
-  return bytes(m.viscous) + bytes(m.powder) + bytes(m.repulsive) + bytes(m.tensile) + bytes(m.ejection);
+  return bytes(m.viscous) + bytes(m.powder) + bytes(m.repulsive) + bytes(m.tensile) + bytes(m.ejection) +
+         bytes(m.rigid);
 }
 
 std::size_t bytes(const detail::ParticlePairs& p) {
@@ -67,10 +68,9 @@ std::vector<ParticleSystem::MemoryUse> ParticleSystem::memoryUse() const {
                            bytes(reactive.existingPairs) + bytes(reactive.newPairs) + bytes(reactive.existingTriads) +
                            bytes(reactive.near) + bytes(reactive.ranges) + bytes(reactive.x) + bytes(reactive.y) +
                            bytes(reactive.flags) + bytes(reactive.triads) + bytes(s.rigidDamping.rigidOf) +
-                           bytes(s.rigidDamping.tileHasRigid) + bytes(s.rigidSums) + bytes(s.rigidMotions) +
+                           bytes(s.rigidSums) + bytes(s.rigidMotions) +
                            bytes(s.rigidMotionsBefore) + bytes(s.depthScratch.groupWeight) + bytes(s.depthScratch.a) +
                            bytes(s.depthScratch.b) + bytes(s.depthScratch.step);
-  for (const std::vector<std::uint32_t>& listed : s.rigidDamping.listed) rareStages += bytes(listed);
   return {
       {"particle arrays", bytes(s.particles)},
       {"spare particle arrays (reorder targets)", bytes(s.spare)},

@@ -22,6 +22,18 @@ double crossProduct(double ax, double ay, double bx, double by) { return ax * by
 
 }  // namespace
 
+void markRigidParticles(SystemState& s) {
+  const ParticleStore& p = s.particles;
+  const std::uint32_t* flags = p.flags.data();
+  const std::int32_t* group = p.group.data();
+  const std::span<const std::int32_t> rigidIndex = s.groupTables.rigidIndex;
+  s.rigidDamping.rigidOf.resize(p.size());
+  std::int32_t* rigidOf = s.rigidDamping.rigidOf.data();
+  parallel::forEachChunk(p.size(), kWriteBackChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) rigidOf[i] = rigidGroupOf(group[i], flags[i], rigidIndex);
+  });
+}
+
 bool solveRigidDamping(SystemState& s) {
   ParticleStore& p = s.particles;
   const float* x = p.positionX.data();
@@ -29,7 +41,6 @@ bool solveRigidDamping(SystemState& s) {
   float* vx = p.velocityX.data();
   float* vy = p.velocityY.data();
   const std::uint32_t* flags = p.flags.data();
-  const std::int32_t* group = p.group.data();
   const std::span<const std::int32_t> rigidIndex = s.groupTables.rigidIndex;
   std::vector<RigidMotion>& motions = s.rigidMotions;
   computeRigidMotions(p.group.span(), rigidIndex, s.groupTables.rigidCount, flags, x, y, vx, vy, s.substep.dt,
@@ -39,13 +50,7 @@ bool solveRigidDamping(SystemState& s) {
   const float damping = s.def.dampingStrength;
   bool changed = false;
 
-  // Each particle's rigid group (or -1), once, so the contact scan below is cheap.
-  RigidDampingScratch& scratch = s.rigidDamping;
-  scratch.rigidOf.resize(p.size());
-  std::int32_t* rigidOfParticle = scratch.rigidOf.data();
-  parallel::forEachChunk(p.size(), kWriteBackChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t i = begin; i < end; ++i) rigidOfParticle[i] = rigidGroupOf(group[i], flags[i], rigidIndex);
-  });
+  const std::int32_t* rigidOfParticle = s.rigidDamping.rigidOf.data();  // markRigidParticles'.
   const auto rigidOf = [&](std::uint32_t i) { return rigidOfParticle[i]; };
   const auto groupSide = [&](const RigidMotion& m, double px, double py, float nx, float ny) {
     Side side;
@@ -97,31 +102,12 @@ bool solveRigidDamping(SystemState& s) {
     }
   }
 
-  // Particle contacts between groups, one of them at least rigid: listed per tile in
-  // parallel (they are few), then solved serially in tile and slot order.
-  // A tile's contacts join its particles to its own and the next tile's: a tile without a
-  // rigid particle in either has none to list (most of them, in most scenes).
+  // Particle contacts between groups, one of them at least rigid (the material listing's
+  // `rigid` lists), solved serially in tile and slot order.
   const std::size_t tileCount = s.tiles.size();  // Buffers past it are stale.
-  if (scratch.listed.size() < tileCount) scratch.listed.resize(tileCount);
-  scratch.tileHasRigid.assign(tileCount, 0);
-  parallel::forEachTask(tileCount, [&](std::size_t t) {
-    for (std::uint32_t i = s.tiles[t].begin; i < s.tiles[t].end && !scratch.tileHasRigid[t]; ++i)
-      scratch.tileHasRigid[t] = rigidOfParticle[i] >= 0;
-  });
-  parallel::forEachTask(tileCount, [&](std::size_t t) {
-    const ContactBuffer& contacts = s.tileContacts[t];
-    std::vector<std::uint32_t>& listed = scratch.listed[t];
-    listed.clear();
-    if (!scratch.tileHasRigid[t] && (t + 1 == tileCount || !scratch.tileHasRigid[t + 1])) return;
-    for (std::size_t k = 0; k < contacts.size(); ++k) {
-      const std::uint32_t a = contacts.a[k], b = contacts.b[k];
-      if ((rigidOfParticle[a] >= 0 || rigidOfParticle[b] >= 0) && group[a] != group[b])
-        listed.push_back(static_cast<std::uint32_t>(k));
-    }
-  });
   for (std::size_t t = 0; t < tileCount; ++t) {
     const ContactBuffer& contacts = s.tileContacts[t];
-    for (const std::uint32_t k : scratch.listed[t]) {
+    for (const std::uint32_t k : s.tileMaterials[t].rigid) {
       const std::uint32_t a = contacts.a[k], b = contacts.b[k];
       const std::int32_t ra = rigidOf(a), rb = rigidOf(b);
       const float nx = contacts.normalX[k], ny = contacts.normalY[k];

@@ -15,7 +15,12 @@ namespace surge::detail {
 
 struct SystemState;
 
-/// The rigid-damping stage; false when it changed nothing.
+/// Each particle's rigid group (or -1) into s.rigidDamping.rigidOf, for the material
+/// listing, which lists rigid damping's particle contacts, and for the stage.
+void markRigidParticles(SystemState& s);
+
+/// The rigid-damping stage (after markRigidParticles and the material listing of this
+/// substep); false when it changed nothing.
 bool solveRigidDamping(SystemState& s);
 
 }  // namespace surge::detail

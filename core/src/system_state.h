@@ -65,9 +65,7 @@ struct ReactiveScratch {
 
 /// Buffers of the rigid-damping stage (rigid_damping.h), reused.
 struct RigidDampingScratch {
-  std::vector<std::int32_t> rigidOf;               // Per particle: its rigid group, or -1.
-  std::vector<std::vector<std::uint32_t>> listed;  // Per tile: the contact slots to damp.
-  std::vector<std::uint8_t> tileHasRigid;
+  std::vector<std::int32_t> rigidOf;  // Per particle: its rigid group, or -1.
 };
 
 /// Values derived from the def and the substep, shared by the stages of one substep.

@@ -62,15 +62,20 @@ bool stageDepth(SystemState& s) {
   return true;
 }
 
-// One pass over the contacts lists, per tile, the contacts of each material stage, so a
-// material that is a small part of the scene does not walk every contact.
+// One pass over the contacts lists, per tile, the contacts of each material stage (and of
+// rigid damping), so a material that is a small part of the scene does not walk every contact.
 bool stageMaterialContacts(SystemState& s) {
   ParticleStore& p = s.particles;
   if (s.tileMaterials.size() < s.tiles.size()) s.tileMaterials.resize(s.tiles.size());
   const bool solids = (s.features & kFeatureSolidGroups) != 0;
+  const std::int32_t* rigidOf = nullptr;
+  if (s.features & kFeatureRigidGroups) {
+    markRigidParticles(s);
+    rigidOf = s.rigidDamping.rigidOf.data();
+  }
   parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
     listMaterialContacts(s.tileContacts[t], p.flags.data(), p.group.data(), solids ? p.depth.data() : nullptr,
-                         s.features, s.tileMaterials[t]);
+                         s.features, s.tileMaterials[t], rigidOf);
   });
   return true;
 }

@@ -122,8 +122,8 @@ bool stageBodyPowder(SystemState& s);
 bool stageBodyExtraDamping(SystemState& s);
 bool stageStuckParticles(SystemState& s);
 
-inline constexpr std::uint32_t kMaterialListFeatures =
-    kViscousParticle | kRepulsiveParticle | kPowderParticle | kTensileParticle | kFeatureSolidGroups;
+inline constexpr std::uint32_t kMaterialListFeatures = kViscousParticle | kRepulsiveParticle | kPowderParticle |
+                                                       kTensileParticle | kFeatureSolidGroups | kFeatureRigidGroups;
 // The velocity limit is a stage of its own when something runs between it and the move;
 // otherwise integrate limits and moves in one pass.
 inline constexpr std::uint32_t kSeparateLimitFeatures = kFeatureBodies | kFeatureRigidGroups | kBarrierParticle;
@@ -273,8 +273,8 @@ inline constexpr StageSpec kStages[] = {
      /* writes */ data::kVelocities,
      "fixed chunks"},
     {"rigidDamping", stageRigidDamping, Phase::kSubstep, kFeatureRigidGroups, {"limitVelocity"},
-     /* reads */ data::kTiles | data::kContacts | data::kBodyContacts | data::kPositions | data::kFlags |
-         data::kGroupData,
+     /* reads */ data::kTiles | data::kContacts | data::kMaterialLists | data::kBodyContacts | data::kPositions |
+         data::kFlags | data::kGroupData,
      /* writes */ data::kVelocities | data::kBodies,
      "serial over the contacts, body contacts first; fixed chunks to give groups their change"},
     {"barrier", stageBarrier, Phase::kSubstep, kBarrierParticle, {"rigidDamping"},
