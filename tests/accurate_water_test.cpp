@@ -117,8 +117,6 @@ TEST(AccurateWater, SceneKeywordAppliesThePresetAndLaterKeysOverrideIt) {
   EXPECT_NE(refused.find("accurateWater"), std::string::npos) << refused;
 }
 
-// A 3 m layer settled 12 s: the preset keeps its volume within 3% and its surface still;
-// LiquidFun's model loses about 30%.
 TEST(AccurateWater, SubmergedFractionOfSquaresAndCirclesAtAnyAngle) {
   b2World world({0.0f, 0.0f});
   for (const bool circle : {false, true}) {
@@ -144,6 +142,9 @@ TEST(AccurateWater, SubmergedFractionOfSquaresAndCirclesAtAnyAngle) {
               (std::numbers::pi / 3.0 - 0.5 * std::sin(2.0 * std::numbers::pi / 3.0)) / std::numbers::pi, 1e-6);
 }
 
+// A 3 m layer settled 12 s: the preset keeps its volume within 3% (0.973, a narrow margin:
+// the bits are fixed, the figure is in bench/README.md) and its surface still; LiquidFun's
+// model loses about 30%.
 TEST(AccurateWater, SettledLayerKeepsItsVolumeAndItsSurfaceStill) {
   for (const char* preset : {"accurateWater", "liquidFun"}) {
     SCOPED_TRACE(preset);

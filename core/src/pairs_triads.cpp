@@ -1,6 +1,7 @@
 #include "pairs_triads.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <vector>
 
@@ -223,7 +224,10 @@ void permutePairsAndTriads(ParticlePairs& pairs, ParticleTriads& triads, std::sp
   const auto permute = [&](AlignedArray<std::uint32_t>& indices) {
     std::uint32_t* values = indices.data();
     parallel::forEachChunk(indices.size(), kChunk, [&](std::size_t begin, std::size_t end, std::size_t) {
-      for (std::size_t i = begin; i < end; ++i) values[i] = newIndex[values[i]];
+      for (std::size_t i = begin; i < end; ++i) {
+        assert(values[i] < newIndexOfOld.size());  // Every index is a current particle's.
+        values[i] = newIndex[values[i]];
+      }
     });
   };
   permute(pairs.a), permute(pairs.b);

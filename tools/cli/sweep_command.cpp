@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -233,8 +234,9 @@ double floatRestBox(scenes::LoadedScene& tank) {
   b2PolygonShape shape;
   shape.SetAsBox(0.5f * side, 0.5f * side);
   box->CreateFixture(&shape, 0.5f * tank.particles->def().density);
-  const long steps = std::lround(8.0 / tank.dt), measured = steps / 2;
+  const long steps = std::max(2L, std::lround(8.0 / tank.dt)), measured = steps / 2;
   double sum = 0.0;
+  long counted = 0;  // Samples with water on both sides (NaN levels are skipped).
   for (long step = 1; step <= steps; ++step) {
     tank.step();
     if (step <= steps - measured) continue;
@@ -242,9 +244,11 @@ double floatRestBox(scenes::LoadedScene& tank) {
     const double x = box->GetPosition().x, clear = 0.5 * side + 4.0 * tank.particles->def().radius;
     const double level = 0.5 * (validation::waterLevel(*tank.particles, x - clear - side, x - clear, stride) +
                                 validation::waterLevel(*tank.particles, x + clear, x + clear + side, stride));
-    sum += validation::submergedFraction(*box, level);
+    const double fraction = validation::submergedFraction(*box, level);
+    if (std::isnan(fraction)) continue;
+    sum += fraction, ++counted;
   }
-  return sum / static_cast<double>(measured) - 0.5;
+  return counted > 0 ? sum / static_cast<double>(counted) - 0.5 : std::numeric_limits<double>::quiet_NaN();
 }
 
 RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds) {
@@ -294,7 +298,9 @@ Command addSweepCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   sweep->add_flag("--no-rest", o->noRest, "Skip the rest tank (rest columns left empty)");
-  sweep->add_option("--models", o->models, "liquidFun (LiquidFun's model) and/or accurateWater (the preset)")
+  sweep->add_option("--models", o->models,
+                    "liquidFun (LiquidFun's model) and/or accurateWater (the preset); the scene's particleSystem.preset "
+                    "is set to it, and the scene's own pressureStrength or bodyContactOffset, if any, still override it")
       ->delimiter(',')
       ->check(CLI::IsMember({"liquidFun", "accurateWater"}))
       ->capture_default_str();

@@ -7,18 +7,22 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <stdexcept>
 #include <numbers>
 #include <vector>
 
 namespace surge::validation {
 
 double waterLevel(const ParticleSystem& particles, double lo, double hi, double stride) {
+  if (!(hi >= lo) || !std::isfinite(hi - lo) || !(stride > 0.0) || !std::isfinite(stride))
+    throw std::invalid_argument("waterLevel: needs finite lo <= hi and stride > 0");
   std::vector<float> heights;
   const auto x = particles.positionX(), y = particles.positionY();
   for (std::size_t i = 0; i < x.size(); ++i)
     if (x[i] >= lo && x[i] <= hi && std::isfinite(y[i])) heights.push_back(y[i]);
   const std::size_t row = std::max<std::size_t>(1, static_cast<std::size_t>((hi - lo) / stride));
-  if (heights.size() < row) return 0.0;
+  if (heights.size() < row) return std::numeric_limits<double>::quiet_NaN();
   const auto rowEnd = heights.begin() + static_cast<std::ptrdiff_t>(row);
   std::partial_sort(heights.begin(), rowEnd, heights.end(), std::greater<float>());
   double sum = 0.0;
@@ -28,16 +32,17 @@ double waterLevel(const ParticleSystem& particles, double lo, double hi, double 
 
 double submergedFraction(const b2Body& body, double level) {
   const b2Fixture* fixture = body.GetFixtureList();
-  if (fixture == nullptr) return 0.0;
+  if (fixture == nullptr || std::isnan(level)) return std::numeric_limits<double>::quiet_NaN();
   const b2Shape* shape = fixture->GetShape();
   if (shape->GetType() == b2Shape::e_circle) {
     const auto* circle = static_cast<const b2CircleShape*>(shape);
     const double r = circle->m_radius;
+    if (!(r > 0.0)) return std::numeric_limits<double>::quiet_NaN();
     const double h = std::clamp(level - body.GetWorldPoint(circle->m_p).y, -r, r);  // Line above the centre.
     const double segmentAbove = r * r * std::acos(h / r) - h * std::sqrt(r * r - h * h);
     return 1.0 - segmentAbove / (std::numbers::pi * r * r);
   }
-  if (shape->GetType() != b2Shape::e_polygon) return 0.0;
+  if (shape->GetType() != b2Shape::e_polygon) return std::numeric_limits<double>::quiet_NaN();
   // The polygon clipped to the half-plane below the line (Sutherland-Hodgman), in doubles.
   const auto* polygon = static_cast<const b2PolygonShape*>(shape);
   struct Point {
@@ -63,7 +68,7 @@ double submergedFraction(const b2Body& body, double level) {
     return 0.5 * std::abs(twice);
   };
   const double whole = area(corners);
-  return whole > 0.0 ? area(below) / whole : 0.0;
+  return whole > 0.0 ? area(below) / whole : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace surge::validation
