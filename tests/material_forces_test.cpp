@@ -299,13 +299,28 @@ TEST(MaterialForces, FlagsGateEachKernel) {
   }
 }
 
+// `n` contacts (a < b) between random particles of [0, count), random weights and normals.
+std::vector<RawContact> randomContacts(std::mt19937& rng, std::uint32_t count, std::size_t n) {
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), angle(0.0f, 6.2831853f);
+  std::uniform_int_distribution<std::uint32_t> index(0, count - 1);
+  std::vector<RawContact> list;
+  while (list.size() < n) {
+    std::uint32_t a = index(rng), b = index(rng);
+    if (a == b) continue;
+    if (a > b) std::swap(a, b);
+    const float t = angle(rng);
+    list.push_back({a, b, unit(rng), unitX(t), unitY(t)});
+  }
+  return list;
+}
+
 // Random cloud: every kernel changes velocities, yet the sum over particles (momentum, all
 // masses equal) stays put to float precision.
 TEST(MaterialForces, MomentumIsConservedOverRandomCloud) {
   constexpr std::uint32_t kCount = 200;
   std::mt19937 rng(12345);
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f), velocity(-1.0f, 1.0f), angle(0.0f, 6.2831853f);
-  std::uniform_int_distribution<std::uint32_t> index(0, kCount - 1), groupId(0, 3);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), velocity(-1.0f, 1.0f);
+  std::uniform_int_distribution<std::uint32_t> groupId(0, 3);
   const std::uint32_t materials[] = {kViscousParticle, kPowderParticle, kRepulsiveParticle, kTensileParticle};
 
   Particles cloud(kCount);
@@ -318,14 +333,7 @@ TEST(MaterialForces, MomentumIsConservedOverRandomCloud) {
     for (std::uint32_t m : materials)
       if (unit(rng) < 0.6f) cloud.flags[i] |= m;
   }
-  std::vector<RawContact> list;
-  while (list.size() < 700) {
-    std::uint32_t a = index(rng), b = index(rng);
-    if (a == b) continue;
-    if (a > b) std::swap(a, b);
-    const float t = angle(rng);
-    list.push_back({a, b, unit(rng), unitX(t), unitY(t)});
-  }
+  const std::vector<RawContact> list = randomContacts(rng, kCount, 700);
   const ContactBuffer c = batchedLayout(list, 0);
   ASSERT_LT(c.realCount, c.size());  // Some padding in the mix.
 
@@ -351,8 +359,8 @@ TEST(MaterialForces, MomentumIsConservedOverRandomCloud) {
 TEST(MaterialForces, ListedContactsGiveTheSameBitsAsEveryContact) {
   constexpr std::uint32_t kCount = 300;
   std::mt19937 rng(777);
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f), velocity(-1.0f, 1.0f), angle(0.0f, 6.2831853f);
-  std::uniform_int_distribution<std::uint32_t> index(0, kCount - 1), groupId(0, 3);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), velocity(-1.0f, 1.0f);
+  std::uniform_int_distribution<std::uint32_t> groupId(0, 3);
   Particles cloud(kCount);
   for (std::uint32_t i = 0; i < kCount; ++i) {
     cloud.vx[i] = velocity(rng), cloud.vy[i] = velocity(rng);
@@ -363,14 +371,7 @@ TEST(MaterialForces, ListedContactsGiveTheSameBitsAsEveryContact) {
     for (std::uint32_t m : {kViscousParticle, kPowderParticle, kRepulsiveParticle, kTensileParticle})
       if (unit(rng) < 0.3f) cloud.flags[i] |= m;
   }
-  std::vector<RawContact> list;
-  while (list.size() < 1000) {
-    std::uint32_t a = index(rng), b = index(rng);
-    if (a == b) continue;
-    if (a > b) std::swap(a, b);
-    const float t = angle(rng);
-    list.push_back({a, b, unit(rng), unitX(t), unitY(t)});
-  }
+  const std::vector<RawContact> list = randomContacts(rng, kCount, 1000);
   ContactBuffer c = batchedLayout(list, 0);
   for (std::size_t k = 0; k < c.size(); ++k)  // Some partners b are walls: a takes 2, b 0.
     if (unit(rng) < 0.2f) c.wallBits[k / kSolveBatch] |= wallBit(k, true);
@@ -397,8 +398,8 @@ TEST(MaterialForces, ListedContactsGiveTheSameBitsAsEveryContact) {
 TEST(MaterialForces, RigidListHoldsTheContactsBetweenGroupsWithARigidSide) {
   constexpr std::uint32_t kCount = 200;
   std::mt19937 rng(4242);
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f), angle(0.0f, 6.2831853f);
-  std::uniform_int_distribution<std::uint32_t> index(0, kCount - 1), groupId(0, 4);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::uniform_int_distribution<std::uint32_t> groupId(0, 4);
   Particles cloud(kCount);
   std::vector<std::int32_t> rigidOf(kCount, -1);
   for (std::uint32_t i = 0; i < kCount; ++i) {
@@ -407,14 +408,7 @@ TEST(MaterialForces, RigidListHoldsTheContactsBetweenGroupsWithARigidSide) {
     if (g == 1 || g == 3) rigidOf[i] = static_cast<std::int32_t>(g / 2);  // Groups 1 and 3 are rigid.
     if (unit(rng) < 0.3f) cloud.flags[i] |= kViscousParticle;
   }
-  std::vector<RawContact> list;
-  while (list.size() < 600) {
-    std::uint32_t a = index(rng), b = index(rng);
-    if (a == b) continue;
-    if (a > b) std::swap(a, b);
-    const float t = angle(rng);
-    list.push_back({a, b, unit(rng), unitX(t), unitY(t)});
-  }
+  const std::vector<RawContact> list = randomContacts(rng, kCount, 600);
   const ContactBuffer c = batchedLayout(list, 0);
   MaterialContacts lists;
   listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), nullptr, kViscousParticle, lists, rigidOf.data());
