@@ -25,8 +25,8 @@ void invalidateCaches(SystemState& s, Change change) {
       s.wallWeights.invalidate();
       break;
     case Change::kParticlesRemoved:
-      // Compaction moved the survivors: the last sort's keys no longer line up with them,
-      // and the last substep's contacts name indices that now hold other particles or none.
+      // Compaction moves the survivors: the last sort's keys do not line up with them, and
+      // the last substep's contacts name indices that compaction gave to other particles.
       s.sortCache.invalidate();
       s.wallWeights.invalidate();
       s.tiles.clear();

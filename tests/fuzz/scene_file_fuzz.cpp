@@ -1,8 +1,8 @@
 // libFuzzer target: any bytes as a scene file. The loader must refuse bad input with a
 // SceneError (or the engine's surge::Error), never crash, hang or take unbounded memory;
 // a scene it accepts must step. Scenes of more than kMaxSteppedParticles particles are
-// loaded but not stepped: a step's time grows with the particles (a mutated pitch once
-// filled a dam break with 1.2M, two steps over the fuzzer's 20 s under AddressSanitizer),
+// loaded but not stepped: a step's time grows with the particles (a mutated pitch can fill
+// a dam break with over a million, two steps past the fuzzer's 20 s under AddressSanitizer),
 // and large scenes are the large-scene tests' (tests/large_scene_test.cpp).
 
 #include <cstddef>

@@ -153,8 +153,8 @@ class SURGE_API ParticleSystem {
   std::vector<ParticleHandle> groupParticles(GroupHandle group) const;
 
   /// Particle-particle contacts of the last substep, joined in tile order (indices into the
-  /// buffers as they are now; none once particles are removed, until the next step, since
-  /// removal moves the survivors). Pairs of two wall particles are left out once their weights
+  /// current buffers). Empty from a removal of particles until the next step: removal moves
+  /// the survivors, so the contacts' indices would name other particles. Pairs of two wall particles are left out once their weights
   /// are stored (they exchange nothing). Copies; for inspection and tests, not the hot path.
   struct ContactList {
     std::vector<std::uint32_t> a, b;
