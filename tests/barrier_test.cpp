@@ -192,6 +192,20 @@ TEST(Barrier, UnpairableBarriersAreRefusedByName) {
     sparse.shape = &line, sparse.flags = kWallParticle | kBarrierParticle, sparse.stride = 1.5f * kDiameter;
     EXPECT_THROW(s.createGroup(sparse), Error) << "particles too far apart to be paired";
   }
+  {
+    // Packed so densely that every particle is within a diameter of every other: all N^2 / 2
+    // pairs, each scanning the pile for crossings every substep.
+    const Shape disc = Shape::circle({0.0f, 0.0f}, 0.4f * kDiameter);
+    ParticleGroupDef pile;
+    pile.shape = &disc, pile.flags = kWallParticle | kBarrierParticle, pile.stride = 0.02f * kDiameter;
+    try {
+      s.createGroup(pile);
+      ADD_FAILURE() << "createGroup accepted a barrier group packed beyond the pair bound";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+      EXPECT_NE(std::string(e.what()).find("packed too densely"), std::string::npos) << e.what();
+    }
+  }
   EXPECT_EQ(s.particleCount(), 0u) << "a refusal changes nothing";
   const ParticleHandle water = s.createParticle(ParticleDef{});
   EXPECT_THROW(s.setFlags(water, kBarrierParticle), Error);

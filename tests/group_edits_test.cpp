@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
 #include <vector>
 
 #include "surge/particle_system.h"
@@ -97,6 +98,28 @@ TEST(GroupEdits, JoinRefusesItselfAndStaleHandles) {
     EXPECT_EQ(e.code(), ErrorCode::kInvalidHandle);
   }
   EXPECT_TRUE(s.isValid(a));
+}
+
+TEST(GroupEdits, JoinRefusesGroupsThatOverlapBeyondThePairBound) {
+  // Two spring lattices at 0.4 D on the same spot: each alone pairs a particle with up to
+  // 20 others, together with 41, over the bound of 32.
+  ParticleSystem s = emptySystem();
+  const Shape box = Shape::box(0.2f, 0.2f);
+  ParticleGroupDef g;
+  g.shape = &box, g.flags = kSpringParticle, g.stride = 0.4f * 2.0f * kRadius;
+  const GroupHandle a = s.createGroup(g), b = s.createGroup(g);
+  const std::size_t pairs = s.pairs().a.size(), count = s.particleCount();
+  try {
+    s.joinGroups(a, b);
+    ADD_FAILURE() << "joinGroups accepted groups packed beyond the pair bound";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("too densely"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(s.isValid(a) && s.isValid(b)) << "a refusal changes nothing";
+  EXPECT_EQ(s.groupCount(), 2u);
+  EXPECT_EQ(s.pairs().a.size(), pairs);
+  EXPECT_EQ(s.particleCount(), count);
 }
 
 TEST(GroupEdits, SplitMakesAGroupOfEachConnectedPart) {

@@ -157,6 +157,43 @@ TEST(PairsTriads, SpringPairsMatchBruteForceOnARandomCloud) {
   EXPECT_EQ(tuples(pairs), expected);
 }
 
+TEST(PairsTriads, TheBoundOnPairsPerParticleRefusesADensePackingAndKeepsEveryOrdinaryOne) {
+  // Strides 0.35 D and 0.3 D: a square lattice pairs each inner particle with 24 and 36.
+  for (const float strideInDiameters : {0.35f, 0.3f}) {
+    Particles p;
+    for (int j = 0; j < 20; ++j) {
+      for (int i = 0; i < 20; ++i) p.add(i * strideInDiameters * kDiameter, j * strideInDiameters * kDiameter, kSpringParticle);
+    }
+    const GroupRange range{0, p.size(), 1.0f};
+    ParticlePairs bounded;
+    bounded.a.push_back(7), bounded.b.push_back(9), bounded.flags.push_back(0), bounded.strength.push_back(1.0f),
+        bounded.restLength.push_back(1.0f);
+    const bool within = appendPairs(p.x.data(), p.y.data(), p.flags.data(), range, kDiameter, kSpringParticle, bounded,
+                                    kMaxPairsPerParticle);
+    if (strideInDiameters > 0.32f) {
+      EXPECT_TRUE(within);
+      std::vector<PairTuple> expected{{7, 9, 0, 1.0f, 1.0f}};
+      for (const PairTuple& t : tuples(pairsOf(p, range))) expected.push_back(t);
+      ASSERT_GT(expected.size(), 4000u);
+      EXPECT_EQ(tuples(bounded), expected) << "within the bound, the bound changes nothing";
+    } else {
+      EXPECT_FALSE(within);
+      EXPECT_EQ(bounded.size(), 1u) << "a refusal appends nothing";
+    }
+  }
+}
+
+TEST(PairsTriads, APileIsRefusedWithoutListingItsPairs) {
+  // 200,000 particles within a diameter: all 2e10 pairs would take minutes and 400 GB; the
+  // search stops at the first particle over the bound.
+  Particles p;
+  for (int i = 0; i < 200000; ++i) p.add(1e-7f * static_cast<float>(i % 1000), 1e-7f * static_cast<float>(i / 1000), kBarrierParticle);
+  ParticlePairs pairs;
+  EXPECT_FALSE(appendPairs(p.x.data(), p.y.data(), p.flags.data(), {0, p.size(), 1.0f}, kDiameter, kPairFlags, pairs,
+                           kMaxPairsPerParticle));
+  EXPECT_EQ(pairs.size(), 0u);
+}
+
 TEST(PairsTriads, SpringPairsOfALargeGroup) {
   // 102,400 particles: a quadratic search would take minutes; the grid takes milliseconds.
   const int n = 320;

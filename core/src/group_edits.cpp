@@ -63,7 +63,12 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
   const float diameter = 2.0f * s.def.radius;
   detail::ParticlePairs pairs;
   detail::ParticleTriads triads;
-  detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), range, diameter, detail::kPairFlags, pairs);
+  if (!detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), range, diameter, detail::kPairFlags, pairs,
+                           detail::kMaxPairsPerParticle))
+    throw Error(ErrorCode::kInvalidArgument,
+                "joinGroups: a particle would be paired (spring or barrier) with more than " +
+                    std::to_string(detail::kMaxPairsPerParticle) +
+                    " others of the two groups closer than a diameter; they overlap too densely to join");
   detail::appendElasticTriads(u.x.data(), u.y.data(), u.flags.data(), range, detail::kMaxTriadDiameters * diameter, triads);
   const auto inB = [&](std::uint32_t k) { return k >= firstOfB; };
   ++s.linksAdded;

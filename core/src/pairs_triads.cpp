@@ -67,14 +67,14 @@ struct PairCandidate {
 
 }  // namespace
 
-void appendPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
-                 std::uint32_t pairFlags, ParticlePairs& out) {
-  if (range.count < 2 || !(diameter > 0.0f) || !std::isfinite(diameter)) return;
+bool appendPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
+                 std::uint32_t pairFlags, ParticlePairs& out, std::uint32_t maxPairsPerParticle) {
+  if (range.count < 2 || !(diameter > 0.0f) || !std::isfinite(diameter)) return true;
   bool anyPairFlag = false;
   for (std::uint32_t i = range.first; i < range.first + range.count && !anyPairFlag; ++i) {
     anyPairFlag = (flags[i] & pairFlags) != 0;
   }
-  if (!anyPairFlag) return;
+  if (!anyPairFlag) return true;
 
   const float inverseCell = 1.0f / diameter;
   const float diameterSquared = diameter * diameter;
@@ -88,6 +88,9 @@ void appendPairs(const float* x, const float* y, const std::uint32_t* flags, Gro
             [](const CellEntry& l, const CellEntry& r) { return l.key != r.key ? l.key < r.key : l.index < r.index; });
 
   std::vector<PairCandidate> candidates;
+  const bool bounded = maxPairsPerParticle != kUnboundedPairs;
+  std::vector<std::uint32_t> pairsOf(bounded ? range.count : 0);
+  bool overBound = false;
   auto test = [&](std::uint32_t i, std::uint32_t j) {
     const std::uint32_t a = std::min(i, j), b = std::max(i, j);
     if (((flags[a] | flags[b]) & pairFlags) == 0) return;
@@ -95,6 +98,8 @@ void appendPairs(const float* x, const float* y, const std::uint32_t* flags, Gro
     const float d2 = dx * dx + dy * dy;
     if (d2 < diameterSquared) {
       candidates.push_back({(std::uint64_t{a} << 32) | b, std::sqrt(d2)});
+      if (bounded && (++pairsOf[a - range.first] > maxPairsPerParticle || ++pairsOf[b - range.first] > maxPairsPerParticle))
+        overBound = true;
     }
   };
   auto firstWithKey = [&](std::uint64_t key) {
@@ -103,12 +108,13 @@ void appendPairs(const float* x, const float* y, const std::uint32_t* flags, Gro
         cells.begin());
   };
 
-  for (std::size_t s = 0; s < cells.size();) {
+  for (std::size_t s = 0; s < cells.size() && !overBound;) {
     std::size_t e = s + 1;
     while (e < cells.size() && cells[e].key == cells[s].key) ++e;
     const std::int32_t column = cells[s].column, row = cells[s].row;
     // Half the 3x3 stencil: this cell, its right neighbour, and the three cells of the next row.
-    for (std::size_t i = s; i < e; ++i) {
+    // The loops stop at the first particle over the bound, so a pile costs O(n * bound).
+    for (std::size_t i = s; i < e && !overBound; ++i) {
       for (std::size_t j = i + 1; j < e; ++j) test(cells[i].index, cells[j].index);
     }
     const std::size_t rightBegin = e, rightEnd = firstWithKey(cells[s].key + 2);
@@ -117,12 +123,13 @@ void appendPairs(const float* x, const float* y, const std::uint32_t* flags, Gro
       aboveBegin = firstWithKey(cellKey(column - 1, row + 1));
       aboveEnd = firstWithKey(cellKey(column + 1, row + 1) + 1);
     }
-    for (std::size_t i = s; i < e; ++i) {
+    for (std::size_t i = s; i < e && !overBound; ++i) {
       for (std::size_t j = rightBegin; j < rightEnd; ++j) test(cells[i].index, cells[j].index);
       for (std::size_t j = aboveBegin; j < aboveEnd; ++j) test(cells[i].index, cells[j].index);
     }
     s = e;
   }
+  if (overBound) return false;
 
   std::sort(candidates.begin(), candidates.end(),
             [](const PairCandidate& l, const PairCandidate& r) { return l.ab < r.ab; });
@@ -141,6 +148,7 @@ void appendPairs(const float* x, const float* y, const std::uint32_t* flags, Gro
     out.strength[base + k] = range.strength;
     out.restLength[base + k] = candidates[k].restLength;
   }
+  return true;
 }
 
 void appendElasticTriads(const float* x, const float* y, const std::uint32_t* flags, GroupRange range,

@@ -53,12 +53,21 @@ inline constexpr std::uint32_t kConnectableFlags = kWallParticle | kSpringPartic
 /// LiquidFun's maxTriadDistance: a triad's edges are shorter than this many diameters.
 inline constexpr float kMaxTriadDiameters = 2.0f;
 
+/// The most pairs one particle may get from one appendPairs call that bounds them. A square
+/// lattice pairs each particle with 4 others at LiquidFun's stride (0.75 D), 8 at 0.5 D and
+/// 36 at 0.3 D; without a bound, a group packed far denser (or piled on one spot) pairs all
+/// N^2 / 2 of its particles, and the barrier stage then scans the pile for every pair.
+inline constexpr std::uint32_t kMaxPairsPerParticle = 32;
+inline constexpr std::uint32_t kUnboundedPairs = 0xffffffffu;
+
 /// Pairs between particles of the range closer than `diameter` (strictly d < D, tested as
 /// d^2 < D^2 in float) whose flags[a] | flags[b] has one of `pairFlags`; appended sorted by
 /// (a, b) with a < b. A grid of cells of one diameter over the range, O(n log n).
 /// x, y, flags are indexed by particle index (the range's entries are read).
-void appendPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
-                 std::uint32_t pairFlags, ParticlePairs& out);
+/// Returns false, appending nothing, as soon as a particle would get more than
+/// `maxPairsPerParticle` pairs (so the work and memory stay O(n * bound)).
+bool appendPairs(const float* x, const float* y, const std::uint32_t* flags, GroupRange range, float diameter,
+                 std::uint32_t pairFlags, ParticlePairs& out, std::uint32_t maxPairsPerParticle = kUnboundedPairs);
 
 /// Triangles flatter than this are no triads: height over longest side (twice the area over
 /// the longest side squared). Float rounding makes the collinear boundary rows of a rotated

@@ -56,8 +56,13 @@ detail::ParticlePairs groupPairs(const std::vector<Vec2>& points, std::uint32_t 
   std::vector<float> x(points.size()), y(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) x[k] = points[k].x, y[k] = points[k].y;
   const std::vector<std::uint32_t> allFlags(points.size(), flags);
-  detail::appendPairs(x.data(), y.data(), allFlags.data(), {0, static_cast<std::uint32_t>(points.size()), strength},
-                      diameter, detail::kPairFlags, pairs);
+  if (!detail::appendPairs(x.data(), y.data(), allFlags.data(), {0, static_cast<std::uint32_t>(points.size()), strength},
+                           diameter, detail::kPairFlags, pairs, detail::kMaxPairsPerParticle))
+    fail(ErrorCode::kInvalidArgument,
+         "createGroup: a particle would be paired (spring or barrier) with more than " +
+             std::to_string(detail::kMaxPairsPerParticle) +
+             " others closer than a diameter; the points are packed too densely (a lattice stride of at least 0.35 "
+             "diameters stays within the bound)");
   if ((flags & kBarrierParticle) && pairs.size() == 0)
     fail(ErrorCode::kInvalidArgument,
          "createGroup: kBarrierParticle: no two of the group's particles are closer than a diameter, so none is "

@@ -651,7 +651,9 @@ typedef struct surge_group_def {
 SURGE_API surge_group_def surge_default_group_def(void);
 
 /** Creates a group, all or nothing; writes its handle to *out (may be NULL). Errors:
- *  INVALID_SHAPE, INVALID_ARGUMENT, CAPACITY_EXCEEDED, INVALID_HANDLE, INVALID_STATE. */
+ *  INVALID_SHAPE, INVALID_ARGUMENT (also spring or barrier particles packed so densely that
+ *  one would pair with more than 32 others, denser than a lattice at 0.35 diameters),
+ *  CAPACITY_EXCEEDED, INVALID_HANDLE, INVALID_STATE. */
 SURGE_API surge_status surge_group_create(surge_world_id world, const surge_group_def* def, surge_group_id* out);
 /** Removes now every particle of the group, and the group. */
 SURGE_API surge_status surge_group_destroy(surge_world_id world, surge_group_id group);
@@ -675,7 +677,8 @@ typedef struct surge_group_info {
 } surge_group_info;
 
 /** LiquidFun's JoinParticleGroups: b's particles join a, the flags unite, springs and
- *  elastic triads are made across the two where the particles have those flags; b is gone. */
+ *  elastic triads are made across the two where the particles have those flags; b is gone.
+ *  INVALID_ARGUMENT when the two overlap beyond surge_group_create's pair bound. */
 SURGE_API surge_status surge_group_join(surge_world_id world, surge_group_id a, surge_group_id b);
 /** LiquidFun's SplitParticleGroup: each connected part but the largest becomes a group of
  *  its own (see surge::ParticleSystem::splitGroup). Writes min(made, capacity) new groups to

@@ -85,6 +85,9 @@ class SURGE_API ParticleSystem {
   void createParticles(const ParticleBatchDef& def, std::span<ParticleHandle> handlesOut = {});
   /// Creates a group from a filled shape (lattice), a stroked edge/chain, or explicit
   /// positions. All or nothing. Particle velocity is linearVelocity + angularVelocity x (p - position).
+  /// Spring and barrier particles packed so densely that one would be paired with more than
+  /// 32 others closer than a diameter (a lattice denser than 0.35 D) are refused
+  /// (kInvalidArgument): LiquidFun would pair all N^2 / 2 of a pile.
   GroupHandle createGroup(const ParticleGroupDef& def);
 
   // ---- Destruction ----------------------------------------------------------------------
@@ -100,7 +103,8 @@ class SURGE_API ParticleSystem {
   /// the group flags and particle flags unite, and springs and elastic triads are made
   /// across the two where their particles have the flags (pairs closer than a diameter,
   /// Delaunay triads with sides under 2 diameters, strength the smaller of the two groups');
-  /// `b` is gone. Both must be live and different (kInvalidHandle, kInvalidArgument).
+  /// `b` is gone. Both must be live and different (kInvalidHandle, kInvalidArgument), and
+  /// overlap no more densely than createGroup's pair bound allows (kInvalidArgument).
   void joinGroups(GroupHandle a, GroupHandle b);
   /// LiquidFun's SplitParticleGroup: the group's connected parts (particles closer than a
   /// diameter, both walls, springs or elastic, or any in a solid group) become groups of
