@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(surge VERSION 0.3.0 LANGUAGES CXX)
+project(surge VERSION 0.4.0 LANGUAGES CXX)
 
 option(SURGE_SIMD "Build the xsimd kernels (OFF builds the scalar path of the same source)" ON)
 # Which libsurge to build; surge::surge is the shared one when it is built. BUILD_SHARED_LIBS,

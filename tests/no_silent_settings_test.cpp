@@ -156,7 +156,7 @@ TEST(NoSilentSettings, EverySupportedFlagChangesSomething) {
 
 TEST(NoSilentSettings, EveryDefFieldChangesSomethingButTheThreadCount) {
   // Sized for the fields below; a new field changes it and must get its line here.
-  static_assert(sizeof(ParticleSystemDef) == 96, "a ParticleSystemDef field without a line in this test");
+  static_assert(sizeof(ParticleSystemDef) == 116, "a ParticleSystemDef field without a line in this test");
   const ParticleSystemDef def = baseDef();
   const Observation plain = observe(def, 0);
   ASSERT_TRUE(plain.refused.empty()) << plain.refused;
@@ -195,6 +195,28 @@ TEST(NoSilentSettings, EveryDefFieldChangesSomethingButTheThreadCount) {
   ParticleSystemDef offset = def;
   offset.bodyContactOffset = 0.5f;
   EXPECT_NE(observe(offset, 0, withBodies), observe(def, 0, withBodies)) << "bodyContactOffset";
+  // Sleep: a system allowed to fall asleep at once (every particle counts as still) against
+  // the plain one; then each threshold set so that it stays awake. Lifetimes keep a system
+  // awake, so the scene's lifetime block must not count.
+  ParticleSystemDef sleepy = def;
+  sleepy.destroyByAge = false;
+  const Observation awake = observe(sleepy, 0);
+  sleepy.enableSleep = true, sleepy.linearSleepTolerance = 1e3f, sleepy.maxSleepSpeed = 1e3f;
+  sleepy.timeToSleep = 0.0f;
+  const Observation asleep = observe(sleepy, 0);
+  EXPECT_NE(asleep, awake) << "enableSleep";
+  const std::vector<std::pair<const char*, Edit>> sleepFields = {
+      {"linearSleepTolerance", [](ParticleSystemDef& d) { d.linearSleepTolerance = 1e-3f; }},
+      {"maxSleepSpeed", [](ParticleSystemDef& d) { d.maxSleepSpeed = 1e-3f; }},
+      {"timeToSleep", [](ParticleSystemDef& d) { d.timeToSleep = 10.0f; }},
+  };
+  for (const auto& [name, edit] : sleepFields) {
+    ParticleSystemDef changed = sleepy;
+    edit(changed);
+    EXPECT_NE(observe(changed, 0), asleep) << name;
+  }
+  // angularSleepTolerance acts on turning bodies only: sleep_test.cpp,
+  // Sleep.ABodyTurningFasterThanTheToleranceWakesTheParticles.
   ParticleSystemDef otherThreads = def;
   otherThreads.threadCount = 3;
   EXPECT_EQ(observe(otherThreads, 0), plain) << "threadCount changes nothing, by design";

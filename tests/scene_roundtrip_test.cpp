@@ -317,7 +317,7 @@ TEST(SceneResolve, AbsentFieldsAppearWithTheirDefaults) {
   // particleSystem: every field of ParticleSystemDef (but gravity and threadCount), its defaults.
   const Json& ps = r["particleSystem"];
   const ParticleSystemDef def;
-  EXPECT_EQ(ps.size(), 23u);
+  EXPECT_EQ(ps.size(), 28u);
   const auto f = [&](const char* key) { return static_cast<float>(ps.at(key).get<double>()); };
   EXPECT_EQ(ps["preset"], "liquidFun");
   EXPECT_EQ(f("bodyContactOffset"), def.bodyContactOffset);
@@ -342,6 +342,11 @@ TEST(SceneResolve, AbsentFieldsAppearWithTheirDefaults) {
   EXPECT_EQ(f("staticPressureRelaxation"), def.staticPressureRelaxation);
   EXPECT_EQ(ps["staticPressureIterations"], def.staticPressureIterations);
   EXPECT_EQ(f("colorMixingStrength"), def.colorMixingStrength);
+  EXPECT_EQ(ps["enableSleep"], def.enableSleep);
+  EXPECT_EQ(f("linearSleepTolerance"), def.linearSleepTolerance);
+  EXPECT_EQ(f("maxSleepSpeed"), def.maxSleepSpeed);
+  EXPECT_EQ(f("angularSleepTolerance"), def.angularSleepTolerance);
+  EXPECT_EQ(f("timeToSleep"), def.timeToSleep);
   EXPECT_EQ(ps["pressureStrength"].dump(), "0.05");  // The short decimal, not 0.05000000074505806.
 
   EXPECT_EQ(r["groups"][0], Json::parse(R"({"shape": {"type": "circle", "radius": 0.5, "center": [0, 0]},

@@ -50,7 +50,8 @@ surge_status surge_world_get_profile(surge_world_id world, surge_step_profile* o
     const StepProfile& p = readable(world).particles().profile();
     requirePointer(out, "out");
     *out = {p.totalMilliseconds, p.substeps,         p.contactCount, p.bodyContactCount,
-            p.tileCount,         p.incrementalSorts, p.particleCount};
+            p.tileCount,         p.incrementalSorts, p.particleCount,    p.awakeParticles,
+            p.sleepingParticles};
   });
 }
 

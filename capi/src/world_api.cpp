@@ -42,6 +42,11 @@ surge_particle_system_def toC(const ParticleSystemDef& d) {
   c.static_pressure_iterations = d.staticPressureIterations;
   c.color_mixing_strength = d.colorMixingStrength;
   c.body_contact_offset = d.bodyContactOffset;
+  c.enable_sleep = d.enableSleep;
+  c.linear_sleep_tolerance = d.linearSleepTolerance;
+  c.max_sleep_speed = d.maxSleepSpeed;
+  c.angular_sleep_tolerance = d.angularSleepTolerance;
+  c.time_to_sleep = d.timeToSleep;
   return c;
 }
 
@@ -70,6 +75,11 @@ ParticleSystemDef toSurge(const surge_world_def& w) {
   d.staticPressureIterations = c.static_pressure_iterations;
   d.colorMixingStrength = c.color_mixing_strength;
   d.bodyContactOffset = c.body_contact_offset;
+  d.enableSleep = c.enable_sleep;
+  d.linearSleepTolerance = c.linear_sleep_tolerance;
+  d.maxSleepSpeed = c.max_sleep_speed;
+  d.angularSleepTolerance = c.angular_sleep_tolerance;
+  d.timeToSleep = c.time_to_sleep;
   d.threadCount = w.thread_count;
   return d;
 }
@@ -221,6 +231,14 @@ surge_status surge_world_set_particles_paused(surge_world_id world, bool paused)
 
 surge_status surge_world_get_particles_paused(surge_world_id world, bool* out) {
   return guard("surge_world_get_particles_paused", [&] { capi::out(out) = readable(world).particles().paused(); });
+}
+
+surge_status surge_world_get_particles_asleep(surge_world_id world, bool* out) {
+  return guard("surge_world_get_particles_asleep", [&] { capi::out(out) = readable(world).particles().asleep(); });
+}
+
+surge_status surge_world_wake_particles(surge_world_id world) {
+  return guard("surge_world_wake_particles", [&] { changeable(world).particles().wake(); });
 }
 
 surge_status surge_world_get_gravity(surge_world_id world, surge_vec2* out) {

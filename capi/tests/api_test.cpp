@@ -40,6 +40,11 @@ TEST(CApi, DefaultDefsAreTheCppDefaults) {
   EXPECT_EQ(w.particle_system.color_mixing_strength, p.colorMixingStrength);
   EXPECT_EQ(w.particle_system.static_pressure_iterations, p.staticPressureIterations);
   EXPECT_EQ(w.particle_system.lifetime_granularity, p.lifetimeGranularity);
+  EXPECT_EQ(w.particle_system.enable_sleep, p.enableSleep);
+  EXPECT_EQ(w.particle_system.linear_sleep_tolerance, p.linearSleepTolerance);
+  EXPECT_EQ(w.particle_system.max_sleep_speed, p.maxSleepSpeed);
+  EXPECT_EQ(w.particle_system.angular_sleep_tolerance, p.angularSleepTolerance);
+  EXPECT_EQ(w.particle_system.time_to_sleep, p.timeToSleep);
   EXPECT_EQ(w.particle_filter.category_bits, 1);
   EXPECT_EQ(w.particle_filter.mask_bits, 0xFFFF);
   const surge_body_def b = surge_default_body_def();
@@ -73,6 +78,43 @@ TEST(CApi, PresetWritesTheCppPresetsValues) {
   EXPECT_EQ(surge_world_create(&w, &world), SURGE_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(surge_last_error()).find("def.particle_system.body_contact_offset"), std::string::npos)
       << surge_last_error();
+}
+
+TEST(CApi, SleepFallsAsleepReportsAndWakes) {
+  surge_world_def w = surge_default_world_def();
+  w.particle_system.radius = 0.05f;
+  w.particle_system.enable_sleep = true;
+  w.particle_system.linear_sleep_tolerance = 1e3f;  // Anything counts as still ...
+  w.particle_system.max_sleep_speed = 1e3f;
+  w.particle_system.time_to_sleep = 0.0f;  // ... at once.
+  surge_world_id world{};
+  SURGE_OK_OR_FAIL(surge_world_create(&w, &world));
+  surge_particle_def p = surge_default_particle_def();
+  for (int k = 0; k < 3; ++k) {
+    p.position = {0.08f * k, 1.0f};
+    SURGE_OK_OR_FAIL(surge_particle_create(world, &p, nullptr));
+  }
+  bool asleep = true;
+  SURGE_OK_OR_FAIL(surge_world_get_particles_asleep(world, &asleep));
+  EXPECT_FALSE(asleep);
+  SURGE_OK_OR_FAIL(surge_world_step(world, 1.0f / 60.0f));
+  SURGE_OK_OR_FAIL(surge_world_get_particles_asleep(world, &asleep));
+  EXPECT_TRUE(asleep);
+  surge_step_profile profile{};
+  SURGE_OK_OR_FAIL(surge_world_step(world, 1.0f / 60.0f));
+  SURGE_OK_OR_FAIL(surge_world_get_profile(world, &profile));
+  EXPECT_EQ(profile.sleeping_particles, 3u);
+  EXPECT_EQ(profile.awake_particles, 0u);
+  SURGE_OK_OR_FAIL(surge_world_wake_particles(world));
+  SURGE_OK_OR_FAIL(surge_world_get_particles_asleep(world, &asleep));
+  EXPECT_FALSE(asleep);
+  EXPECT_EQ(surge_world_get_particles_asleep(world, nullptr), SURGE_ERROR_INVALID_ARGUMENT);
+  w.particle_system.time_to_sleep = -1.0f;
+  surge_world_id refused{};
+  EXPECT_EQ(surge_world_create(&w, &refused), SURGE_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(surge_last_error()).find("def.particle_system.time_to_sleep"), std::string::npos)
+      << surge_last_error();
+  SURGE_OK_OR_FAIL(surge_world_destroy(world));
 }
 
 TEST(CApi, ParticleRoundTripsAndZeroCopyArrays) {

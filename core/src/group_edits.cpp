@@ -72,6 +72,7 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
   detail::appendElasticTriads(u.x.data(), u.y.data(), u.flags.data(), range, detail::kMaxTriadDiameters * diameter, triads);
   const auto inB = [&](std::uint32_t k) { return k >= firstOfB; };
   ++s.linksAdded;
+  s.sleep.wakeUp();  // New springs and triads act from the next step.
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (inB(pairs.a[k]) == inB(pairs.b[k])) continue;  // Within one group: it has them already.
     s.pairs.a.push_back(indices[pairs.a[k]]), s.pairs.b.push_back(indices[pairs.b[k]]);
@@ -164,6 +165,7 @@ std::vector<GroupHandle> ParticleSystem::splitGroup(GroupHandle group) {
       s.restOffsets[original.memberSlots[k]] = {s.particles.positionX[indices[k]], s.particles.positionY[indices[k]]};
   }
   s.groups[g].depthStale = true;
+  if (!made.empty()) s.sleep.wakeUp();  // Rigid or solid parts now move on their own.
   return made;
 }
 

@@ -386,6 +386,7 @@ void ParticleSystem::destroyParticle(ParticleHandle handle) {
   SystemState& s = *state_;
   checkNotStepping(s);
   s.particles.flags[findParticle(s, handle)] |= kZombieParticle;
+  s.sleep.wakeUp();  // The next step removes it.
 }
 
 std::uint32_t ParticleSystem::destroyParticlesInShape(const Shape& shape, const Transform& transform) {
@@ -472,6 +473,7 @@ void ParticleSystem::setVelocity(ParticleHandle handle, Vec2 velocity) {
   checkVelocity(velocity, "setVelocity: velocity");
   const std::uint32_t i = findParticle(*state_, handle);
   state_->particles.velocityX[i] = velocity.x, state_->particles.velocityY[i] = velocity.y;
+  state_->sleep.wakeUp();
 }
 
 void ParticleSystem::setFlags(ParticleHandle handle, std::uint32_t flags) {
@@ -536,6 +538,7 @@ Vec2 ParticleSystem::restOffset(ParticleHandle handle) const {
 void ParticleSystem::setParticleContactFilter(ParticleContactFilter filter) {
   detail::requireBetweenSteps(*state_, "setParticleContactFilter");
   state_->particleContactFilter = std::move(filter);
+  state_->sleep.wakeUp();  // It may drop contacts that held particles up.
 }
 
 void ParticleSystem::setStuckThreshold(std::int32_t substeps) {
@@ -589,6 +592,7 @@ std::vector<std::uint32_t> movableIndices(const SystemState& s, std::span<const 
 
 void addForces(SystemState& s, std::span<const std::uint32_t> indices, Vec2 force) {
   if (indices.empty()) return;
+  s.sleep.wakeUp();
   const float share = 1.0f / static_cast<float>(indices.size());
   for (const std::uint32_t i : indices) {
     const std::uint32_t slot = s.particles.slot[i];
@@ -598,6 +602,7 @@ void addForces(SystemState& s, std::span<const std::uint32_t> indices, Vec2 forc
 
 void addImpulses(SystemState& s, std::span<const std::uint32_t> indices, Vec2 impulse) {
   if (indices.empty()) return;
+  s.sleep.wakeUp();
   const float perMass = 1.0f / (static_cast<float>(indices.size()) * particleMassOf(s.def));
   for (const std::uint32_t i : indices) {
     s.particles.velocityX[i] += impulse.x * perMass;
@@ -649,6 +654,13 @@ void ParticleSystem::setPaused(bool paused) {
 }
 
 bool ParticleSystem::paused() const { return state_->paused; }
+
+bool ParticleSystem::asleep() const { return state_->sleep.asleep; }
+
+void ParticleSystem::wake() {
+  checkNotStepping(*state_);
+  state_->sleep.wakeUp();
+}
 
 ParticleSystem::ContactList ParticleSystem::contacts() const {
   ContactList list;
@@ -702,6 +714,7 @@ void ParticleSystem::setBodyCoupling(BodyCoupling* coupling) {
   checkNotStepping(*state_);
   state_->coupling = coupling;
   state_->bodyContacts.clear();
+  state_->sleep.wakeUp();
 }
 
 BodyCoupling* ParticleSystem::bodyCoupling() const { return state_->coupling; }

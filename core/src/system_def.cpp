@@ -52,6 +52,12 @@ void validate(const ParticleSystemDef& def) {
   requireStrength(def.colorMixingStrength, "colorMixingStrength");
   require(std::isfinite(def.bodyContactOffset) && def.bodyContactOffset >= 0.0f && def.bodyContactOffset < 1.0f,
           "bodyContactOffset", "must be in [0, 1)");
+  require(std::isfinite(def.linearSleepTolerance) && def.linearSleepTolerance > 0.0f, "linearSleepTolerance",
+          "must be finite and > 0 (m/s)");
+  require(std::isfinite(def.maxSleepSpeed) && def.maxSleepSpeed > 0.0f, "maxSleepSpeed", "must be finite and > 0 (m/s)");
+  require(std::isfinite(def.angularSleepTolerance) && def.angularSleepTolerance > 0.0f, "angularSleepTolerance",
+          "must be finite and > 0 (rad/s)");
+  require(std::isfinite(def.timeToSleep) && def.timeToSleep >= 0.0f, "timeToSleep", "must be finite and >= 0 (s)");
   require(def.staticPressureIterations >= 0 && def.staticPressureIterations <= 1024, "staticPressureIterations",
           "must be within [0, 1024]");
   require(def.threadCount >= 1 && def.threadCount <= 256, "threadCount", "must be in [1, 256]");

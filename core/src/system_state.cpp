@@ -18,6 +18,8 @@ void invalidateCaches(SystemState& s, Change change) {
   if (change == Change::kParticlesAdded || change == Change::kParticlesRemoved || change == Change::kPositionsSet ||
       change == Change::kSettingsSet)
     ++s.positionsVersion;  // The queries' grid (a radius change resizes its cells).
+  if (change != Change::kNoWallsThisStep && change != Change::kNoStaticPressureThisStep)
+    s.sleep.wakeUp();  // A user's change: the particles must answer it.
   switch (change) {
     case Change::kParticlesAdded:
       // The new particles have no sorted key yet, and any of them may be a wall.

@@ -18,6 +18,7 @@
 #include "query_index.h"
 #include "particle_store.h"
 #include "resort.h"
+#include "sleep.h"
 #include "rigid_groups.h"
 #include "solid_groups.h"
 #include "static_pressure.h"
@@ -241,6 +242,7 @@ struct SystemState {
   // applyForce calls since the last step, in call order (the externalForces stage).
   std::vector<PendingForce> pendingForces;
 
+  SleepState sleep;  // ParticleSystemDef::enableSleep (sleep.h).
   StepProfile profile;
   double time = 0.0;
   bool stepping = false;

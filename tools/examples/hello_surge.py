@@ -13,7 +13,7 @@ import ctypes.util
 import os
 import sys
 
-HEADER_VERSION = 3000  # SURGE_VERSION of the surge.h these structures mirror: 0.3.0.
+HEADER_VERSION = 4000  # SURGE_VERSION of the surge.h these structures mirror: 0.4.0.
 
 
 def load_library():
@@ -56,7 +56,9 @@ class ParticleSystemDef(ctypes.Structure):
                     for name in ("pressure", "damping", "elastic", "spring", "viscous", "surface_tension_pressure",
                                  "surface_tension_normal", "repulsive", "powder", "ejection", "static_pressure")
                 ] + [("static_pressure_relaxation", c_float), ("static_pressure_iterations", c_int32),
-                     ("color_mixing_strength", c_float), ("body_contact_offset", c_float)]
+                     ("color_mixing_strength", c_float), ("body_contact_offset", c_float),
+                     ("enable_sleep", c_bool), ("linear_sleep_tolerance", c_float), ("max_sleep_speed", c_float),
+                     ("angular_sleep_tolerance", c_float), ("time_to_sleep", c_float)]
 
 
 class Filter(ctypes.Structure):

@@ -212,7 +212,12 @@ ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& 
                          "staticPressureRelaxation",
                          "staticPressureIterations",
                          "colorMixingStrength",
-                         "bodyContactOffset"});
+                         "bodyContactOffset",
+                         "enableSleep",
+                         "linearSleepTolerance",
+                         "maxSleepSpeed",
+                         "angularSleepTolerance",
+                         "timeToSleep"});
   ParticleSystemDef def;
   // First, so the keys below override its values.
   const std::string preset = ps.getString("preset", "liquidFun");
@@ -249,6 +254,11 @@ ParticleSystemDef readParticleSystemDef(const Context& ctx, const ObjectReader& 
       static_cast<std::int32_t>(ps.getInteger("staticPressureIterations", def.staticPressureIterations, 0, kInt32Max));
   def.colorMixingStrength = ps.getFloat("colorMixingStrength", def.colorMixingStrength);
   def.bodyContactOffset = ps.getFloat("bodyContactOffset", def.bodyContactOffset);
+  def.enableSleep = ps.getBool("enableSleep", def.enableSleep);
+  def.linearSleepTolerance = ps.getFloat("linearSleepTolerance", def.linearSleepTolerance);
+  def.maxSleepSpeed = ps.getFloat("maxSleepSpeed", def.maxSleepSpeed);
+  def.angularSleepTolerance = ps.getFloat("angularSleepTolerance", def.angularSleepTolerance);
+  def.timeToSleep = ps.getFloat("timeToSleep", def.timeToSleep);
   return def;
 }
 

@@ -261,6 +261,11 @@ typedef struct surge_particle_system_def {
   int32_t static_pressure_iterations; /**< >= 0. */
   float color_mixing_strength;
   float body_contact_offset; /**< In [0, 1); default 0 (LiquidFun); see surge_apply_preset. */
+  bool enable_sleep;           /**< Default false: the whole system sleeps once its particles stay still (surge::ParticleSystemDef::enableSleep). */
+  float linear_sleep_tolerance;  /**< m/s, > 0: still means a root-mean-square speed below it ... */
+  float max_sleep_speed;         /**< m/s, > 0: ... and the fastest particle below this. */
+  float angular_sleep_tolerance; /**< rad/s, > 0: a body turning faster wakes the particles. */
+  float time_to_sleep;           /**< s, >= 0: how long they must stay still. */
 } surge_particle_system_def;
 
 /** Sets of particle system values (surge::ModelPreset). */
@@ -342,6 +347,10 @@ SURGE_API surge_status surge_world_step(surge_world_id world, float time_step);
  *  bodies only, and the particles neither move nor touch them. */
 SURGE_API surge_status surge_world_set_particles_paused(surge_world_id world, bool paused);
 SURGE_API surge_status surge_world_get_particles_paused(surge_world_id world, bool* out);
+/** Sleep (surge_particle_system_def.enable_sleep): whether the particles are asleep (a step
+ *  then moves the bodies only), and a way to wake them; any change to the particles does. */
+SURGE_API surge_status surge_world_get_particles_asleep(surge_world_id world, bool* out);
+SURGE_API surge_status surge_world_wake_particles(surge_world_id world);
 
 /** Gravity for bodies and particles (m/s^2, finite). */
 SURGE_API surge_status surge_world_set_gravity(surge_world_id world, surge_vec2 gravity);
@@ -419,6 +428,8 @@ typedef struct surge_step_profile {
   uint32_t tile_count;
   uint32_t incremental_sorts; /**< Substeps whose sort only moved the particles that changed cell. */
   uint32_t particle_count;
+  uint32_t awake_particles;    /**< After the step (all of them without sleep). */
+  uint32_t sleeping_particles; /**< After the step; a sleeping system's step runs no stage. */
 } surge_step_profile;
 
 /** One stage's figures in the last step. */

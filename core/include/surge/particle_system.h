@@ -283,6 +283,10 @@ class SURGE_API ParticleSystem {
   /// LiquidFun's pause: while paused, step() costs nothing and changes nothing.
   void setPaused(bool paused);
   bool paused() const;
+  /// Sleep (ParticleSystemDef::enableSleep): whether the system is asleep, so that a step
+  /// changes nothing but the time; and a way to wake it (any change through this API does).
+  bool asleep() const;
+  void wake();
   /// Figures of the last step.
   const StepProfile& profile() const;
   /// The memory the system holds, by what it is for (bytes reserved: buffers only grow, so

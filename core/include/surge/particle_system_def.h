@@ -50,6 +50,27 @@ struct ParticleSystemDef {
   /// body and bodies float high). In [0, 1). The accurate-water preset sets it.
   float bodyContactOffset = 0.0f;
 
+  /// Sleep (docs/architecture.md, "Sleep"): with enableSleep, a system whose particles have
+  /// all stayed still for timeToSleep falls asleep: its velocities become zero and a step
+  /// then costs almost nothing until something wakes it (any change through the API, a
+  /// force, a moving body). Off by default, as in LiquidFun, which never sleeps.
+  bool enableSleep = false;
+  /// Still means: the particles' root-mean-square speed is below linearSleepTolerance and
+  /// the fastest particle's speed below maxSleepSpeed (unit: m/s; finite, > 0), step after
+  /// step. The first is Box2D's b2_linearSleepTolerance; the second keeps a falling or
+  /// splashing particle from being frozen while the bulk is at rest (LiquidFun's water never
+  /// quite settles: a settled tank keeps a root-mean-square speed of 0.006-0.012 m/s, its
+  /// fastest particles 0.15-0.27 m/s; a free fall passes 0.5 m/s in 0.05 s).
+  float linearSleepTolerance = 0.01f;
+  float maxSleepSpeed = 0.5f;
+  /// A body turning faster than this wakes a sleeping system (unit: rad/s; finite, > 0;
+  /// Box2D's b2_angularSleepTolerance, 2 degrees per second); one moving faster than
+  /// linearSleepTolerance does too.
+  float angularSleepTolerance = 2.0f / 180.0f * 3.14159265f;
+  /// How long the particles must stay still to fall asleep (unit: second; finite, >= 0;
+  /// Box2D's b2_timeToSleep).
+  float timeToSleep = 0.5f;
+
   /// Worker threads of the system's own task arena; >= 1. Results do not depend on it.
   std::int32_t threadCount = 1;
 };

@@ -47,6 +47,11 @@ struct SURGE_API StepProfile {
   /// second task (no particle is in both, so the order between the two changes no bit);
   /// the spring stage then found them done.
   std::uint32_t springsBesideElastic = 0;
+  /// Sleep (ParticleSystemDef::enableSleep): the particles awake and asleep after this step
+  /// (without sleep, all awake). A step of a sleeping system runs no stage: every stage's
+  /// runs are 0 and its particles are the work skipped.
+  std::uint32_t awakeParticles = 0;
+  std::uint32_t sleepingParticles = 0;
 
   /// The figures of the stage named `name`; throws surge::Error(kInvalidArgument) for a
   /// name that is not in stageNames().

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "sleep.h"
 #include "stage_helpers.h"
 #include "stage_table.h"
 
@@ -123,9 +124,14 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
   resetProfile(s.profile, iterations);
   if (s.substepGraph.size() == 0) buildSubstepGraph(s);
   s.timeStep = timeStep;
+  bool slept = false;
   s.executor.run([&] {
     // First, so a coupling that refuses its bodies (it throws) leaves the particles as they were.
     if (s.coupling != nullptr) s.coupling->beginStep(timeStep, s.bodies);
+    if (s.def.enableSleep && s.sleep.asleep && stayAsleep(s)) {
+      slept = true;
+      return;
+    }
     s.features = collectFeatures(s);
     s.particleContactsBegun.clear();  // "Of the last step", also when no stage fills them.
     s.particleContactsEnded.clear();
@@ -153,9 +159,14 @@ void runStep(SystemState& s, float timeStep, std::int32_t iterations) {
       throw;
     }
     runPhase(s, Phase::kStepEnd);
+    if (s.def.enableSleep) {
+      updateSleep(s, timeStep);
+    } else {
+      s.profile.awakeParticles = static_cast<std::uint32_t>(s.particles.size());
+    }
   });
   s.time += timeStep;
-  ++s.positionsVersion;
+  if (!slept) ++s.positionsVersion;
   s.profile.particleCount = static_cast<std::uint32_t>(s.particles.size());
   s.profile.totalMilliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

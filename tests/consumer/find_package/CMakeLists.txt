@@ -2,7 +2,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(surge_consumer LANGUAGES CXX)
 
-find_package(surge 0.3 CONFIG REQUIRED)
+find_package(surge 0.4 CONFIG REQUIRED)
 # The test checks the package came from the prefix it installed to.
 message(STATUS "surge_DIR: ${surge_DIR}")
 
