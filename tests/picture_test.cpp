@@ -76,6 +76,32 @@ TEST(ParticlePicture, PngHasParticleColoursOnBackground) {
   EXPECT_EQ(png.at(0, 0), options.background);
 }
 
+TEST(ParticlePicture, ASleepingSystemIsDrawnInTheSleepingShade) {
+  ParticleSystemDef def;
+  def.radius = 0.1f, def.gravity = {0.0f, 0.0f};
+  def.enableSleep = true, def.timeToSleep = 0.0f;  // Particles at rest sleep after one step.
+  ParticleSystem system(def);
+  ParticleDef particle;
+  particle.color = {200, 30, 30, 255};
+  system.createParticle(particle);
+  particle.position = {1.0f, 0.0f};
+  system.createParticle(particle);
+  render::PictureOptions options;
+  options.width = 200;
+  const auto colourAt = [&](Vec2 p) {
+    const render::Picture picture = render::drawParticlePicture(system, options);
+    const auto [x, y] = pixelOf(picture.frame, p);
+    return picture.image.at(x, y);
+  };
+  EXPECT_EQ(colourAt({0.0f, 0.0f}), (render::Rgba{200, 30, 30, 255}));
+  system.step(1.0f / 60.0f);
+  ASSERT_TRUE(system.asleep());
+  const render::Rgba g = options.sleepingShade;
+  EXPECT_EQ(colourAt({0.0f, 0.0f}), (render::Rgba{static_cast<std::uint8_t>((200 + g.r + 1) / 2),
+                                                   static_cast<std::uint8_t>((30 + g.g + 1) / 2),
+                                                   static_cast<std::uint8_t>((30 + g.b + 1) / 2), 255}));
+}
+
 TEST(ParticlePicture, EmptySystemDrawsBackground) {
   ParticleSystem system;
   render::PictureOptions options;

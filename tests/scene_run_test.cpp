@@ -219,6 +219,36 @@ TEST(RunCommand, SummaryAgreesWithTheEngine) {
   EXPECT_GT(summary["ms_per_step"]["median"].get<double>(), 0.0);
 }
 
+TEST(RunCommand, SleepFiguresSayWhenTheParticlesFellAsleepAndHowManyStepsSlept) {
+  // Water at rest without gravity is still from its first step, and sleeps after 0.1 s.
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "surge_sleep_run.json";
+  const auto write = [&](bool sleep) {
+    std::ofstream(file) << R"({"format": "surge-scene-1", "name": "still", "world": {"gravity": [0, 0]},
+      "particleSystem": {"radius": 0.05, "enableSleep": )" << (sleep ? "true" : "false") << R"(, "timeToSleep": 0.1},
+      "groups": [{"shape": {"type": "box", "halfWidth": 0.5, "halfHeight": 0.5}}]})";
+  };
+  cli::RunOptions o;
+  o.scene = file.string();
+  o.steps = 30;
+  write(true);
+  const nlohmann::ordered_json asleep = cli::runScene(o);
+  write(false);
+  const nlohmann::ordered_json awake = cli::runScene(o);
+  std::filesystem::remove(file);
+  const nlohmann::ordered_json& sleep = asleep["sleep"];
+  EXPECT_EQ(sleep["enabled"], true);
+  EXPECT_NEAR(sleep["fell_asleep_at_s"].get<double>(), 0.1, 1.5 / 60.0);
+  EXPECT_GE(sleep["sleeping_steps"].get<long>(), 22);
+  EXPECT_LT(sleep["sleeping_steps"].get<long>(), 30);
+  EXPECT_EQ(sleep["sleeping_particles"], asleep["particles"]);
+  EXPECT_EQ(sleep["awake_particles"], 0);
+  EXPECT_GT(asleep["run_ms_total"].get<double>(), 0.0);
+  EXPECT_EQ(awake["sleep"]["enabled"], false);
+  EXPECT_EQ(awake["sleep"]["fell_asleep_at_s"], -1);
+  EXPECT_EQ(awake["sleep"]["sleeping_steps"], 0);
+  EXPECT_EQ(awake["sleep"]["awake_particles"], awake["particles"]);
+}
+
 // worst_over_run holds the largest figure after any step, not the last; body_poses has
 // every body, static ones too.
 TEST(RunCommand, WorstOverTheRunAndEveryBodysPose) {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cerrno>
@@ -155,7 +156,10 @@ int runCommand(const RunOptions& o, const std::string& searchPath, std::ostream&
 // p10, p90} (wall time of Bridge::step over the steps after the first 10 %),
 // particle_substeps_per_s, stages {name: median ms}, simulated_time_s, state_hash (particles
 // and bodies, see state_hash.h), escaped (outside the scene's bounds), nan_count, max_speed,
-// kinetic_energy, capped_contact_particles (the most in one substep of the run, see
+// kinetic_energy, run_ms_total (every step's wall time summed), sleep {enabled,
+// fell_asleep_at_s (-1: never), sleeping_steps (steps that found the particles asleep and ran
+// no stage), awake_particles, sleeping_particles (after the last step)},
+// capped_contact_particles (the most in one substep of the run, see
 // StepProfile::cappedContactParticles), particles_stopped_at_grid_edge (summed over the run,
 // StepProfile::particlesStoppedAtGridEdge), worst_over_run (the largest NaN count, escaped
 // count, speed, kinetic energy and body penetration after any step), body_poses (every
@@ -184,6 +188,9 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
   std::vector<std::vector<double>> stageMs(stageNames().size());
   std::uint64_t cappedContactParticles = 0;
   std::uint64_t stoppedAtGridEdge = 0;
+  long sleepingSteps = 0;      // Steps that found the particles asleep and ran no stage.
+  double fellAsleepAt = -1.0;  // Simulated time the particles first fell asleep, or -1.
+  double totalMs = 0.0;        // Every step's wall time, the first 10 % too.
   SceneHealth worst;   // The largest of each figure over the run's steps.
   SceneHealth latest;  // After the last step (a run has at least one).
   Progress progress("run " + scene.name, steps);
@@ -193,6 +200,11 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     cappedContactParticles = std::max(cappedContactParticles, scene.particles->profile().cappedContactParticles);
     stoppedAtGridEdge += scene.particles->profile().particlesStoppedAtGridEdge;
+    totalMs += ms;
+    const bool ranNoStage = std::all_of(scene.particles->profile().stages.begin(), scene.particles->profile().stages.end(),
+                                        [](const StageFigures& f) { return f.runs == 0; });
+    if (ranNoStage && scene.particles->asleep()) ++sleepingSteps;
+    if (fellAsleepAt < 0.0 && scene.particles->asleep()) fellAsleepAt = scene.particles->time();
     const SceneHealth now = measureHealth(scene);  // After the timing: it does not count.
     worst.nanCount = std::max(worst.nanCount, now.nanCount);
     worst.escaped = std::max(worst.escaped, now.escaped);
@@ -212,7 +224,9 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
                                      {"nan_count", now.nanCount},
                                      {"escaped", now.escaped},
                                      {"max_speed", tidy(now.maxSpeed)},
-                                     {"body_penetration", tidy(now.maxBodyPenetration)}};
+                                     {"body_penetration", tidy(now.maxBodyPenetration)},
+                                     {"awake", scene.particles->profile().awakeParticles},
+                                     {"sleeping", scene.particles->profile().sleepingParticles}};
       for (const std::string& name : scene.observables) line[name] = observe(scene, name, initialSurface);
       metrics << line.dump() << '\n';
     }
@@ -268,6 +282,13 @@ nlohmann::ordered_json runScene(const RunOptions& o) {
       {"nan_count", health.nanCount},
       {"max_speed", tidy(health.maxSpeed)},
       {"kinetic_energy", tidy(health.kineticEnergy)},
+      {"run_ms_total", tidy(totalMs)},
+      {"sleep",
+       {{"enabled", p.def().enableSleep},
+        {"fell_asleep_at_s", tidy(fellAsleepAt)},
+        {"sleeping_steps", sleepingSteps},
+        {"awake_particles", p.profile().awakeParticles},
+        {"sleeping_particles", p.profile().sleepingParticles}}},
       {"capped_contact_particles", cappedContactParticles},
       {"particles_stopped_at_grid_edge", stoppedAtGridEdge},
       {"worst_over_run",

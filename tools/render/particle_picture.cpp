@@ -75,9 +75,15 @@ Picture drawParticlePicture(const ParticleSystem& system, const PictureOptions& 
   const auto xs = system.positionX(), ys = system.positionY();
   const auto colors = system.colors();
   const double pixelRadius = radius * scale;
+  const bool asleep = system.asleep();
+  const auto shade = [&](std::uint8_t own, std::uint8_t grey) {
+    return asleep ? static_cast<std::uint8_t>((own + grey + 1) / 2) : own;
+  };
+  const Rgba grey = options.sleepingShade;
   for (std::size_t i = 0; i < xs.size(); ++i) {
     const Color c = colors[i];
-    picture.image.fillDisc(frame.toImageX(xs[i]), frame.toImageY(ys[i]), pixelRadius, {c.r, c.g, c.b, 255});
+    picture.image.fillDisc(frame.toImageX(xs[i]), frame.toImageY(ys[i]), pixelRadius,
+                           {shade(c.r, grey.r), shade(c.g, grey.g), shade(c.b, grey.b), 255});
   }
   const double lineWidth = std::max(1.5, 0.25 * pixelRadius);
   for (const Outline& outline : options.outlines) {

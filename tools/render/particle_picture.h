@@ -29,6 +29,9 @@ struct PictureOptions {
   bool annotate = true;           ///< Draw the scale bar and time strip at the bottom.
   std::vector<Outline> outlines;  ///< Drawn in `outlineInk`; the view also fits them.
   Rgba outlineInk{200, 60, 40, 255};
+  /// A sleeping system's particles (ParticleSystem::asleep) are drawn halfway to this grey,
+  /// so frames show when the step skipped them.
+  Rgba sleepingShade{150, 150, 165, 255};
 };
 
 /// The world-to-image mapping of a picture: world (x, y) in metres to image coordinates in
