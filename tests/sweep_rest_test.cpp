@@ -179,9 +179,10 @@ std::size_t column(const Csv& csv, const std::string& name) {
 TEST(SweepRest, CsvHasTheRestColumnsOneFigurePerSubstepAndModel) {
   const Csv csv = runSweep("--rest-time 2", "sweep_rest.csv");
   ASSERT_EQ(csv.rows.size(), 32u);  // 16 per model.
-  const std::vector<std::string> tail(csv.header.end() - 6, csv.header.end());
+  const std::vector<std::string> tail(csv.header.end() - 10, csv.header.end());
   EXPECT_EQ(tail, (std::vector<std::string>{"rest_compression", "E_rest", "rest_drift", "rest_particles", "model",
-                                            "E_buoyancy"}));
+                                            "E_buoyancy", "sleep_fell_asleep_s", "sleep_time_ratio", "E_sleep_surface",
+                                            "E_sleep_box"}));
   ASSERT_EQ(csv.comments.size(), 1u);
   EXPECT_NE(csv.comments[0].find("settled 2 s"), std::string::npos) << csv.comments[0];
   const std::size_t c = column(csv, "rest_compression"), e = column(csv, "E_rest"), n = column(csv, "rest_particles");
@@ -218,13 +219,41 @@ TEST(SweepRest, CsvHasTheRestColumnsOneFigurePerSubstepAndModel) {
   }
 }
 
+TEST(SweepRest, SleepColumnsCompareTheSleepingRestTankWithTheAwakeOne) {
+  const Csv csv = runSweep("--rest-time 6 --sleep --models liquidFun", "sweep_sleep.csv");
+  ASSERT_EQ(csv.rows.size(), 16u);
+  EXPECT_NE(csv.comments[0].find("sleep_fell_asleep_s"), std::string::npos) << csv.comments[0];
+  const std::size_t asleep = column(csv, "sleep_fell_asleep_s"), ratio = column(csv, "sleep_time_ratio");
+  const std::size_t surface = column(csv, "E_sleep_surface"), box = column(csv, "E_sleep_box");
+  std::map<std::string, std::string> fellAsleep;  // dt and iterations -> the sleeping run's moment.
+  for (const auto& row : csv.rows) {
+    ASSERT_EQ(row.size(), csv.header.size());
+    const double at = std::stod(row[asleep]);
+    EXPECT_TRUE(at == -1.0 || (at > 0.0 && at <= 6.0 + 1e-6)) << at;
+    EXPECT_GT(std::stod(row[ratio]), 0.0);
+    EXPECT_GE(std::stod(row[surface]), 0.0);
+    EXPECT_LT(std::stod(row[surface]), 5.0) << "the sleeping tank's surface is the awake one's, within a few D";
+    EXPECT_TRUE(std::isfinite(std::stod(row[box])));
+    fellAsleep.emplace(row[column(csv, "dt")] + " " + row[column(csv, "iterations")], row[asleep]);
+  }
+  // The moment is the sleeping rest tank's: settle it here the same way.
+  scenes::LoadedScene tank = cli::loadRestTank(kDamBreak, {{"N", 200}}, 2, "liquidFun", true);
+  tank.dt = 1.0f / 60.0f, tank.particleIterations = 2;
+  double at = -1.0;
+  for (int k = 0; k < 360 && at < 0.0; ++k) {
+    tank.step();
+    if (tank.particles->asleep()) at = tank.particles->time();
+  }
+  EXPECT_NEAR(std::stod(fellAsleep["1/60 2"]), at, 1e-4);
+}
+
 TEST(SweepRest, NoRestLeavesTheRestColumnsEmpty) {
   const Csv csv = runSweep("--no-rest --models liquidFun", "sweep_no_rest.csv");
   ASSERT_EQ(csv.rows.size(), 16u);
   ASSERT_EQ(csv.comments.size(), 1u);
   EXPECT_NE(csv.comments[0].find("--no-rest"), std::string::npos);
   const std::size_t first = column(csv, "rest_compression");
-  EXPECT_EQ(first, csv.header.size() - 6);
+  EXPECT_EQ(first, csv.header.size() - 10);
   for (const auto& row : csv.rows) {
     ASSERT_EQ(row.size(), csv.header.size());
     for (std::size_t k = first; k < first + 4; ++k) EXPECT_EQ(row[k], "") << csv.header[k];

@@ -41,6 +41,7 @@ struct SweepOptions {
   bool noRest = false;
   double restTime = 12.0;  // Simulated seconds the rest tank settles.
   std::vector<std::string> models = {"liquidFun", "accurateWater"};
+  bool sleep = false;  // Also settle each rest tank with sleep on and compare.
 };
 
 // "1/60" or "0.0166".
@@ -129,8 +130,9 @@ double pathRms(const Trace& a, const Trace& b) {
 }
 
 // The scene file with its particles replaced by the rest tank's layer.
-std::string restTankJson(const std::filesystem::path& sceneFile, const std::string& model) {
+std::string restTankJson(const std::filesystem::path& sceneFile, const std::string& model, bool sleep) {
   nlohmann::ordered_json scene = sceneUnder(sceneFile, model);
+  if (sleep) scene["particleSystem"]["enableSleep"] = true;
   scene.erase("particles");
   scene.erase("emitters");
   scene["groups"] = nlohmann::ordered_json::array(
@@ -159,9 +161,17 @@ int runSweep(const SweepOptions& o) {
   else
     csv << "rest tank not run (--no-rest): rest columns empty; ";
   csv << "model: the scene's particleSystem.preset (liquidFun: LiquidFun's model; accurateWater: the accurate-water "
-         "preset)\n";
+         "preset); ";
+  if (o.sleep && !o.noRest)
+    csv << "sleep_*: the rest tank settled and its box floated again with particleSystem.enableSleep: "
+           "sleep_fell_asleep_s (-1: never), sleep_time_ratio (wall time of that run over the awake one's), "
+           "E_sleep_surface (|its settled surface - the awake one's| / D), E_sleep_box (|its box's final position - "
+           "the awake one's| / the box's side)\n";
+  else
+    csv << "sleep columns empty (no --sleep)\n";
   csv << "N,particles,dt,iterations,substep,threads,simd,ms_per_step,ms_per_sim_second,E_MM,E_fast_front,E_fast_ke,"
-         "E_fast_com,escaped,rest_compression,E_rest,rest_drift,rest_particles,model,E_buoyancy\n";
+         "E_fast_com,escaped,rest_compression,E_rest,rest_drift,rest_particles,model,E_buoyancy,sleep_fell_asleep_s,"
+         "sleep_time_ratio,E_sleep_surface,E_sleep_box\n";
   // The rest tank runs with the fastest variant the sweep lists: all give the same bits.
   const int restThreads = *std::max_element(o.threads.begin(), o.threads.end());
   const bool restSimd = std::find(o.kernels.begin(), o.kernels.end(), "simd") != o.kernels.end();
@@ -175,14 +185,24 @@ int runSweep(const SweepOptions& o) {
         // to the same bits (tests/sweep_rest_test.cpp checks it), but Box2D steps the
         // floating box by dt.
         std::optional<RestResult> rest;
+        std::optional<SleepComparison> sleep;
         if (!o.noRest) {
           const auto start = std::chrono::steady_clock::now();
           scenes::LoadedScene tank = loadRestTank(o.scene, overrides, restThreads, model);
           rest = settleRestTank(tank, dt, iterations, restSimd, o.restTime);
-          rest->buoyancyError = floatRestBox(tank);
+          const double settledSurface = validation::surfaceHeight(*tank.particles);
+          b2Vec2 box;
+          rest->buoyancyError = floatRestBox(tank, &box);
+          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           std::cerr << label << ": rest compression " << rest->compression << " (surface range over the last second "
-                    << rest->drift << "), floating box " << rest->buoyancyError << ", "
-                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+                    << rest->drift << "), floating box " << rest->buoyancyError << ", " << seconds << " s\n";
+          if (o.sleep) {
+            sleep = compareSleepingRestTank(o.scene, overrides, restThreads, model, dt, iterations, restSimd, o.restTime,
+                                            settledSurface, box, seconds);
+            std::cerr << label << ": with sleep, asleep at " << sleep->fellAsleepAt << " s, time ratio "
+                      << sleep->timeRatio << ", surface " << sleep->surfaceError << " D, box " << sleep->boxError
+                      << " sides\n";
+          }
         }
         for (int threads : o.threads) {
           for (const std::string& kernels : o.kernels) {
@@ -204,6 +224,11 @@ int runSweep(const SweepOptions& o) {
               csv << ",,,";
             csv << ',' << model << ',';
             if (rest) csv << rest->buoyancyError;
+            if (sleep)
+              csv << ',' << sleep->fellAsleepAt << ',' << sleep->timeRatio << ',' << sleep->surfaceError << ','
+                  << sleep->boxError;
+            else
+              csv << ",,,,";
             csv << '\n';
             std::cerr << label << " threads " << threads << ' ' << kernels << ": " << msPerStep << " ms/step\n";
           }
@@ -217,11 +242,37 @@ int runSweep(const SweepOptions& o) {
 }  // namespace
 
 scenes::LoadedScene loadRestTank(const std::filesystem::path& sceneFile, const std::map<std::string, double>& overrides,
-                                 int threads, const std::string& model) {
-  return scenes::parseScene(restTankJson(sceneFile, model), sceneFile.filename().string(), overrides, threads);
+                                 int threads, const std::string& model, bool sleep) {
+  return scenes::parseScene(restTankJson(sceneFile, model, sleep), sceneFile.filename().string(), overrides, threads);
 }
 
-double floatRestBox(scenes::LoadedScene& tank) {
+SleepComparison compareSleepingRestTank(const std::filesystem::path& sceneFile,
+                                        const std::map<std::string, double>& overrides, int threads,
+                                        const std::string& model, double dt, int iterations, bool simd, double seconds,
+                                        double awakeSurface, b2Vec2 awakeBox, double awakeSeconds) {
+  const auto start = std::chrono::steady_clock::now();
+  scenes::LoadedScene tank = loadRestTank(sceneFile, overrides, threads, model, true);
+  SleepComparison c;
+  // settleRestTank's steps, watching for the moment the particles fall asleep.
+  tank.dt = static_cast<float>(dt);
+  tank.particleIterations = iterations;
+  tank.particles->setSimdEnabled(simd);
+  const long steps = std::lround(seconds / dt);
+  for (long step = 1; step <= steps; ++step) {
+    tank.step();
+    if (c.fellAsleepAt < 0.0 && tank.particles->asleep()) c.fellAsleepAt = tank.particles->time();
+  }
+  const double diameter = 2.0 * tank.particles->def().radius;
+  c.surfaceError = std::abs(validation::surfaceHeight(*tank.particles) - awakeSurface) / diameter;
+  b2Vec2 box;
+  floatRestBox(tank, &box);
+  c.boxError = (box - awakeBox).Length() / (tank.parameters.at("w") / 10.0);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  c.timeRatio = awakeSeconds > 0.0 ? elapsed / awakeSeconds : 0.0;
+  return c;
+}
+
+double floatRestBox(scenes::LoadedScene& tank, b2Vec2* finalPosition) {
   const double w = tank.parameters.at("w");
   const float side = static_cast<float>(w / 10.0);
   const double stride = 1.5 * tank.particles->def().radius;  // The lattice pitch.
@@ -248,6 +299,7 @@ double floatRestBox(scenes::LoadedScene& tank) {
     if (std::isnan(fraction)) continue;
     sum += fraction, ++counted;
   }
+  if (finalPosition != nullptr) *finalPosition = box->GetPosition();
   return counted > 0 ? sum / static_cast<double>(counted) - 0.5 : std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -298,6 +350,8 @@ Command addSweepCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   sweep->add_flag("--no-rest", o->noRest, "Skip the rest tank (rest columns left empty)");
+  sweep->add_flag("--sleep", o->sleep,
+                  "Settle each rest tank again with particleSystem.enableSleep and compare (the sleep_* columns)");
   sweep->add_option("--models", o->models,
                     "liquidFun (LiquidFun's model) and/or accurateWater (the preset); the scene's particleSystem.preset "
                     "is set to it, and the scene's own pressureStrength or bodyContactOffset, if any, still override it")

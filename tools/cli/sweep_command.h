@@ -13,6 +13,8 @@
 /// each model (`--models`: LiquidFun's and the accurate-water preset, the scene file's
 /// particleSystem.preset set to it).
 
+#include <box2d/b2_math.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -32,9 +34,10 @@ Command addSweepCommand(CLI::App& app);
 /// the bodies. `threads` (> 0) replaces world.threads. Throws scenes::SceneError as loadScene
 /// does (a file without the parameter w fails on the layer's expressions).
 /// `model` is a particleSystem.preset name ("liquidFun", "accurateWater") it runs under.
+/// With `sleep`, its particleSystem.enableSleep is set.
 scenes::LoadedScene loadRestTank(const std::filesystem::path& sceneFile,
                                  const std::map<std::string, double>& overrides = {}, int threads = 0,
-                                 const std::string& model = "liquidFun");
+                                 const std::string& model = "liquidFun", bool sleep = false);
 
 /// What settling the rest tank gives.
 struct RestResult {
@@ -55,6 +58,24 @@ RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, 
 /// density let down onto the surface at the tank's middle, 8 s of floating, and its mean
 /// submerged fraction over the last 4 s (validation::submergedFraction, against the water
 /// level beside it) minus Archimedes' 0.5.
-double floatRestBox(scenes::LoadedScene& tank);
+/// The box's final position goes to `finalPosition` when given.
+double floatRestBox(scenes::LoadedScene& tank, b2Vec2* finalPosition = nullptr);
+
+/// The sleeping rest tank against the awake one (the sweep's --sleep columns).
+struct SleepComparison {
+  double fellAsleepAt = -1.0;  ///< Simulated time (s) it first slept; -1: never.
+  double timeRatio = 0.0;      ///< Wall time of settling and floating the box, over the awake run's.
+  double surfaceError = 0.0;   ///< |settled surface - the awake tank's| / D.
+  double boxError = 0.0;       ///< |final box position - the awake tank's box's| / the box's side.
+};
+
+/// Settles the rest tank with sleep on as settleRestTank did the awake one (the same dt,
+/// iterations, kernels and seconds), floats the box as floatRestBox did, and compares with the
+/// awake tank's settled surface (validation::surfaceHeight), its box's final position and its
+/// wall time (settling and floating, seconds).
+SleepComparison compareSleepingRestTank(const std::filesystem::path& sceneFile,
+                                        const std::map<std::string, double>& overrides, int threads,
+                                        const std::string& model, double dt, int iterations, bool simd, double seconds,
+                                        double awakeSurface, b2Vec2 awakeBox, double awakeSeconds);
 
 }  // namespace surge::cli
