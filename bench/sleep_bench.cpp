@@ -5,6 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "surge/particle_system.h"
 #include "water_box.h"
 
@@ -31,6 +34,46 @@ void settledLayerStep(benchmark::State& state) {
   state.counters["particles"] = system.particleCount();
   state.counters["sleeping"] = system.profile().sleepingParticles;
 }
+
+// What sleeping regions could save (a lead, not a feature): the same settled layer with
+// every water particle more than `depth` diameters below the surface made a wall particle
+// at rest, as a sleeping region would act on the awake water above it (infinitely massive,
+// its pairs with other walls no longer searched once their weights are stored).
+void settledLayerBulkAsWalls(benchmark::State& state) {
+  const auto threads = static_cast<std::int32_t>(state.range(0));
+  const float depthDiameters = static_cast<float>(state.range(1));
+  surge::scenes::WaterBoxOptions options;
+  options.boxWidth = options.waterWidth = 60.0f;
+  options.waterHeight = 100000 * 0.075f * 0.075f / options.waterWidth;
+  options.boxHeight = 2.0f * options.waterHeight;
+  options.threads = threads;
+  surge::ParticleSystem system = surge::scenes::makeWaterBox(options);
+  for (int k = 0; k < 600; ++k) system.step(1.0f / 60.0f, 3);
+  float surface = 0.0f;
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i)
+    if (!(system.flags()[i] & surge::kWallParticle)) surface = std::max(surface, system.positionY()[i]);
+  const float below = surface - depthDiameters * 2.0f * options.radius;
+  std::uint32_t frozen = 0;
+  std::vector<surge::ParticleHandle> bulk;
+  for (std::uint32_t i = 0; i < system.particleCount(); ++i)
+    if (!(system.flags()[i] & surge::kWallParticle) && system.positionY()[i] < below) bulk.push_back(system.handleAt(i));
+  for (const surge::ParticleHandle h : bulk) {
+    system.setFlags(h, surge::kWallParticle);
+    system.setVelocity(h, {0.0f, 0.0f});
+    ++frozen;
+  }
+  for (int k = 0; k < 5; ++k) system.step(1.0f / 60.0f, 3);  // The wall weights are stored.
+  for (auto _ : state) system.step(1.0f / 60.0f, 3);
+  state.counters["particles"] = system.particleCount();
+  state.counters["bulk_as_walls"] = frozen;
+}
+
+BENCHMARK(settledLayerBulkAsWalls)
+    ->ArgsProduct({{1, 2}, {3, 6}})
+    ->ArgNames({"threads", "awake_depth_d"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 BENCHMARK(settledLayerStep)
     ->ArgsProduct({{1, 2}, {0, 1}})

@@ -101,25 +101,38 @@ TEST(GroupEdits, JoinRefusesItselfAndStaleHandles) {
 }
 
 TEST(GroupEdits, JoinRefusesGroupsThatOverlapBeyondThePairBound) {
-  // Two spring lattices at 0.4 D on the same spot: each alone pairs a particle with up to
-  // 20 others, together with 41, over the bound of 32.
+  // Spring lattices at 0.34 D on one spot: each pairs a particle with up to 24 others, two
+  // joined with 49 (within joinGroups' bound of 64), a third on top with 74.
   ParticleSystem s = emptySystem();
   const Shape box = Shape::box(0.2f, 0.2f);
   ParticleGroupDef g;
-  g.shape = &box, g.flags = kSpringParticle, g.stride = 0.4f * 2.0f * kRadius;
-  const GroupHandle a = s.createGroup(g), b = s.createGroup(g);
+  g.shape = &box, g.flags = kSpringParticle, g.stride = 0.34f * 2.0f * kRadius;
+  const GroupHandle a = s.createGroup(g), b = s.createGroup(g), c = s.createGroup(g);
+  s.joinGroups(a, b);
   const std::size_t pairs = s.pairs().a.size(), count = s.particleCount();
   try {
-    s.joinGroups(a, b);
+    s.joinGroups(a, c);
     ADD_FAILURE() << "joinGroups accepted groups packed beyond the pair bound";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
     EXPECT_NE(std::string(e.what()).find("too densely"), std::string::npos) << e.what();
   }
-  EXPECT_TRUE(s.isValid(a) && s.isValid(b)) << "a refusal changes nothing";
+  EXPECT_TRUE(s.isValid(a) && s.isValid(c)) << "a refusal changes nothing";
   EXPECT_EQ(s.groupCount(), 2u);
   EXPECT_EQ(s.pairs().a.size(), pairs);
   EXPECT_EQ(s.particleCount(), count);
+}
+
+TEST(GroupEdits, SplittingAPileKeepsItWholeWithoutListingItsPairs) {
+  // 20,000 particles of a solid group within a diameter of each other (2e8 pairs): one part.
+  ParticleSystem s = emptySystem();
+  std::vector<Vec2> pile;
+  for (int k = 0; k < 20000; ++k) pile.push_back({1e-6f * static_cast<float>(k % 100), 1e-6f * static_cast<float>(k / 100)});
+  ParticleGroupDef g;
+  g.positions = pile, g.groupFlags = kSolidParticleGroup;
+  const GroupHandle group = s.createGroup(g);
+  EXPECT_TRUE(s.splitGroup(group).empty());
+  EXPECT_EQ(s.groupInfo(group).count, 20000u);
 }
 
 TEST(GroupEdits, SplitMakesAGroupOfEachConnectedPart) {

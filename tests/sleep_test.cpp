@@ -124,20 +124,51 @@ TEST(Sleep, ASettledTankFallsAsleepAndItsStepsRunNoStageAndChangeNothing) {
 TEST(Sleep, EveryChangeThroughTheApiWakesIt) {
   LoadedScene scene = tank(true);
   ParticleSystem& s = *scene.particles;
+  // Two small groups on the water, for joining and splitting.
+  const Shape small = Shape::box(0.1f, 0.1f);
+  ParticleGroupDef springs;
+  springs.shape = &small, springs.flags = kSpringParticle, springs.position = {0.5f, 0.8f};
+  const GroupHandle left = s.createGroup(springs);
+  springs.position = {2.5f, 0.8f};
+  const GroupHandle right = s.createGroup(springs);
   ASSERT_LT(runUntilAsleep(scene), 20.0);
   const ParticleHandle one = s.handleAt(s.particleCount() / 2);
   const Vec2 at = s.position(one);
+  const Vec2 far[] = {{1.5f, 1.6f}, {1.6f, 1.6f}};
+  const Shape corner = Shape::box(0.05f, 0.05f);
   const std::vector<std::pair<const char*, std::function<void()>>> changes = {
       {"setVelocity", [&] { s.setVelocity(one, {0.5f, 0.0f}); }},
       {"setPosition", [&] { s.setPosition(one, {at.x, at.y + 0.001f}); }},
       {"applyLinearImpulse", [&] { s.applyLinearImpulse(one, {0.0f, 1e-4f}); }},
       {"applyForce", [&] { s.applyForce(one, {0.0f, 1e-3f}); }},
-      {"setGravity", [&] { s.setGravity({0.5f, -10.0f}); }},
+      {"setGravity", [&] { s.setGravity({0.0f, -10.5f}); }},
+      {"setGravityScale", [&] { s.setGravityScale(0.95f); }},
       {"setDamping", [&] { s.setDamping(0.9f); }},
+      {"setRadius", [&] { s.setRadius(0.0501f); }},
+      {"setDensity", [&] { s.setDensity(1.01f); }},
+      {"setDestroyByAge", [&] { s.setDestroyByAge(false); }},
+      {"setStaticPressureIterations", [&] { s.setStaticPressureIterations(4); }},
+      {"setDef", [&] { s.setDef(s.def()); }},
       {"setFlags", [&] { s.setFlags(one, kViscousParticle); }},
+      {"setStuckThreshold", [&] { s.setStuckThreshold(2); }},
       {"createParticle", [&] { s.createParticle(particleAt({1.5f, 1.5f})); }},
+      {"createParticles", [&] {
+         ParticleBatchDef batch;
+         batch.positions = far;
+         s.createParticles(batch);
+       }},
+      {"createGroup", [&] {
+         ParticleGroupDef g;
+         g.shape = &small, g.position = {1.0f, 1.5f};
+         s.createGroup(g);
+       }},
       {"destroyParticle", [&] { s.destroyParticle(s.handleAt(0)); }},
+      {"destroyParticlesInShape", [&] { s.destroyParticlesInShape(corner, Transform{{0.05f, 0.05f}, 0.0f}); }},
+      {"joinGroups", [&] { s.joinGroups(left, right); }},
+      {"splitGroup", [&] { s.splitGroup(left); }},
+      {"destroyGroup", [&] { s.destroyGroup(left); }},
       {"setParticleContactFilter", [&] { s.setParticleContactFilter({}); }},
+      {"setBodyCoupling", [&] { s.setBodyCoupling(scene.bridge.get()); }},
       {"wake", [&] { s.wake(); }},
   };
   for (const auto& [name, change] : changes) {
@@ -146,6 +177,40 @@ TEST(Sleep, EveryChangeThroughTheApiWakesIt) {
     EXPECT_FALSE(s.asleep()) << name;
     scene.step();
     EXPECT_GT(stageRuns(s), 0u) << name << ": the next step is an ordinary one";
+  }
+}
+
+TEST(Sleep, ABodyMovedTurnedOrChangedWithoutAVelocityWakesTheParticles) {
+  // A bar above the water, touching none of it: Box2D edits that give it no velocity.
+  LoadedScene scene = tank(true, 2, R"(, {"type": "static", "position": [1.5, 2.0],
+      "fixtures": [{"shape": {"type": "box", "halfWidth": 0.3, "halfHeight": 0.02}}]})");
+  b2Body* bar = nullptr;
+  for (b2Body* b = scene.world->GetBodyList(); b != nullptr; b = b->GetNext())
+    if (b->GetPosition().y > 1.9f) bar = b;
+  ASSERT_NE(bar, nullptr);
+  b2Fixture* made = nullptr;
+  const std::vector<std::pair<const char*, std::function<void()>>> edits = {
+      {"moved", [&] { bar->SetTransform(bar->GetPosition() + b2Vec2(0.01f, 0.0f), bar->GetAngle()); }},
+      {"turned in place", [&] { bar->SetTransform(bar->GetPosition(), bar->GetAngle() + 0.3f); }},
+      {"fixture made", [&] {
+         b2CircleShape disc;
+         disc.m_radius = 0.05f;
+         made = bar->CreateFixture(&disc, 0.0f);
+       }},
+      {"filter changed", [&] {
+         b2Filter filter = made->GetFilterData();
+         filter.groupIndex = -3;
+         made->SetFilterData(filter);
+       }},
+      {"fixture destroyed", [&] { bar->DestroyFixture(made); }},
+  };
+  for (const auto& [name, edit] : edits) {
+    ASSERT_LT(runUntilAsleep(scene), 20.0) << "before " << name;
+    scene.step();
+    ASSERT_EQ(stageRuns(*scene.particles), 0u) << "still asleep before " << name;
+    edit();
+    scene.step();
+    EXPECT_GT(stageRuns(*scene.particles), 0u) << name << " wakes the particles";
   }
 }
 

@@ -112,6 +112,7 @@ void Bridge::step(float timeStep, std::int32_t velocityIterations, std::int32_t 
   if (world_.IsLocked()) fail("step: the world is locked (called from a Box2D callback?)");
   if (velocityIterations < 1 || positionIterations < 1) fail("step: Box2D iterations must be >= 1");
   listening_ = options_.onBeginContact || options_.onEndContact;
+  if (particles_.asleep() && worldSignature() != signatureAsleep_) particles_.wake();
   particles_.step(timeStep, particleIterations);  // Validates the step; calls the BodyCoupling hooks.
   // Transforms before and after the world step; the body list is the same for both.
   recordTransforms(lastMotion_);
@@ -120,7 +121,30 @@ void Bridge::step(float timeStep, std::int32_t velocityIterations, std::int32_t 
   for (const b2Body* body = world_.GetBodyList(); body != nullptr && k < lastMotion_.size(); body = body->GetNext())
     lastMotion_[k++].after = body->GetTransform();
   std::sort(lastMotion_.begin(), lastMotion_.end(), [](const Motion& a, const Motion& b) { return a.body < b.body; });
+  if (particles_.asleep()) signatureAsleep_ = worldSignature();
   if (listening_) deliverContactEvents();
+}
+
+std::uint64_t Bridge::worldSignature() const {
+  std::uint64_t hash = 1469598103934665603ull;
+  const auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+  };
+  for (const b2Body* body = world_.GetBodyList(); body != nullptr; body = body->GetNext()) {
+    const b2Transform& xf = body->GetTransform();
+    const b2BodyType type = body->GetType();
+    mix(&body, sizeof body), mix(&type, sizeof type);
+    mix(&xf.p.x, sizeof(float)), mix(&xf.p.y, sizeof(float)), mix(&xf.q.s, sizeof(float)), mix(&xf.q.c, sizeof(float));
+    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      const b2Filter& filter = f->GetFilterData();
+      const bool sensor = f->IsSensor();
+      mix(&f, sizeof f), mix(&sensor, sizeof sensor);
+      mix(&filter.categoryBits, sizeof filter.categoryBits), mix(&filter.maskBits, sizeof filter.maskBits);
+      mix(&filter.groupIndex, sizeof filter.groupIndex);
+    }
+  }
+  return hash;
 }
 
 void Bridge::deliverContactEvents() {
@@ -128,6 +152,7 @@ void Bridge::deliverContactEvents() {
   std::vector<Touch> now;
   now.reserve(latestTouches_.size());
   for (const auto& [index, c] : latestTouches_) {
+    if (c >= children_.size() || index >= particles_.particleCount()) continue;  // Never after a step that ran.
     const ParticleHandle handle = particles_.handleAt(index);
     const Child& child = children_[c];
     now.push_back({handle.slot, handle.generation, child.body, c, child.fixture, child.index});

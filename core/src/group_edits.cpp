@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "close_parts.h"
 #include "pairs_triads.h"
 #include "surge/particle_system.h"
 #include "system_state.h"
@@ -63,12 +64,15 @@ void ParticleSystem::joinGroups(GroupHandle a, GroupHandle b) {
   const float diameter = 2.0f * s.def.radius;
   detail::ParticlePairs pairs;
   detail::ParticleTriads triads;
+  // Bounded over the union, the pairs each group has already included: twice createGroup's
+  // bound leaves room for a group squeezed since its creation.
+  constexpr std::uint32_t kJoinBound = 2 * detail::kMaxPairsPerParticle;
   if (!detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), range, diameter, detail::kPairFlags, pairs,
-                           detail::kMaxPairsPerParticle))
+                           kJoinBound))
     throw Error(ErrorCode::kInvalidArgument,
                 "joinGroups: a particle would be paired (spring or barrier) with more than " +
-                    std::to_string(detail::kMaxPairsPerParticle) +
-                    " others of the two groups closer than a diameter; they overlap too densely to join");
+                    std::to_string(kJoinBound) +
+                    " particles of the two groups closer than a diameter; they overlap too densely to join");
   detail::appendElasticTriads(u.x.data(), u.y.data(), u.flags.data(), range, detail::kMaxTriadDiameters * diameter, triads);
   const auto inB = [&](std::uint32_t k) { return k >= firstOfB; };
   ++s.linksAdded;
@@ -113,27 +117,12 @@ std::vector<GroupHandle> ParticleSystem::splitGroup(GroupHandle group) {
   const std::vector<std::uint32_t> indices = memberIndices(s, s.groups[g]);
   if (indices.empty()) return {};  // An empty group (kParticleGroupCanBeEmpty) has no parts.
   const bool solid = (s.groups[g].groupFlags & kSolidParticleGroup) != 0;
-  // Particles that can connect get the spring flag in the copy, so the pair maker lists
-  // every close pair with one of them; a connection needs both.
+  // The parts of the members (by position in creation order); a part's root is its earliest.
   const Gathered u = gather(s, indices, [&](std::uint32_t i) {
-    const bool connects = solid || (s.particles.flags[i] & detail::kConnectableFlags);
-    return connects ? std::uint32_t{kSpringParticle} : 0u;
+    return std::uint32_t{solid || (s.particles.flags[i] & detail::kConnectableFlags) != 0};
   });
-  detail::ParticlePairs close;
-  detail::appendPairs(u.x.data(), u.y.data(), u.flags.data(), {0, static_cast<std::uint32_t>(indices.size()), 1.0f},
-                      2.0f * s.def.radius, kSpringParticle, close);
-  // Union-find over the members (by position in creation order); the root is the earliest.
-  std::vector<std::uint32_t> parent(indices.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  const auto root = [&](std::uint32_t k) {
-    while (parent[k] != k) k = parent[k] = parent[parent[k]];
-    return k;
-  };
-  for (std::size_t k = 0; k < close.size(); ++k) {
-    if (!u.flags[close.a[k]] || !u.flags[close.b[k]]) continue;
-    const std::uint32_t ra = root(close.a[k]), rb = root(close.b[k]);
-    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
-  }
+  const std::vector<std::uint32_t> parent = detail::closeParts(u.x, u.y, u.flags, 2.0f * s.def.radius);
+  const auto root = [&](std::uint32_t k) { return parent[k]; };
   std::vector<std::uint32_t> size(indices.size(), 0);
   for (std::uint32_t k = 0; k < indices.size(); ++k) ++size[root(k)];
   std::uint32_t largest = 0;  // Roots are parts' first members: ties go to the earliest.

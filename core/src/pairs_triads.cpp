@@ -115,7 +115,7 @@ bool appendPairs(const float* x, const float* y, const std::uint32_t* flags, Gro
     // Half the 3x3 stencil: this cell, its right neighbour, and the three cells of the next row.
     // The loops stop at the first particle over the bound, so a pile costs O(n * bound).
     for (std::size_t i = s; i < e && !overBound; ++i) {
-      for (std::size_t j = i + 1; j < e; ++j) test(cells[i].index, cells[j].index);
+      for (std::size_t j = i + 1; j < e && !overBound; ++j) test(cells[i].index, cells[j].index);
     }
     const std::size_t rightBegin = e, rightEnd = firstWithKey(cells[s].key + 2);
     std::size_t aboveBegin = rightEnd, aboveEnd = rightEnd;
@@ -124,8 +124,8 @@ bool appendPairs(const float* x, const float* y, const std::uint32_t* flags, Gro
       aboveEnd = firstWithKey(cellKey(column + 1, row + 1) + 1);
     }
     for (std::size_t i = s; i < e && !overBound; ++i) {
-      for (std::size_t j = rightBegin; j < rightEnd; ++j) test(cells[i].index, cells[j].index);
-      for (std::size_t j = aboveBegin; j < aboveEnd; ++j) test(cells[i].index, cells[j].index);
+      for (std::size_t j = rightBegin; j < rightEnd && !overBound; ++j) test(cells[i].index, cells[j].index);
+      for (std::size_t j = aboveBegin; j < aboveEnd && !overBound; ++j) test(cells[i].index, cells[j].index);
     }
     s = e;
   }

@@ -61,8 +61,8 @@ detail::ParticlePairs groupPairs(const std::vector<Vec2>& points, std::uint32_t 
     fail(ErrorCode::kInvalidArgument,
          "createGroup: a particle would be paired (spring or barrier) with more than " +
              std::to_string(detail::kMaxPairsPerParticle) +
-             " others closer than a diameter; the points are packed too densely (a lattice stride of at least 0.35 "
-             "diameters stays within the bound)");
+             " others closer than a diameter; the points are packed too densely (a square lattice at a stride of "
+             "at least 0.34 diameters stays within the bound)");
   if ((flags & kBarrierParticle) && pairs.size() == 0)
     fail(ErrorCode::kInvalidArgument,
          "createGroup: kBarrierParticle: no two of the group's particles are closer than a diameter, so none is "
@@ -545,6 +545,7 @@ void ParticleSystem::setStuckThreshold(std::int32_t substeps) {
   detail::requireBetweenSteps(*state_, "setStuckThreshold");
   if (substeps < 0) fail(ErrorCode::kInvalidArgument, "setStuckThreshold: substeps must be >= 0");
   state_->stuck.threshold = substeps;
+  state_->sleep.wakeUp();  // Its candidates are counted in the substeps to come.
   if (substeps == 0) state_->stuck.candidates.clear();
 }
 

@@ -56,6 +56,7 @@ bool stayAsleep(SystemState& s) {
     s.sleep.wakeUp();
     return false;
   }
+  s.profile.substeps = 0;  // None ran.
   s.particleContactsBegun.clear();  // Nothing moved: no contact began or ended.
   s.particleContactsEnded.clear();
   if (s.coupling != nullptr) s.coupling->endStep(s.bodies);

@@ -253,15 +253,7 @@ SleepComparison compareSleepingRestTank(const std::filesystem::path& sceneFile,
   const auto start = std::chrono::steady_clock::now();
   scenes::LoadedScene tank = loadRestTank(sceneFile, overrides, threads, model, true);
   SleepComparison c;
-  // settleRestTank's steps, watching for the moment the particles fall asleep.
-  tank.dt = static_cast<float>(dt);
-  tank.particleIterations = iterations;
-  tank.particles->setSimdEnabled(simd);
-  const long steps = std::lround(seconds / dt);
-  for (long step = 1; step <= steps; ++step) {
-    tank.step();
-    if (c.fellAsleepAt < 0.0 && tank.particles->asleep()) c.fellAsleepAt = tank.particles->time();
-  }
+  settleRestTank(tank, dt, iterations, simd, seconds, &c.fellAsleepAt);
   const double diameter = 2.0 * tank.particles->def().radius;
   c.surfaceError = std::abs(validation::surfaceHeight(*tank.particles) - awakeSurface) / diameter;
   b2Vec2 box;
@@ -303,7 +295,8 @@ double floatRestBox(scenes::LoadedScene& tank, b2Vec2* finalPosition) {
   return counted > 0 ? sum / static_cast<double>(counted) - 0.5 : std::numeric_limits<double>::quiet_NaN();
 }
 
-RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds) {
+RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds,
+                          double* fellAsleepAt) {
   tank.dt = static_cast<float>(dt);
   tank.particleIterations = iterations;
   tank.particles->setSimdEnabled(simd);
@@ -311,8 +304,10 @@ RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, 
   // The surface after every step of the last second: the tank's vertical oscillation has a
   // period near 1 s, so two samples 1 s apart could miss it.
   double low = 1e300, high = -1e300;
+  if (fellAsleepAt != nullptr) *fellAsleepAt = -1.0;
   for (long step = 1; step <= steps; ++step) {
     tank.step();
+    if (fellAsleepAt != nullptr && *fellAsleepAt < 0.0 && tank.particles->asleep()) *fellAsleepAt = tank.particles->time();
     if (step > steps - lastSecond) {
       const double surface = validation::surfaceHeight(*tank.particles);
       low = std::min(low, surface), high = std::max(high, surface);

@@ -51,8 +51,10 @@ struct RestResult {
 };
 
 /// Steps the rest tank for `seconds` of simulated time (round(seconds / dt) steps of dt with
-/// `iterations` particle iterations; SIMD kernels as `simd`) and measures it.
-RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds);
+/// `iterations` particle iterations; SIMD kernels as `simd`) and measures it. With
+/// `fellAsleepAt`, the simulated time the particles first slept goes there (-1: never).
+RestResult settleRestTank(scenes::LoadedScene& tank, double dt, int iterations, bool simd, double seconds,
+                          double* fellAsleepAt = nullptr);
 
 /// On the settled rest tank: a box of side w/10 (as the bodies scene's) and half the water's
 /// density let down onto the surface at the tank's middle, 8 s of floating, and its mean

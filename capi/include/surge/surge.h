@@ -663,7 +663,8 @@ SURGE_API surge_group_def surge_default_group_def(void);
 
 /** Creates a group, all or nothing; writes its handle to *out (may be NULL). Errors:
  *  INVALID_SHAPE, INVALID_ARGUMENT (also spring or barrier particles packed so densely that
- *  one would pair with more than 32 others, denser than a lattice at 0.35 diameters),
+ *  one would pair with more than 32 others: a square lattice at a stride below about a third
+ *  of a diameter),
  *  CAPACITY_EXCEEDED, INVALID_HANDLE, INVALID_STATE. */
 SURGE_API surge_status surge_group_create(surge_world_id world, const surge_group_def* def, surge_group_id* out);
 /** Removes now every particle of the group, and the group. */

@@ -86,7 +86,7 @@ class SURGE_API ParticleSystem {
   /// Creates a group from a filled shape (lattice), a stroked edge/chain, or explicit
   /// positions. All or nothing. Particle velocity is linearVelocity + angularVelocity x (p - position).
   /// Spring and barrier particles packed so densely that one would be paired with more than
-  /// 32 others closer than a diameter (a lattice denser than 0.35 D) are refused
+  /// 32 others closer than a diameter (a square lattice at a stride below about D / 3) are refused
   /// (kInvalidArgument): LiquidFun would pair all N^2 / 2 of a pile.
   GroupHandle createGroup(const ParticleGroupDef& def);
 

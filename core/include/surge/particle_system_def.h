@@ -51,7 +51,7 @@ struct ParticleSystemDef {
   float bodyContactOffset = 0.0f;
 
   /// Sleep (docs/architecture.md, "Sleep"): with enableSleep, a system whose particles have
-  /// all stayed still for timeToSleep falls asleep: its velocities become zero and a step
+  /// stayed still (below) for timeToSleep falls asleep: its velocities become zero and a step
   /// then costs almost nothing until something wakes it (any change through the API, a
   /// force, a moving body). Off by default, as in LiquidFun, which never sleeps.
   bool enableSleep = false;

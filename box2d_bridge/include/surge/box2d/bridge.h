@@ -123,6 +123,11 @@ class SURGE_API Bridge final : public BodyCoupling {
   void removeSpuriousContacts(const SubstepParticles& particles, BodyContacts& contacts);
   void deliverContactEvents();
   void recordTransforms(std::vector<Motion>& into) const;
+  // FNV-1a over what the particles see of the world but its velocities: every body (pointer,
+  // type, transform) and fixture (pointer, sensor, filter). A sleeping particle system is
+  // woken when it changed between steps (SetTransform, a turn in place, fixtures made or
+  // destroyed, filters), which its own check of the bodies' centres and velocities misses.
+  std::uint64_t worldSignature() const;
 
   ParticleSystem& particles_;
   b2World& world_;
@@ -135,6 +140,7 @@ class SURGE_API Bridge final : public BodyCoupling {
   std::vector<float> startAngularVelocity_;
   std::vector<Child> children_;
   std::vector<Motion> lastMotion_;  // Sorted by body pointer.
+  std::uint64_t signatureAsleep_ = 0;  // worldSignature() after the last step, while the particles sleep.
 
   // Per-child scratch, reused across substeps.
   std::vector<std::vector<IndexRange>> childRanges_;
