@@ -49,9 +49,11 @@ void settledLayerBulkAsWalls(benchmark::State& state) {
   options.threads = threads;
   surge::ParticleSystem system = surge::scenes::makeWaterBox(options);
   for (int k = 0; k < 600; ++k) system.step(1.0f / 60.0f, 3);
-  float surface = 0.0f;
+  std::vector<float> heights;  // The surface: the 99th percentile of the water's heights.
   for (std::uint32_t i = 0; i < system.particleCount(); ++i)
-    if (!(system.flags()[i] & surge::kWallParticle)) surface = std::max(surface, system.positionY()[i]);
+    if (!(system.flags()[i] & surge::kWallParticle)) heights.push_back(system.positionY()[i]);
+  std::nth_element(heights.begin(), heights.begin() + heights.size() * 99 / 100, heights.end());
+  const float surface = heights[heights.size() * 99 / 100];
   const float below = surface - depthDiameters * 2.0f * options.radius;
   std::uint32_t frozen = 0;
   std::vector<surge::ParticleHandle> bulk;
@@ -66,6 +68,7 @@ void settledLayerBulkAsWalls(benchmark::State& state) {
   for (auto _ : state) system.step(1.0f / 60.0f, 3);
   state.counters["particles"] = system.particleCount();
   state.counters["bulk_as_walls"] = frozen;
+  state.counters["water"] = static_cast<double>(heights.size());
 }
 
 BENCHMARK(settledLayerBulkAsWalls)
