@@ -89,6 +89,31 @@ TEST(Barrier, StopsFastParticlesThatPassBetweenWallParticles) {
   EXPECT_EQ(crossedAfter(kWallParticle | kBarrierParticle, 20), 0);
 }
 
+// One barrier pair of wall particles pulled `span` apart along y = 0 (made 0.9 D apart), and
+// a particle fired down through its middle: whether it ends up below.
+bool crossesAPairSpanning(float span) {
+  ParticleSystemDef def = zeroGravityDef();
+  def.pressureStrength = 0.0f;
+  ParticleSystem s(def);
+  const Vec2 ends[] = {{0.0f, 0.0f}, {0.9f * kDiameter, 0.0f}};
+  ParticleGroupDef g;
+  g.positions = ends, g.flags = kWallParticle | kBarrierParticle;
+  const GroupHandle pair = s.createGroup(g);
+  s.setPosition(s.groupParticles(pair)[1], {span, 0.0f});
+  ParticleDef p;
+  p.position = {0.5f * span, 0.3f};
+  p.velocity = {0.0f, -0.9f * kDiameter / (kDt / 3)};
+  const ParticleHandle shot = s.createParticle(p);
+  for (int k = 0; k < 20; ++k) s.step(kDt, 3);
+  return s.position(shot).y < 0.0f;
+}
+
+TEST(Barrier, APairTornApartStopsActing) {
+  EXPECT_FALSE(crossesAPairSpanning(3.0f * kDiameter)) << "stretched, still a barrier";
+  EXPECT_TRUE(crossesAPairSpanning((detail::kMaxBarrierSpanDiameters + 1.0f) * kDiameter))
+      << "beyond kMaxBarrierSpanDiameters it no longer is";
+}
+
 TEST(Barrier, TheChangeLastsForTheMoveOnly) {
   // A lone particle fast enough to be stopped more than D from the line (12 m/s: it would
   // reach the line within 2.5 substeps from 0.117 m) is held there, out of reach of any

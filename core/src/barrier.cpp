@@ -77,11 +77,13 @@ void solveBarriers(SystemState& s) {
   // A particle moves at most D a substep (after the velocity limit), and so does the
   // segment: one that can reach it in this substep's move is within 2 D of its box.
   const float reach = 2.0f * s.substep.diameter;
+  const float maxSpan = kMaxBarrierSpanDiameters * s.substep.diameter;
   const ParticlePairs& pairs = s.pairs;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (!(pairs.flags[k] & kBarrierParticle)) continue;
     const std::uint32_t a = pairs.a[k], b = pairs.b[k];
     if (a >= n || b >= n) continue;
+    if (!(std::fabs(x[b] - x[a]) <= maxSpan && std::fabs(y[b] - y[a]) <= maxSpan)) continue;  // Torn apart.
     float vax, vay, vbx, vby;
     velocityOf(a, vax, vay);
     velocityOf(b, vbx, vby);

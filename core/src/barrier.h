@@ -23,6 +23,12 @@ struct SystemState;
 /// LiquidFun's b2_barrierCollisionTime: how many substeps ahead a crossing is looked for.
 inline constexpr double kBarrierCollisionTime = 2.5;
 
+/// A barrier pair whose particles are more than this many diameters apart along x or y (its
+/// group torn apart: pairs are made shorter than one) stops acting as a barrier. LiquidFun has no such limit and scans the
+/// cells of the pair's whole box, however long; a pair flung apart then costs a grid row
+/// search per row it spans, every substep.
+inline constexpr float kMaxBarrierSpanDiameters = 4.0f;
+
 /// A velocity change given for one move: particle index and dv.
 struct BarrierHit {
   std::uint32_t particle;

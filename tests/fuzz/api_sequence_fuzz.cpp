@@ -69,6 +69,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (in.ConsumeBool()) def.density = anyFloat(in), def.gravity = anyVec(in), def.gravityScale = anyFloat(in);
   if (in.ConsumeBool()) def.pressureStrength = anyFloat(in), def.repulsiveStrength = anyFloat(in);
   if (in.ConsumeBool()) def.surfaceTensionPressureStrength = anyFloat(in), def.powderStrength = anyFloat(in);
+  if (in.ConsumeBool()) {  // Sleep, often at once (tolerances above anything, no wait).
+    def.enableSleep = true;
+    def.linearSleepTolerance = anyFloat(in), def.maxSleepSpeed = anyFloat(in), def.timeToSleep = anyFloat(in);
+  }
   def.maxCount = 3000;  // Bounds the work of one input.
   def.threadCount = in.ConsumeIntegralInRange(1, 3);
   try {
@@ -81,7 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<GroupHandle> groups;
   for (int call = 0; call < 48 && in.remaining_bytes() > 0; ++call) {
     try {
-      switch (in.ConsumeIntegralInRange(0, 23)) {
+      switch (in.ConsumeIntegralInRange(0, 24)) {
         case 0: {
           ParticleDef p;
           p.position = anyVec(in), p.velocity = anyVec(in);
@@ -142,6 +146,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           (void)system.rayCast(anyVec(in), anyVec(in));
           (void)system.queryShape(anyShape(in), Transform{anyVec(in), anyFloat(in)});
           break;
+        case 24: system.wake(); break;
         default: system.setVelocity(anyParticle(in, particles), anyVec(in)); break;
       }
     } catch (const Error&) {
