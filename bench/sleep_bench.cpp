@@ -13,9 +13,10 @@
 
 namespace {
 
-void settledLayerStep(benchmark::State& state) {
-  const auto threads = static_cast<std::int32_t>(state.range(0));
-  const bool asleep = state.range(1) != 0;
+constexpr float kRadius = surge::scenes::WaterBoxOptions{}.radius;
+
+// The layer, 10 s (600 steps) after filling.
+surge::ParticleSystem settledLayer(std::int32_t threads) {
   surge::scenes::WaterBoxOptions options;
   options.boxWidth = options.waterWidth = 60.0f;
   options.waterHeight = 100000 * 0.075f * 0.075f / options.waterWidth;  // About 100k at the lattice pitch.
@@ -23,6 +24,12 @@ void settledLayerStep(benchmark::State& state) {
   options.threads = threads;
   surge::ParticleSystem system = surge::scenes::makeWaterBox(options);
   for (int k = 0; k < 600; ++k) system.step(1.0f / 60.0f, 3);
+  return system;
+}
+
+void settledLayerStep(benchmark::State& state) {
+  const bool asleep = state.range(1) != 0;
+  surge::ParticleSystem system = settledLayer(static_cast<std::int32_t>(state.range(0)));
   if (asleep) {
     surge::ParticleSystemDef def = system.def();
     def.enableSleep = true, def.linearSleepTolerance = 1e3f, def.maxSleepSpeed = 1e3f, def.timeToSleep = 0.0f;
@@ -40,21 +47,14 @@ void settledLayerStep(benchmark::State& state) {
 // at rest, as a sleeping region would act on the awake water above it (infinitely massive,
 // its pairs with other walls no longer searched once their weights are stored).
 void settledLayerBulkAsWalls(benchmark::State& state) {
-  const auto threads = static_cast<std::int32_t>(state.range(0));
   const float depthDiameters = static_cast<float>(state.range(1));
-  surge::scenes::WaterBoxOptions options;
-  options.boxWidth = options.waterWidth = 60.0f;
-  options.waterHeight = 100000 * 0.075f * 0.075f / options.waterWidth;
-  options.boxHeight = 2.0f * options.waterHeight;
-  options.threads = threads;
-  surge::ParticleSystem system = surge::scenes::makeWaterBox(options);
-  for (int k = 0; k < 600; ++k) system.step(1.0f / 60.0f, 3);
+  surge::ParticleSystem system = settledLayer(static_cast<std::int32_t>(state.range(0)));
   std::vector<float> heights;  // The surface: the 99th percentile of the water's heights.
   for (std::uint32_t i = 0; i < system.particleCount(); ++i)
     if (!(system.flags()[i] & surge::kWallParticle)) heights.push_back(system.positionY()[i]);
   std::nth_element(heights.begin(), heights.begin() + heights.size() * 99 / 100, heights.end());
   const float surface = heights[heights.size() * 99 / 100];
-  const float below = surface - depthDiameters * 2.0f * options.radius;
+  const float below = surface - depthDiameters * 2.0f * kRadius;
   std::uint32_t frozen = 0;
   std::vector<surge::ParticleHandle> bulk;
   for (std::uint32_t i = 0; i < system.particleCount(); ++i)

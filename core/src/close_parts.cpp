@@ -41,10 +41,7 @@ std::vector<std::uint32_t> closeParts(std::span<const float> x, std::span<const 
     const std::uint32_t ra = root(a), rb = root(b);
     if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
   };
-  if (!(diameter > 0.0f) || !std::isfinite(diameter)) {
-    for (std::uint32_t k = 0; k < n; ++k) parent[k] = k;
-    return parent;
-  }
+  if (!(diameter > 0.0f) || !std::isfinite(diameter)) return parent;  // Every point alone.
   const float inverseCell = 2.0f / diameter;
   const float diameterSquared = diameter * diameter;
   std::vector<Entry> cells;

@@ -154,7 +154,7 @@ std::vector<GroupHandle> ParticleSystem::splitGroup(GroupHandle group) {
       s.restOffsets[original.memberSlots[k]] = {s.particles.positionX[indices[k]], s.particles.positionY[indices[k]]};
   }
   s.groups[g].depthStale = true;
-  if (!made.empty()) s.sleep.wakeUp();  // Rigid or solid parts now move on their own.
+  if (!made.empty()) s.sleep.wakeUp();  // Parts of a rigid or solid group move apart from here on.
   return made;
 }
 
