@@ -289,10 +289,11 @@ TEST(AccurateWater, DenseBodySinksAndStaysOnTheFloor) {
   EXPECT_LT(heavy.highestBottom, 0.1);  // On the floor (within a diameter) all along.
 }
 
-// A body as dense as the water, put in it half-way down, stays near there: it settles about
-// 0.1 body sizes as the water closes its hole, then wanders less (bench/README.md,
-// "Accurate water"; the aim is 0.1 in all). LiquidFun's model, whose water is denser, lifts
-// it more than half a body size.
+// A body as dense as the water, put in it half-way down, stays within 0.1 body sizes of
+// where it is put for 5 s. It is held still for 2 s while the water closes the hole cut for
+// it (released at once, it would ride that inflow 0.1-0.2 body sizes down in its first
+// second and a half; bench/README.md, "Accurate water"). LiquidFun's model, whose water is
+// denser, lifts it more than half a body size.
 TEST(AccurateWater, BodyAsDenseAsTheWaterHoversWhereItIsPut) {
   for (const char* preset : {"accurateWater", "liquidFun"}) {
     for (const bool circle : {false, true}) {
@@ -306,6 +307,9 @@ TEST(AccurateWater, BodyAsDenseAsTheWaterHoversWhereItIsPut) {
       const Shape room = circle ? Shape::circle({}, hole) : Shape::box(hole, hole);
       scene.particles->destroyParticlesInShape(room, Transform{{start.x, start.y}, 0.0f});
       b2Body* body = addBody(*scene.world, circle, start, scene.particles->def().density);
+      body->SetType(b2_staticBody);  // Held while the water settles around it.
+      run(scene, 2.0);
+      body->SetType(b2_dynamicBody);
       double travel = 0;
       for (int k = 0; k < 300; ++k) {
         scene.step();
@@ -314,7 +318,7 @@ TEST(AccurateWater, BodyAsDenseAsTheWaterHoversWhereItIsPut) {
       report(std::string(preset) + (circle ? ", circle" : ", box") + " of the water's density: travel in 5 s (body sizes)",
              travel);
       if (std::string(preset) == "accurateWater") {
-        EXPECT_LT(travel, 0.25);
+        EXPECT_LT(travel, 0.1);
       } else {
         EXPECT_GT(travel, 0.5);
       }
