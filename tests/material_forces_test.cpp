@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "contact_buffer.h"
+#include "kernels/kernel_table.h"
 #include "material_forces.h"
 #include "particle_store.h"
 #include "surge/particle_flags.h"
@@ -426,6 +428,59 @@ TEST(MaterialForces, RigidListHoldsTheContactsBetweenGroupsWithARigidSide) {
   // Without rigidOf, no rigid list.
   listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), nullptr, kViscousParticle, lists);
   EXPECT_EQ(lists.rigid.size(), 0u);
+}
+
+// Every kernel width lists the same contacts, in slot order, as a check of each gate by
+// hand: over the solve layout (whole batches, padding between real contacts) and over a
+// buffer whose size is no multiple of any width (the tail), with every list in use.
+TEST(MaterialForces, EveryKernelWidthListsWhatTheGatesPass) {
+  constexpr std::uint32_t kCount = 500;
+  std::mt19937 rng(9091);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::uniform_int_distribution<std::uint32_t> groupId(0, 4);
+  Particles cloud(kCount);
+  std::vector<std::int32_t> rigidOf(kCount, -1);
+  for (std::uint32_t i = 0; i < kCount; ++i) {
+    const std::uint32_t g = groupId(rng);
+    cloud.group[i] = g == 0 ? kNoGroup : static_cast<std::int32_t>(g);
+    if (g == 2) rigidOf[i] = 0;
+    cloud.depth[i] = unit(rng) < 0.5f ? 0.0f : unit(rng);
+    for (std::uint32_t m : {kViscousParticle, kPowderParticle, kRepulsiveParticle, kTensileParticle, kWallParticle})
+      if (unit(rng) < 0.3f) cloud.flags[i] |= m;
+  }
+  const std::uint32_t features = kAllMaterials | kWallParticle;
+  std::vector<RawContact> odd = randomContacts(rng, kCount, 1003);
+  odd[17].b = odd[17].a;  // Padding inside the plain layout too.
+  const ContactBuffer buffers[] = {batchedLayout(randomContacts(rng, kCount, 2000), 0), plainLayout(odd)};
+  for (const ContactBuffer& c : buffers) {
+    MaterialContacts expected;
+    for (std::uint32_t k = 0; k < c.size(); ++k) {
+      const std::uint32_t a = c.a[k], b = c.b[k];
+      if (a == b) continue;
+      const std::uint32_t either = cloud.flags[a] | cloud.flags[b];
+      const bool otherGroup = cloud.group[a] != cloud.group[b];
+      if (either & kViscousParticle) expected.viscous.push_back(k);
+      if ((either & kPowderParticle) && c.weight[k] > 0.25f) expected.powder.push_back(k);
+      if ((either & kRepulsiveParticle) && otherGroup) expected.repulsive.push_back(k);
+      if (either & kTensileParticle) expected.tensile.push_back(k);
+      if (otherGroup && cloud.depth[a] + cloud.depth[b] > 0.0f) expected.ejection.push_back(k);
+      if (otherGroup && (rigidOf[a] >= 0 || rigidOf[b] >= 0)) expected.rigid.push_back(k);
+    }
+    const auto asVector = [](const AlignedArray<std::uint32_t>& l) { return std::vector<std::uint32_t>(l.begin(), l.end()); };
+    for (const KernelTable* table : availableKernels()) {
+      SCOPED_TRACE(std::string(table->name) + ", " + std::to_string(c.size()) + " slots");
+      MaterialContacts lists;
+      // Twice: a second fill of the same lists (as every substep does) must not keep the first.
+      for (int pass = 0; pass < 2; ++pass)
+        table->listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), cloud.depth.data(), features, lists,
+                                    rigidOf.data());
+      for (const auto member : {&MaterialContacts::viscous, &MaterialContacts::powder, &MaterialContacts::repulsive,
+                                &MaterialContacts::tensile, &MaterialContacts::ejection, &MaterialContacts::rigid}) {
+        ASSERT_GT((expected.*member).size(), 20u);
+        EXPECT_EQ(asVector(lists.*member), asVector(expected.*member));
+      }
+    }
+  }
 }
 
 TEST(MaterialForces, PaddingContributesNothing) {

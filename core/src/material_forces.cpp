@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <utility>
 
+#include "kernels/material_list_kernels.h"
+#include "material_gates.h"
 #include "surge/particle_flags.h"
 
 namespace surge::detail {
@@ -39,73 +41,12 @@ void exchange(const ContactBuffer& contacts, std::size_t c, std::uint32_t a, std
   vx[b] += shareB * fx, vy[b] += shareB * fy;
 }
 
-// Contacts between particles closer than 0.75 D (LiquidFun's particle stride) only.
-constexpr float kPowderMinWeight = 1.0f - 0.75f;
-
-// The gates: which contacts each kernel acts on, from the contact's flags
-// (flags[a] | flags[b]) and what else the material reads. The kernels and
-// listMaterialContacts both decide with these.
-constexpr bool viscousGate(std::uint32_t either) { return (either & kViscousParticle) != 0; }
-constexpr bool powderGate(std::uint32_t either, float w) {
-  return (either & kPowderParticle) != 0 && w > kPowderMinWeight;
-}
-constexpr bool repulsiveGate(std::uint32_t either, bool otherGroup) {
-  return (either & kRepulsiveParticle) != 0 && otherGroup;
-}
-constexpr bool tensileGate(std::uint32_t either) { return (either & kTensileParticle) != 0; }
-// Zero depth on both sides pushes nothing, so those contacts are left out.
-constexpr bool ejectionGate(bool otherGroup, float depthSum) { return otherGroup && depthSum > 0.0f; }
-
 }  // namespace
 
 void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group,
                           const float* depth, std::uint32_t features, MaterialContacts& out,
                           const std::int32_t* rigidOf) {
-  // Room for every contact up front (the lists only grow), then plain stores: this pass
-  // runs every substep over every contact. A list the scene cannot fill keeps one element of
-  // room: its gate is false for every contact, so every store lands on its first.
-  const std::size_t n = contacts.size();
-  const bool solids = group != nullptr && depth != nullptr;
-  const bool rigids = group != nullptr && rigidOf != nullptr;
-  const std::pair<AlignedArray<std::uint32_t>*, bool> lists[] = {
-      {&out.viscous, (features & kViscousParticle) != 0}, {&out.powder, (features & kPowderParticle) != 0},
-      {&out.repulsive, (features & kRepulsiveParticle) != 0}, {&out.tensile, (features & kTensileParticle) != 0},
-      {&out.ejection, solids}, {&out.rigid, rigids}};
-  // The tile buffer's capacity, not its size: rows move between tiles as the flow changes,
-  // and the contact stage sizes every tile for the largest (so steady steps never allocate).
-  for (const auto& [list, filled] : lists) list->reserve(filled ? std::max(n, contacts.a.capacity()) : 1);
-  std::uint32_t* viscous = out.viscous.data();
-  std::uint32_t* powder = out.powder.data();
-  std::uint32_t* repulsive = out.repulsive.data();
-  std::uint32_t* tensile = out.tensile.data();
-  std::uint32_t* ejection = out.ejection.data();
-  std::uint32_t* rigid = out.rigid.data();
-  std::size_t nv = 0, np = 0, nr = 0, nt = 0, ne = 0, ng = 0;
-  const bool wantsGroups = solids || rigids || (features & kRepulsiveParticle) != 0;
-  forEachContact(contacts, ContactSelection{}, [&](std::size_t c, std::uint32_t a, std::uint32_t b) {
-    const auto slot = static_cast<std::uint32_t>(c);
-    // Each particle's flags read once; every list written unconditionally, kept by its gate.
-    const std::uint32_t either = (flags[a] | flags[b]) & features;
-    const bool otherGroup = wantsGroups && group[a] != group[b];
-    viscous[nv] = slot;
-    nv += viscousGate(either);
-    powder[np] = slot;
-    np += powderGate(either, contacts.weight[c]);
-    repulsive[nr] = slot;
-    nr += repulsiveGate(either, otherGroup);
-    tensile[nt] = slot;
-    nt += tensileGate(either);
-    ejection[ne] = slot;
-    ne += solids && ejectionGate(otherGroup, depth[a] + depth[b]);
-    rigid[ng] = slot;
-    ng += rigids && otherGroup && (rigidOf[a] >= 0 || rigidOf[b] >= 0);
-  });
-  out.viscous.resize(nv);
-  out.powder.resize(np);
-  out.repulsive.resize(nr);
-  out.tensile.resize(nt);
-  out.ejection.resize(ne);
-  out.rigid.resize(ng);
+  listMaterialContactsOf<simd::ScalarLanes>(contacts, flags, group, depth, features, out, rigidOf);
 }
 
 void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,

@@ -25,6 +25,7 @@ struct ResortScratch;
 struct ResortChunk;
 struct PressureFieldParams;
 struct ContactSolveParams;
+struct MaterialContacts;
 template <class T>
 class AlignedArray;
 
@@ -42,6 +43,9 @@ struct KernelTable {
                                float* vy, const PressureFieldParams&);
   void (*solvePressureAndDampingPairs)(const ContactBuffer&, const float* pressure, float* velocityPairs,
                                        const ContactSolveParams&, bool wallShares, AlignedArray<float>& scratch);
+  void (*listMaterialContacts)(const ContactBuffer&, const std::uint32_t* flags, const std::int32_t* group,
+                               const float* depth, std::uint32_t features, MaterialContacts& out,
+                               const std::int32_t* rigidOf);
   void (*limitVelocity)(std::size_t begin, std::size_t end, float* vx, float* vy, float maxSpeed);
   void (*move)(std::size_t begin, std::size_t end, float* x, float* y, const float* vx, const float* vy, float dt);
   void (*limitVelocityAndMove)(std::size_t begin, std::size_t end, float* x, float* y, float* vx, float* vy,

@@ -5,6 +5,7 @@
 #include "contact_search.h"
 #include "integrate_kernels.h"
 #include "kernel_table.h"
+#include "material_list_kernels.h"
 #include "pressure_kernels.h"
 #include "resort_kernels.h"
 
@@ -20,6 +21,7 @@ constexpr KernelTable kernelTableOf(const char* name) {
                      &findTileContacts<Lanes>,
                      &computePressureField<Lanes>,
                      &solvePressureAndDampingPairs<Lanes>,
+                     &listMaterialContactsOf<Lanes>,
                      &limitVelocity<Lanes>,
                      &move<Lanes>,
                      &limitVelocityAndMove<Lanes>};

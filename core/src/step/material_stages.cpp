@@ -74,8 +74,8 @@ bool stageMaterialContacts(SystemState& s) {
     rigidOf = s.rigidDamping.rigidOf.data();
   }
   parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
-    listMaterialContacts(s.tileContacts[t], p.flags.data(), p.group.data(), solids ? p.depth.data() : nullptr,
-                         s.features, s.tileMaterials[t], rigidOf);
+    s.kernels->listMaterialContacts(s.tileContacts[t], p.flags.data(), p.group.data(),
+                                    solids ? p.depth.data() : nullptr, s.features, s.tileMaterials[t], rigidOf);
   });
   return true;
 }
