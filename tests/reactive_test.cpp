@@ -107,11 +107,12 @@ TEST(Reactive, ElasticReactiveParticlesJoinTriadsThatHoldThem) {
   s.step(kDt, 1);
   const auto triads = s.triads();
   ASSERT_GT(triads.a.size(), triadsBefore);
+  // Every new triad holds the new particle (the step may order the triads anew).
   const std::uint32_t index = s.indexOf(h);
-  for (std::size_t k = triadsBefore; k < triads.a.size(); ++k) {
-    const bool hasIt = triads.a[k] == index || triads.b[k] == index || triads.c[k] == index;
-    EXPECT_TRUE(hasIt) << "new triad " << k << " has no reactive vertex";
-  }
+  std::size_t holding = 0;
+  for (std::size_t k = 0; k < triads.a.size(); ++k)
+    holding += triads.a[k] == index || triads.b[k] == index || triads.c[k] == index;
+  EXPECT_EQ(holding, triads.a.size() - triadsBefore);
   EXPECT_EQ(s.flags()[index] & kReactiveParticle, 0u);
   // Pulled away, the triads pull it back.
   s.setVelocity(h, {2.0f, 0.0f});

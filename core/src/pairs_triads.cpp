@@ -332,6 +332,16 @@ void solveElastic(const ParticleTriads& triads, const float* x, const float* y, 
   }
 }
 
+void permuteTriads(ParticleTriads& triads, std::span<const std::uint32_t> order) {
+  const auto permute = [&](auto& array) {
+    auto moved = array;  // Only when the triads change, not every step.
+    for (std::size_t j = 0; j < order.size(); ++j) array[j] = moved[order[j]];
+  };
+  permute(triads.a), permute(triads.b), permute(triads.c), permute(triads.flags), permute(triads.strength);
+  permute(triads.restAX), permute(triads.restAY), permute(triads.restBX), permute(triads.restBY);
+  permute(triads.restCX), permute(triads.restCY);
+}
+
 bool springsAndElasticDisjoint(const ParticlePairs& pairs, const ParticleTriads& triads, std::size_t particleCount,
                                AlignedArray<std::uint8_t>& marks) {
   marks.resize(particleCount);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "link_waves.h"
 #include "aligned_array.h"
 #include "barrier.h"
 #include "cell_grid.h"
@@ -176,6 +177,7 @@ struct SystemState {
   // springs and the elastic triads share a particle); the stage that checks compares it.
   std::uint64_t linksAdded = 0;
   LinkOverlap linkOverlap;
+  LinkWaves elasticWaves;  // The triads' waves: the elastic stage sorts the triads by them.
 
   // Caches kept across substeps and steps; invalidateCaches says when each goes stale.
   SortCache sortCache;

@@ -623,7 +623,7 @@ typedef struct surge_particle_pairs {
 /** The spring pairs, zero copy (valid like the particle arrays). */
 SURGE_API surge_status surge_world_get_particle_pairs(surge_world_id world, surge_particle_pairs* out);
 
-/** Elastic triads (made for groups with SURGE_PARTICLE_ELASTIC), zero copy. */
+/** Elastic triads (made for groups with SURGE_PARTICLE_ELASTIC), zero copy, in no set order (a step may sort them for its solve). */
 typedef struct surge_particle_triads {
   const uint32_t* a;
   const uint32_t* b;

@@ -175,7 +175,8 @@ class SURGE_API ParticleSystem {
   };
   PairView pairs() const;
   /// Elastic triads, made when a group with kElasticParticle is created (a Delaunay
-  /// triangulation of its particles, triangles with sides under 2 diameters).
+  /// triangulation of its particles, triangles with sides under 2 diameters). In no set
+  /// order: a step may sort them for its solve (the results do not depend on it).
   struct TriadView {
     std::span<const std::uint32_t> a, b, c;
     std::span<const float> strength;

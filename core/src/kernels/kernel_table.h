@@ -26,6 +26,7 @@ struct ResortChunk;
 struct PressureFieldParams;
 struct ContactSolveParams;
 struct MaterialContacts;
+struct ParticleTriads;
 template <class T>
 class AlignedArray;
 
@@ -46,6 +47,8 @@ struct KernelTable {
   void (*listMaterialContacts)(const ContactBuffer&, const std::uint32_t* flags, const std::int32_t* group,
                                const float* depth, std::uint32_t features, MaterialContacts& out,
                                const std::int32_t* rigidOf);
+  void (*solveElasticWaves)(const ParticleTriads&, std::span<const std::uint32_t> waveEnds, const float* x,
+                            const float* y, float* vx, float* vy, float dt, float elasticStrength);
   void (*limitVelocity)(std::size_t begin, std::size_t end, float* vx, float* vy, float maxSpeed);
   void (*move)(std::size_t begin, std::size_t end, float* x, float* y, const float* vx, const float* vy, float dt);
   void (*limitVelocityAndMove)(std::size_t begin, std::size_t end, float* x, float* y, float* vx, float* vy,

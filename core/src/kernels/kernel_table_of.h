@@ -3,6 +3,7 @@
 
 #include "cell_keys.h"
 #include "contact_search.h"
+#include "elastic_kernels.h"
 #include "integrate_kernels.h"
 #include "kernel_table.h"
 #include "material_list_kernels.h"
@@ -22,6 +23,7 @@ constexpr KernelTable kernelTableOf(const char* name) {
                      &computePressureField<Lanes>,
                      &solvePressureAndDampingPairs<Lanes>,
                      &listMaterialContactsOf<Lanes>,
+                     &solveElasticWavesOf<Lanes>,
                      &limitVelocity<Lanes>,
                      &move<Lanes>,
                      &limitVelocityAndMove<Lanes>};

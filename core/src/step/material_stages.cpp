@@ -170,9 +170,18 @@ bool stageElastic(SystemState& s) {
     overlap.disjoint = springsAndElasticDisjoint(s.pairs, s.triads, p.size(), overlap.marks);
     overlap.checkedAt = s.linksAdded;
   }
+  LinkWaves& waves = s.elasticWaves;
+  if (waves.builtAt != s.linksAdded || waves.builtForCount != s.triads.size()) {
+    // Triads sorted by wave give the creation order's bits (link_waves.h) and let the
+    // kernel solve a vector of them at once.
+    const std::span<const std::uint32_t> corners[] = {s.triads.a.span(), s.triads.b.span(), s.triads.c.span()};
+    buildLinkWaves(corners, p.size(), waves);
+    permuteTriads(s.triads, waves.order.span());
+    waves.builtAt = s.linksAdded, waves.builtForCount = s.triads.size();
+  }
   const auto elastic = [&] {
-    solveElastic(s.triads, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(),
-                 s.substep.dt, s.def.elasticStrength);
+    s.kernels->solveElasticWaves(s.triads, waves.ends, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
+                                 p.velocityY.data(), s.substep.dt, s.def.elasticStrength);
   };
   if (!(withSprings && overlap.disjoint)) {
     elastic();

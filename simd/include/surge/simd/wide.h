@@ -54,6 +54,10 @@ struct ScalarLanes {
   /// Lane indices 0..width-1 (here: 0).
   static I laneIndex() { return 0; }
   static F gather(const float* base, I index) { return base[index]; }
+  /// base[index] = v where m; the indices of the lanes m selects must differ.
+  static void scatter(float* base, I index, F v, M m) {
+    if (m) base[index] = v;
+  }
   static I gather(const std::int32_t* base, I index) { return base[index]; }
   static F select(M m, F a, F b) { return m ? a : b; }
   static I select(M m, I a, I b) { return m ? a : b; }
@@ -135,6 +139,20 @@ struct WideLanes {
     index.store_aligned(idx);
     for (std::size_t k = 0; k < width; ++k) out[k] = base[idx[k]];
     return F::load_aligned(out);
+#endif
+  }
+  /// base[index] = v in the lanes m selects, whose indices must differ.
+  static void scatter(float* base, I index, F v, M m) {
+#if defined(__AVX512F__)
+    _mm512_mask_i32scatter_ps(base, static_cast<__mmask16>(m), index, v, 4);
+#else
+    alignas(kAlignment) std::int32_t idx[width];
+    alignas(kAlignment) float values[width];
+    index.store_aligned(idx);
+    v.store_aligned(values);
+    const std::uint32_t selected = bits(m);
+    for (std::size_t k = 0; k < width; ++k)
+      if ((selected >> k) & 1u) base[idx[k]] = values[k];
 #endif
   }
   static I gather(const std::int32_t* base, I index) {
