@@ -129,5 +129,54 @@ TEST(LinkWaves, TriadsSortedByWaveSolvedByEveryWidthGiveTheSerialSolvesBits) {
   }
 }
 
+// Spring pairs of a jittered lattice, some of them barrier pairs (which the spring solve
+// skips and the waves leave out): the waves hold pair indices, the pairs keep their order,
+// and every width gives the serial solve's bits.
+TEST(LinkWaves, SpringWavesSolvedByEveryWidthGiveTheSerialSolvesBits) {
+  constexpr int kSide = 40;
+  constexpr float kPitch = 0.075f;
+  std::vector<float> x, y, vx, vy;
+  std::vector<std::uint32_t> flags;
+  std::mt19937 rng(5);
+  std::normal_distribution<float> jitter(0.0f, 0.01f), speed(0.0f, 0.5f);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (int j = 0; j < kSide; ++j) {
+    for (int i = 0; i < kSide; ++i) {
+      x.push_back(i * kPitch + jitter(rng)), y.push_back(j * kPitch + jitter(rng));
+      vx.push_back(speed(rng)), vy.push_back(speed(rng));
+      flags.push_back(unit(rng) < 0.85f ? kSpringParticle : kBarrierParticle);
+    }
+  }
+  x[5] = x[6], y[5] = y[6];  // Coincident partners: no direction, no push.
+  ParticlePairs pairs;
+  ASSERT_TRUE(appendPairs(x.data(), y.data(), flags.data(), {0, kSide * kSide, 1.0f}, 0.1f, kPairFlags, pairs));
+  for (std::size_t k = 0; k < pairs.size(); k += 5) pairs.strength[k] = 3.0f;  // Some at the 0.5 cap.
+  std::size_t barrierOnly = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) barrierOnly += (pairs.flags[k] & kSpringParticle) == 0;
+  ASSERT_GT(barrierOnly, 10u);
+  const float dt = 1.0f / 180.0f;
+  std::vector<float> serialVx = vx, serialVy = vy;
+  solveSprings(pairs, x.data(), y.data(), serialVx.data(), serialVy.data(), dt, 0.25f);
+  ASSERT_FALSE(sameBits(serialVx, vx));
+
+  std::vector<std::uint32_t> selected, a, b;
+  for (std::uint32_t k = 0; k < pairs.size(); ++k) {
+    if ((pairs.flags[k] & kSpringParticle) == 0) continue;
+    selected.push_back(k), a.push_back(pairs.a[k]), b.push_back(pairs.b[k]);
+  }
+  const std::span<const std::uint32_t> ends[] = {a, b};
+  LinkWaves waves;
+  buildLinkWaves(ends, x.size(), waves);
+  for (std::uint32_t& k : waves.order) k = selected[k];
+  std::printf("[ MEASURED ] %zu spring pairs in %zu waves\n", selected.size(), waves.ends.size());
+  for (const KernelTable* table : availableKernels()) {
+    SCOPED_TRACE(table->name);
+    std::vector<float> wavesVx = vx, wavesVy = vy;
+    table->solveSpringWaves(pairs, waves.order.span(), waves.ends, x.data(), y.data(), wavesVx.data(), wavesVy.data(),
+                            dt, 0.25f);
+    EXPECT_TRUE(sameBits(wavesVx, serialVx) && sameBits(wavesVy, serialVy));
+  }
+}
+
 }  // namespace
 }  // namespace surge::detail

@@ -22,8 +22,9 @@ struct LinkWaves {
   std::vector<std::uint32_t> ends;   // End of each wave, in links sorted by wave.
   std::uint64_t builtAt = ~std::uint64_t{0};  // SystemState::linksAdded when built.
   std::size_t builtForCount = 0;     // The link count then (removals shrink it).
+  AlignedArray<std::uint32_t> order;  // order[j]: the link at j of the wave order.
   // Scratch of the build.
-  AlignedArray<std::uint32_t> waveOf, lastWave, order;
+  AlignedArray<std::uint32_t> waveOf, lastWave, selected, columnA, columnB;
 };
 
 /// Waves of the links whose k-th particle is columns[k][i]; fills waves.ends and

@@ -178,6 +178,7 @@ struct SystemState {
   std::uint64_t linksAdded = 0;
   LinkOverlap linkOverlap;
   LinkWaves elasticWaves;  // The triads' waves: the elastic stage sorts the triads by them.
+  LinkWaves springWaves;   // The spring pairs' waves; order holds pair indices (the pairs keep theirs).
 
   // Caches kept across substeps and steps; invalidateCaches says when each goes stale.
   SortCache sortCache;

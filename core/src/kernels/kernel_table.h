@@ -27,6 +27,7 @@ struct PressureFieldParams;
 struct ContactSolveParams;
 struct MaterialContacts;
 struct ParticleTriads;
+struct ParticlePairs;
 template <class T>
 class AlignedArray;
 
@@ -49,6 +50,9 @@ struct KernelTable {
                                const std::int32_t* rigidOf);
   void (*solveElasticWaves)(const ParticleTriads&, std::span<const std::uint32_t> waveEnds, const float* x,
                             const float* y, float* vx, float* vy, float dt, float elasticStrength);
+  void (*solveSpringWaves)(const ParticlePairs&, std::span<const std::uint32_t> order,
+                           std::span<const std::uint32_t> waveEnds, const float* x, const float* y, float* vx,
+                           float* vy, float dt, float springStrength);
   void (*limitVelocity)(std::size_t begin, std::size_t end, float* vx, float* vy, float maxSpeed);
   void (*move)(std::size_t begin, std::size_t end, float* x, float* y, const float* vx, const float* vy, float dt);
   void (*limitVelocityAndMove)(std::size_t begin, std::size_t end, float* x, float* y, float* vx, float* vy,

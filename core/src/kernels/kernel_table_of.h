@@ -9,6 +9,7 @@
 #include "material_list_kernels.h"
 #include "pressure_kernels.h"
 #include "resort_kernels.h"
+#include "spring_kernels.h"
 
 namespace surge::detail {
 
@@ -24,6 +25,7 @@ constexpr KernelTable kernelTableOf(const char* name) {
                      &solvePressureAndDampingPairs<Lanes>,
                      &listMaterialContactsOf<Lanes>,
                      &solveElasticWavesOf<Lanes>,
+                     &solveSpringWavesOf<Lanes>,
                      &limitVelocity<Lanes>,
                      &move<Lanes>,
                      &limitVelocityAndMove<Lanes>};

@@ -161,6 +161,32 @@ bool stageColorMixing(SystemState& s) {
 // are few next to the contacts. When no particle is in both a spring and an elastic triad,
 // the springs run beside the triads (their order against each other then changes no bit),
 // and the spring stage finds them done (StepProfile::springsBesideElastic counts it).
+namespace {
+
+// The spring pairs (not the barrier pairs) in waves, for the kernel (link_waves.h); the pairs
+// keep their creation order, which the barrier stage reads, so the waves hold pair indices.
+void solveSpringsByWaves(SystemState& s) {
+  const ParticlePairs& pairs = s.pairs;
+  LinkWaves& waves = s.springWaves;
+  if (waves.builtAt != s.linksAdded || waves.builtForCount != pairs.size()) {
+    waves.selected.clear(), waves.columnA.clear(), waves.columnB.clear();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if ((pairs.flags[k] & kSpringParticle) == 0) continue;
+      waves.selected.push_back(static_cast<std::uint32_t>(k));
+      waves.columnA.push_back(pairs.a[k]), waves.columnB.push_back(pairs.b[k]);
+    }
+    const std::span<const std::uint32_t> ends[] = {waves.columnA.span(), waves.columnB.span()};
+    buildLinkWaves(ends, s.particles.size(), waves);
+    for (std::uint32_t& k : waves.order) k = waves.selected[k];
+    waves.builtAt = s.linksAdded, waves.builtForCount = pairs.size();
+  }
+  ParticleStore& p = s.particles;
+  s.kernels->solveSpringWaves(pairs, waves.order.span(), waves.ends, p.positionX.data(), p.positionY.data(),
+                              p.velocityX.data(), p.velocityY.data(), s.substep.dt, s.def.springStrength);
+}
+
+}  // namespace
+
 bool stageElastic(SystemState& s) {
   if (s.triads.size() == 0) return false;
   ParticleStore& p = s.particles;
@@ -193,8 +219,7 @@ bool stageElastic(SystemState& s) {
     if (task == 0) {
       elastic();
     } else {
-      solveSprings(s.pairs, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(),
-                   s.substep.dt, s.def.springStrength);
+      solveSpringsByWaves(s);
     }
   });
   return true;
@@ -203,9 +228,7 @@ bool stageElastic(SystemState& s) {
 bool stageSpring(SystemState& s) {
   if (s.pairs.size() == 0) return false;
   if (s.linkOverlap.springsSolvedAt == s.substepCount) return true;  // Beside the elastic triads.
-  ParticleStore& p = s.particles;
-  solveSprings(s.pairs, p.positionX.data(), p.positionY.data(), p.velocityX.data(), p.velocityY.data(), s.substep.dt,
-               s.def.springStrength);
+  solveSpringsByWaves(s);
   return true;
 }
 
