@@ -467,17 +467,28 @@ TEST(MaterialForces, EveryKernelWidthListsWhatTheGatesPass) {
       if (otherGroup && (rigidOf[a] >= 0 || rigidOf[b] >= 0)) expected.rigid.push_back(k);
     }
     const auto asVector = [](const AlignedArray<std::uint32_t>& l) { return std::vector<std::uint32_t>(l.begin(), l.end()); };
+    // Groups packed into the words, or read whole (a scene with very many group slots).
+    std::vector<std::uint32_t> packed(kCount), unpacked(kCount);
+    packMaterialWords(0, kCount, cloud.flags.data(), cloud.group.data(), cloud.depth.data(), features, rigidOf.data(),
+                      packed.data());
+    packMaterialWords(0, kCount, cloud.flags.data(), nullptr, cloud.depth.data(), features, rigidOf.data(),
+                      unpacked.data());
+    const std::uint32_t which = materialLists(features, true, true);
     for (const KernelTable* table : availableKernels()) {
-      SCOPED_TRACE(std::string(table->name) + ", " + std::to_string(c.size()) + " slots");
-      MaterialContacts lists;
-      // Twice: a second fill of the same lists (as every substep does) must not keep the first.
-      for (int pass = 0; pass < 2; ++pass)
-        table->listMaterialContacts(c, cloud.flags.data(), cloud.group.data(), cloud.depth.data(), features, lists,
-                                    rigidOf.data());
-      for (const auto member : {&MaterialContacts::viscous, &MaterialContacts::powder, &MaterialContacts::repulsive,
-                                &MaterialContacts::tensile, &MaterialContacts::ejection, &MaterialContacts::rigid}) {
-        ASSERT_GT((expected.*member).size(), 20u);
-        EXPECT_EQ(asVector(lists.*member), asVector(expected.*member));
+      for (const bool whole : {false, true}) {
+        SCOPED_TRACE(std::string(table->name) + ", " + std::to_string(c.size()) + " slots, groups " +
+                     (whole ? "whole" : "packed"));
+        MaterialContacts lists;
+        // Twice: a second fill of the same lists (as every substep does) must not keep the first.
+        for (int pass = 0; pass < 2; ++pass) {
+          table->listMaterialContacts(c, whole ? unpacked.data() : packed.data(), whole ? cloud.group.data() : nullptr,
+                                      which, lists);
+        }
+        for (const auto member : {&MaterialContacts::viscous, &MaterialContacts::powder, &MaterialContacts::repulsive,
+                                  &MaterialContacts::tensile, &MaterialContacts::ejection, &MaterialContacts::rigid}) {
+          ASSERT_GT((expected.*member).size(), 20u);
+          EXPECT_EQ(asVector(lists.*member), asVector(expected.*member));
+        }
       }
     }
   }

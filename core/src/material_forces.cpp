@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <utility>
+#include <vector>
 
 #include "kernels/material_list_kernels.h"
 #include "material_gates.h"
@@ -43,10 +44,36 @@ void exchange(const ContactBuffer& contacts, std::size_t c, std::uint32_t a, std
 
 }  // namespace
 
+std::uint32_t materialLists(std::uint32_t features, bool solids, bool rigids) {
+  return ((features & kViscousParticle) ? kWordViscous : 0u) | ((features & kPowderParticle) ? kWordPowder : 0u) |
+         ((features & kRepulsiveParticle) ? kWordRepulsive : 0u) | ((features & kTensileParticle) ? kWordTensile : 0u) |
+         (solids ? kWordDeep : 0u) | (rigids ? kWordRigid : 0u);
+}
+
+void packMaterialWords(std::size_t begin, std::size_t end, const std::uint32_t* flags, const std::int32_t* group,
+                       const float* depth, std::uint32_t features, const std::int32_t* rigidOf, std::uint32_t* words) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t f = flags[i] & features;
+    std::uint32_t word = ((f & kViscousParticle) ? kWordViscous : 0u) | ((f & kPowderParticle) ? kWordPowder : 0u) |
+                         ((f & kRepulsiveParticle) ? kWordRepulsive : 0u) | ((f & kTensileParticle) ? kWordTensile : 0u);
+    if (depth != nullptr && depth[i] > 0.0f) word |= kWordDeep;
+    if (rigidOf != nullptr && rigidOf[i] >= 0) word |= kWordRigid;
+    if (group != nullptr) word |= static_cast<std::uint32_t>(group[i] + 1) << kWordGroupShift;  // kNoGroup (-1) is 0.
+    words[i] = word;
+  }
+}
+
 void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* flags, const std::int32_t* group,
                           const float* depth, std::uint32_t features, MaterialContacts& out,
                           const std::int32_t* rigidOf) {
-  listMaterialContactsOf<simd::ScalarLanes>(contacts, flags, group, depth, features, out, rigidOf);
+  std::size_t count = 0;  // The particles the contacts name.
+  for (std::size_t k = 0; k < contacts.size(); ++k) count = std::max<std::size_t>(count, contacts.b[k] + 1);
+  const bool solids = group != nullptr && depth != nullptr, rigids = group != nullptr && rigidOf != nullptr;
+  const bool groups = solids || rigids || (features & kRepulsiveParticle) != 0;
+  std::vector<std::uint32_t> words(count);
+  packMaterialWords(0, count, flags, groups ? group : nullptr, solids ? depth : nullptr, features,
+                    rigids ? rigidOf : nullptr, words.data());
+  listMaterialContactsOf<simd::ScalarLanes>(contacts, words.data(), nullptr, materialLists(features, solids, rigids), out);
 }
 
 void solveViscous(const ContactBuffer& contacts, const std::uint32_t* flags, float* vx, float* vy,

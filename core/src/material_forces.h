@@ -41,6 +41,16 @@ void listMaterialContacts(const ContactBuffer& contacts, const std::uint32_t* fl
                           const float* depth, std::uint32_t features, MaterialContacts& out,
                           const std::int32_t* rigidOf = nullptr);
 
+/// The particles' material words (material_gates.h) for particles [begin, end): the flags
+/// of `features`, kWordDeep where depth (if given) is positive, kWordRigid where rigidOf (if
+/// given) is not negative, the group field from group (if given; slots below
+/// kPackedGroupLimit). materialLists: the lists a scene fills (kWord* bits). The stage packs
+/// the words once per substep and lists every tile from them (the kernel table's
+/// listMaterialContacts).
+void packMaterialWords(std::size_t begin, std::size_t end, const std::uint32_t* flags, const std::int32_t* group,
+                       const float* depth, std::uint32_t features, const std::int32_t* rigidOf, std::uint32_t* words);
+std::uint32_t materialLists(std::uint32_t features, bool solids, bool rigids);
+
 struct MaterialParams {
   float viscousStrength = 0.0f;    // def.viscousStrength (dimensionless per substep)
   float powderImpulse = 0.0f;      // powderStrength * v_c  (v_c = D / dt)

@@ -23,4 +23,15 @@ constexpr bool tensileGate(std::uint32_t either) { return (either & kTensilePart
 /// Zero depth on both sides pushes nothing, so those contacts are left out.
 constexpr bool ejectionGate(bool otherGroup, float depthSum) { return otherGroup && depthSum > 0.0f; }
 
+/// listMaterialContacts reads one word per particle, so a contact costs two gathers, not
+/// eight: the material flags the scene uses, whether the particle lies inside its solid group
+/// (depth > 0; depths are never negative, so depth[a] + depth[b] > 0 exactly when one is)
+/// and whether it is in a rigid group, then its group slot + 1 (0: no group) from bit 6.
+/// The words of a list's particles carry the bit that names the list too.
+inline constexpr std::uint32_t kWordViscous = 1u << 0, kWordPowder = 1u << 1, kWordRepulsive = 1u << 2;
+inline constexpr std::uint32_t kWordTensile = 1u << 3, kWordDeep = 1u << 4, kWordRigid = 1u << 5;
+inline constexpr int kWordGroupShift = 6;
+/// Group slots below this pack into a word; a scene with more is listed with the groups read whole.
+inline constexpr std::uint32_t kPackedGroupLimit = (1u << (32 - kWordGroupShift)) - 1u;
+
 }  // namespace surge::detail

@@ -194,6 +194,7 @@ struct SystemState {
   std::vector<Tile> tiles;
   std::vector<ContactBuffer> tileContacts;      // One per tile, batched solve layout.
   std::vector<MaterialContacts> tileMaterials;  // One per tile.
+  AlignedArray<std::uint32_t> materialWords;    // Per particle, what the material lists read (material_gates.h).
   WorkerScratch workers;
   AlignedArray<float> velocityPairs;  // (vx, vy) per particle during the contact solve.
   AlignedArray<float> pressure;

@@ -45,9 +45,8 @@ struct KernelTable {
                                float* vy, const PressureFieldParams&);
   void (*solvePressureAndDampingPairs)(const ContactBuffer&, const float* pressure, float* velocityPairs,
                                        const ContactSolveParams&, bool wallShares, AlignedArray<float>& scratch);
-  void (*listMaterialContacts)(const ContactBuffer&, const std::uint32_t* flags, const std::int32_t* group,
-                               const float* depth, std::uint32_t features, MaterialContacts& out,
-                               const std::int32_t* rigidOf);
+  void (*listMaterialContacts)(const ContactBuffer&, const std::uint32_t* words, const std::int32_t* wholeGroups,
+                               std::uint32_t lists, MaterialContacts& out);
   void (*solveElasticWaves)(const ParticleTriads&, std::span<const std::uint32_t> waveEnds, const float* x,
                             const float* y, float* vx, float* vy, float dt, float elasticStrength);
   void (*solveSpringWaves)(const ParticlePairs&, std::span<const std::uint32_t> order,

@@ -6,6 +6,7 @@
 #include "barrier.h"
 #include "color_mixing.h"
 #include "material_forces.h"
+#include "material_gates.h"
 #include "pairs_triads.h"
 #include "reactive.h"
 #include "rigid_damping.h"
@@ -73,9 +74,20 @@ bool stageMaterialContacts(SystemState& s) {
     markRigidParticles(s);
     rigidOf = s.rigidDamping.rigidOf.data();
   }
+  const bool rigids = rigidOf != nullptr;
+  const bool groups = solids || rigids || (s.features & kRepulsiveParticle) != 0;
+  // Group slots pack into the words below kPackedGroupLimit; past it the kernel reads them whole.
+  const bool packedGroups = s.groups.size() < kPackedGroupLimit;
+  s.materialWords.resize(p.size());
+  std::uint32_t* words = s.materialWords.data();
+  forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
+    packMaterialWords(begin, end, p.flags.data(), groups && packedGroups ? p.group.data() : nullptr,
+                      solids ? p.depth.data() : nullptr, s.features, rigidOf, words);
+  });
+  const std::int32_t* wholeGroups = groups && !packedGroups ? p.group.data() : nullptr;
+  const std::uint32_t lists = materialLists(s.features, solids, rigids);
   parallel::forEachTask(s.tiles.size(), [&](std::size_t t) {
-    s.kernels->listMaterialContacts(s.tileContacts[t], p.flags.data(), p.group.data(),
-                                    solids ? p.depth.data() : nullptr, s.features, s.tileMaterials[t], rigidOf);
+    s.kernels->listMaterialContacts(s.tileContacts[t], words, wholeGroups, lists, s.tileMaterials[t]);
   });
   return true;
 }
