@@ -1,7 +1,8 @@
 #pragma once
 // Particle pairs (springs) and triads (elastic triangles): made once at group creation,
-// kept across steps in creation order, rewritten after every reorder and compaction, and
-// solved serially (Gauss-Seidel, like LiquidFun) on predicted positions p + dt v.
+// kept across steps, rewritten after every reorder and compaction, and solved with the
+// bits of a serial sweep in creation order (Gauss-Seidel, like LiquidFun) on predicted
+// positions p + dt v: here serially; the stages run the same sweep by waves (link_waves.h).
 //
 //   creation          appendSpringPairs / appendElasticTriads  (group range, positions)
 //   reorder/compact   remapPairs / remapTriads                 (newIndexOfOld)
@@ -30,7 +31,7 @@ struct ParticlePairs {  // SoA, in creation order
   void clear();
 };
 
-struct ParticleTriads {  // SoA, in creation order
+struct ParticleTriads {  // SoA, in creation order, or sorted by wave once the elastic stage ran
   AlignedArray<std::uint32_t> a, b, c;  // counter-clockwise at creation
   AlignedArray<std::uint32_t> flags;    // flags[a] | flags[b] | flags[c] at creation
   AlignedArray<float> strength;         // triad strength (group strength)

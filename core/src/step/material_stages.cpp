@@ -169,10 +169,6 @@ bool stageColorMixing(SystemState& s) {
   return true;
 }
 
-// Pairs and triads are solved serially in creation order (LiquidFun's Gauss-Seidel); they
-// are few next to the contacts. When no particle is in both a spring and an elastic triad,
-// the springs run beside the triads (their order against each other then changes no bit),
-// and the spring stage finds them done (StepProfile::springsBesideElastic counts it).
 namespace {
 
 // The spring pairs (not the barrier pairs) in waves, for the kernel (link_waves.h); the pairs
@@ -199,6 +195,10 @@ void solveSpringsByWaves(SystemState& s) {
 
 }  // namespace
 
+// Pairs and triads are solved with the bits of a serial sweep in creation order (LiquidFun's
+// Gauss-Seidel), wave by wave (link_waves.h). When no particle is in both a spring and an
+// elastic triad, the springs run beside the triads (their order against each other then
+// changes no bit), and the spring stage finds them done (StepProfile::springsBesideElastic).
 bool stageElastic(SystemState& s) {
   if (s.triads.size() == 0) return false;
   ParticleStore& p = s.particles;
