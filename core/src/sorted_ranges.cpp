@@ -9,16 +9,32 @@ namespace surge::detail {
 
 namespace {
 
+// The first of keys[from, count) for which `before` is false (keys sorted, `before` true on a
+// prefix): doubling steps from `from`, then a binary search of the last step. A box's row
+// ranges lie a row of particles apart and span a few columns, so each search starts where
+// the last ended and costs the log of that distance, not of the whole array.
+template <class Key, class Before>
+const Key* gallop(const Key* keys, std::size_t from, std::size_t count, Before before) {
+  std::size_t step = 1, low = from;
+  while (low + step < count && before(keys[low + step])) low += step, step *= 2;
+  if (low < count && before(keys[low])) {
+    return std::partition_point(keys + low + 1, keys + std::min(count, low + step), before);
+  }
+  return keys + low;
+}
+
 template <class Key>
 void appendRowRanges(const Key* keys, std::size_t count, const CellGrid& grid, std::int64_t rowLo,
                      std::int64_t rowHi, std::int64_t columnLo, std::int64_t columnHi, std::vector<IndexRange>& out) {
+  std::size_t from = 0;
   for (std::int64_t row = rowLo; row <= rowHi; ++row) {
     const auto base = static_cast<std::uint64_t>(row - grid.minRow) * grid.rowStride;
     const auto first = static_cast<Key>(base + static_cast<std::uint64_t>(columnLo - grid.minColumn + 1));
     const auto last = static_cast<Key>(base + static_cast<std::uint64_t>(columnHi - grid.minColumn + 1));
-    const Key* begin = std::lower_bound(keys, keys + count, first);
-    const Key* end = std::upper_bound(begin, keys + count, last);
+    const Key* begin = gallop(keys, from, count, [first](Key k) { return k < first; });
+    const Key* end = gallop(keys, static_cast<std::size_t>(begin - keys), count, [last](Key k) { return k <= last; });
     if (begin != end) out.push_back({static_cast<std::uint32_t>(begin - keys), static_cast<std::uint32_t>(end - keys)});
+    from = static_cast<std::size_t>(end - keys);
   }
 }
 
