@@ -3,7 +3,6 @@
 #include <box2d/b2_body.h>
 #include <box2d/b2_fixture.h>
 #include <box2d/b2_world.h>
-#include <box2d/b2_world_callbacks.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,23 +27,32 @@ double parameterOr(const scenes::LoadedScene& scene, const char* name, double fa
   return found == scene.parameters.end() ? fallback : found->second;
 }
 
-// Deepest inside any body's circle or polygon fixture (m, >= 0) of the point p.
-class PenetrationQuery : public b2QueryCallback {
- public:
-  explicit PenetrationQuery(b2Vec2 p) : p_(p) {}
-  bool ReportFixture(b2Fixture* fixture) override {
-    const b2Shape::Type type = fixture->GetType();
-    if (fixture->IsSensor() || (type != b2Shape::e_circle && type != b2Shape::e_polygon)) return true;
-    const box2d::ShapeDistance d = box2d::distanceToShape(*fixture->GetShape(), fixture->GetBody()->GetTransform(), 0, p_);
-    depth_ = std::max(depth_, double(-d.distance));
-    return true;
+// Deepest any particle lies inside a body's circle or polygon fixture (m, >= 0): fixture by
+// fixture, over the particles strictly inside its box (outside the box a particle is outside
+// the shape), the fixtures the world's broad-phase holds (enabled bodies, no sensors).
+double deepestBodyPenetration(const scenes::LoadedScene& scene) {
+  const ParticleSystem& p = *scene.particles;
+  const auto x = p.positionX(), y = p.positionY();
+  double deepest = 0.0;
+  for (const b2Body* body = scene.world->GetBodyList(); body != nullptr; body = body->GetNext()) {
+    if (!body->IsEnabled()) continue;
+    for (const b2Fixture* fixture = body->GetFixtureList(); fixture != nullptr; fixture = fixture->GetNext()) {
+      const b2Shape::Type type = fixture->GetType();
+      if (fixture->IsSensor() || (type != b2Shape::e_circle && type != b2Shape::e_polygon)) continue;
+      b2AABB box;
+      fixture->GetShape()->ComputeAABB(&box, body->GetTransform(), 0);
+      if (!box.IsValid()) continue;  // A body blown to non-finite numbers.
+      p.queryAabb(Aabb{{box.lowerBound.x, box.lowerBound.y}, {box.upperBound.x, box.upperBound.y}},
+                  [&](std::uint32_t i) {
+                    const box2d::ShapeDistance d =
+                        box2d::distanceToShape(*fixture->GetShape(), body->GetTransform(), 0, b2Vec2(x[i], y[i]));
+                    deepest = std::max(deepest, double(-d.distance));
+                    return true;
+                  });
+    }
   }
-  double depth() const { return depth_; }
-
- private:
-  b2Vec2 p_;
-  double depth_ = 0.0;
-};
+  return deepest;
+}
 
 }  // namespace
 
@@ -79,14 +87,8 @@ SceneHealth measureHealth(const scenes::LoadedScene& scene) {
     const double speedSquared = double(vx) * vx + double(vy) * vy;
     h.maxSpeed = std::max(h.maxSpeed, std::sqrt(speedSquared));
     if (movable(p.flags()[i])) h.kineticEnergy += 0.5 * mass * speedSquared;
-    if (scene.world->GetBodyCount() > 0) {
-      PenetrationQuery query({x, y});
-      b2AABB box;
-      box.lowerBound = {x, y}, box.upperBound = {x, y};
-      scene.world->QueryAABB(&query, box);
-      h.maxBodyPenetration = std::max(h.maxBodyPenetration, query.depth());
-    }
   }
+  if (scene.world->GetBodyCount() > 0) h.maxBodyPenetration = deepestBodyPenetration(scene);
   return h;
 }
 
