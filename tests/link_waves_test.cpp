@@ -111,7 +111,9 @@ TEST(LinkWaves, TriadsSortedByWaveSolvedByEveryWidthGiveTheSerialSolvesBits) {
   const std::span<const std::uint32_t> corners[] = {sorted.a.span(), sorted.b.span(), sorted.c.span()};
   LinkWaves waves;
   buildLinkWaves(corners, x.size(), waves);
-  permuteTriads(sorted, waves.order.span());
+  AlignedArray<std::uint32_t> indexScratch;
+  AlignedArray<float> valueScratch;
+  permuteTriads(sorted, waves.order.span(), indexScratch, valueScratch);
   std::printf("[ MEASURED ] %zu triads in %zu waves\n", sorted.size(), waves.ends.size());
   for (const KernelTable* table : availableKernels()) {
     SCOPED_TRACE(table->name);

@@ -25,9 +25,13 @@ struct LinkWaves {
   AlignedArray<std::uint32_t> order;  // order[j]: the link at j of the wave order.
   // Scratch of the build.
   AlignedArray<std::uint32_t> waveOf, lastWave, selected, columnA, columnB;
+  AlignedArray<float> values;  // Of permuteTriads.
 };
 
-/// Waves of the links whose k-th particle is columns[k][i]; fills waves.ends and
+/// Waves of the links whose k-th particle is columns[k][i] (a link's particles differ, as a
+/// triangle's corners and a pair's ends do: a kernel gathers them all before it writes any,
+/// where a serial sweep over a link naming one particle twice would read its own write);
+/// fills waves.ends and
 /// waves.order, the stable sort of the links by wave (order[j] = the link now at j).
 /// particleCount bounds every index.
 void buildLinkWaves(std::span<const std::span<const std::uint32_t>> columns, std::size_t particleCount,

@@ -332,14 +332,17 @@ void solveElastic(const ParticleTriads& triads, const float* x, const float* y, 
   }
 }
 
-void permuteTriads(ParticleTriads& triads, std::span<const std::uint32_t> order) {
-  const auto permute = [&](auto& array) {
-    auto moved = array;  // Only when the triads change, not every step.
-    for (std::size_t j = 0; j < order.size(); ++j) array[j] = moved[order[j]];
+void permuteTriads(ParticleTriads& triads, std::span<const std::uint32_t> order,
+                   AlignedArray<std::uint32_t>& indexScratch, AlignedArray<float>& valueScratch) {
+  const auto permute = [&](auto& array, auto& scratch) {
+    scratch.resize(order.size());
+    for (std::size_t j = 0; j < order.size(); ++j) scratch[j] = array[order[j]];
+    array.swap(scratch);
   };
-  permute(triads.a), permute(triads.b), permute(triads.c), permute(triads.flags), permute(triads.strength);
-  permute(triads.restAX), permute(triads.restAY), permute(triads.restBX), permute(triads.restBY);
-  permute(triads.restCX), permute(triads.restCY);
+  permute(triads.a, indexScratch), permute(triads.b, indexScratch), permute(triads.c, indexScratch);
+  permute(triads.flags, indexScratch), permute(triads.strength, valueScratch);
+  permute(triads.restAX, valueScratch), permute(triads.restAY, valueScratch), permute(triads.restBX, valueScratch);
+  permute(triads.restBY, valueScratch), permute(triads.restCX, valueScratch), permute(triads.restCY, valueScratch);
 }
 
 bool springsAndElasticDisjoint(const ParticlePairs& pairs, const ParticleTriads& triads, std::size_t particleCount,

@@ -109,8 +109,10 @@ void solveSprings(const ParticlePairs& pairs, const float* x, const float* y, fl
 void solveElastic(const ParticleTriads& triads, const float* x, const float* y, float* vx, float* vy, float dt,
                   float elasticStrength);
 
-/// Puts the triads in `order` (order[j] = the triad moved to j, a permutation).
-void permuteTriads(ParticleTriads& triads, std::span<const std::uint32_t> order);
+/// Puts the triads in `order` (order[j] = the triad moved to j, a permutation); the scratch
+/// arrays swap in and out of the triads' arrays (buffers are kept, not reallocated).
+void permuteTriads(ParticleTriads& triads, std::span<const std::uint32_t> order,
+                   AlignedArray<std::uint32_t>& indexScratch, AlignedArray<float>& valueScratch);
 
 /// Whether no particle is in both a pair with kSpringParticle and a triad with
 /// kElasticParticle (the pairs and triads solveSprings and solveElastic move), so the two

@@ -370,7 +370,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   const detail::GroupRange range{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(points.size()),
                                  def.strength};
   const float diameter = 2.0f * s.def.radius;
-  ++s.linksAdded;
+  const std::size_t linksBefore = s.pairs.size() + s.triads.size();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     s.pairs.a.push_back(range.first + pairs.a[k]), s.pairs.b.push_back(range.first + pairs.b[k]);
     s.pairs.flags.push_back(pairs.flags[k]), s.pairs.strength.push_back(pairs.strength[k]);
@@ -379,6 +379,7 @@ GroupHandle ParticleSystem::createGroup(const ParticleGroupDef& def) {
   if (def.flags & kElasticParticle)
     detail::appendElasticTriads(s.particles.positionX.data(), s.particles.positionY.data(),
                                 s.particles.flags.data(), range, detail::kMaxTriadDiameters * diameter, s.triads);
+  if (s.pairs.size() + s.triads.size() != linksBefore) ++s.linksAdded;  // A group of water adds none.
   return {slot, s.groupHandles.generation(slot)};
 }
 

@@ -27,12 +27,14 @@ double parameterOr(const scenes::LoadedScene& scene, const char* name, double fa
   return found == scene.parameters.end() ? fallback : found->second;
 }
 
-// Deepest any particle lies inside a body's circle or polygon fixture (m, >= 0): fixture by
-// fixture, over the particles strictly inside its box (outside the box a particle is outside
-// the shape), the fixtures the world's broad-phase holds (enabled bodies, no sensors).
+// Deepest any particle with a finite state lies inside a body's circle or polygon fixture
+// (m, >= 0): fixture by fixture, over the particles strictly inside its box (outside the box a
+// particle is outside the shape; the box is grown by a slop so that rounding cannot leave out
+// a particle barely inside), the fixtures the world's broad-phase holds (enabled bodies, no
+// sensors).
 double deepestBodyPenetration(const scenes::LoadedScene& scene) {
   const ParticleSystem& p = *scene.particles;
-  const auto x = p.positionX(), y = p.positionY();
+  const auto x = p.positionX(), y = p.positionY(), vx = p.velocityX(), vy = p.velocityY();
   double deepest = 0.0;
   for (const b2Body* body = scene.world->GetBodyList(); body != nullptr; body = body->GetNext()) {
     if (!body->IsEnabled()) continue;
@@ -42,8 +44,10 @@ double deepestBodyPenetration(const scenes::LoadedScene& scene) {
       b2AABB box;
       fixture->GetShape()->ComputeAABB(&box, body->GetTransform(), 0);
       if (!box.IsValid()) continue;  // A body blown to non-finite numbers.
-      p.queryAabb(Aabb{{box.lowerBound.x, box.lowerBound.y}, {box.upperBound.x, box.upperBound.y}},
+      const float slop = b2_linearSlop;
+      p.queryAabb(Aabb{{box.lowerBound.x - slop, box.lowerBound.y - slop}, {box.upperBound.x + slop, box.upperBound.y + slop}},
                   [&](std::uint32_t i) {
+                    if (!std::isfinite(vx[i]) || !std::isfinite(vy[i])) return true;  // Counted as NaN instead.
                     const box2d::ShapeDistance d =
                         box2d::distanceToShape(*fixture->GetShape(), body->GetTransform(), 0, b2Vec2(x[i], y[i]));
                     deepest = std::max(deepest, double(-d.distance));

@@ -38,12 +38,13 @@ void solveElasticWavesOf(const ParticleTriads& triads, std::span<const std::uint
   for (const std::uint32_t end : waveEnds) {
     for (std::size_t i = begin; i < end; i += W) {
       // Lanes past the wave's end (or the arrays', whose padding holds anything) take no part
-      // and gather from particle 0.
+      // and gather the first lane's particles: this wave's, so the springs, which may run
+      // beside on another task, never see them read.
       const M inWave = Lanes::lessThan(lane, Lanes::splatInt(static_cast<std::int32_t>(end - i)));
       const M active = inWave & !Lanes::noBitsSet(Lanes::loadUnaligned(flags + i) & elasticBit, -1);
-      const I a = Lanes::select(inWave, Lanes::loadUnaligned(ia + i), Lanes::splatInt(0));
-      const I b = Lanes::select(inWave, Lanes::loadUnaligned(ib + i), Lanes::splatInt(0));
-      const I c = Lanes::select(inWave, Lanes::loadUnaligned(ic + i), Lanes::splatInt(0));
+      const I a = Lanes::select(inWave, Lanes::loadUnaligned(ia + i), Lanes::splatInt(ia[i]));
+      const I b = Lanes::select(inWave, Lanes::loadUnaligned(ib + i), Lanes::splatInt(ib[i]));
+      const I c = Lanes::select(inWave, Lanes::loadUnaligned(ic + i), Lanes::splatInt(ic[i]));
       const F vax = Lanes::gather(vx, a), vay = Lanes::gather(vy, a);
       const F vbx = Lanes::gather(vx, b), vby = Lanes::gather(vy, b);
       const F vcx = Lanes::gather(vx, c), vcy = Lanes::gather(vy, c);

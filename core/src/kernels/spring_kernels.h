@@ -32,9 +32,11 @@ void solveSpringWavesOf(const ParticlePairs& pairs, std::span<const std::uint32_
   std::size_t begin = 0;
   for (const std::uint32_t end : waveEnds) {
     for (std::size_t i = begin; i < end; i += W) {
-      // Lanes past the wave's end take no part and gather from pair 0.
+      // Lanes past the wave's end take no part and gather the first lane's pair: a spring of
+      // this wave, so the elastic triads, which may run beside on another task, never see
+      // its particles read.
       const M inWave = Lanes::lessThan(lane, Lanes::splatInt(static_cast<std::int32_t>(end - i)));
-      const I k = Lanes::select(inWave, Lanes::loadUnaligned(pairIndex + i), Lanes::splatInt(0));
+      const I k = Lanes::select(inWave, Lanes::loadUnaligned(pairIndex + i), Lanes::splatInt(pairIndex[i]));
       const I a = Lanes::gather(ia, k), b = Lanes::gather(ib, k);
       const F vax = Lanes::gather(vx, a), vay = Lanes::gather(vy, a);
       const F vbx = Lanes::gather(vx, b), vby = Lanes::gather(vy, b);

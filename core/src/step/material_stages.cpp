@@ -214,7 +214,7 @@ bool stageElastic(SystemState& s) {
     // kernel solve a vector of them at once.
     const std::span<const std::uint32_t> corners[] = {s.triads.a.span(), s.triads.b.span(), s.triads.c.span()};
     buildLinkWaves(corners, p.size(), waves);
-    permuteTriads(s.triads, waves.order.span());
+    permuteTriads(s.triads, waves.order.span(), waves.columnA, waves.values);
     waves.builtAt = s.linksAdded, waves.builtForCount = s.triads.size();
   }
   const auto elastic = [&] {
