@@ -336,6 +336,41 @@ TEST(Kernels, PressureFieldScalarMatchesSimd) {
   }
 }
 
+// With LiquidFun's exceptions: no weight pressure for powder and tensile particles, static
+// pressure added where flagged (both on some particles), against the rule by hand.
+TEST(Kernels, PressureFieldFlagExceptionsScalarMatchesSimdAndTheRule) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> pick(0, 3);
+  for (const auto& [begin, end] : ranges()) {
+    const std::size_t size = end + 7;
+    const std::vector<float> weight = randomFloats(rng, size, 0.0f, 6.0f);
+    const std::vector<float> extra = randomFloats(rng, size, 0.0f, 50.0f);
+    std::vector<std::uint32_t> flags(size);
+    for (std::uint32_t& f : flags) {
+      const int k = pick(rng);
+      f = k == 0 ? 0u : k == 1 ? kPowderParticle : k == 2 ? kStaticPressureParticle : kTensileParticle | kStaticPressureParticle;
+    }
+    std::vector<float> vx = randomFloats(rng, size, -5.0f, 5.0f), vy = vx;
+    PressureFieldParams p;
+    p.pressurePerWeight = 0.05f * 3240.0f;
+    p.maxPressure = 0.25f * 3240.0f;
+    p.flags = flags.data();
+    p.noPressureFlags = kPowderParticle | kTensileParticle;
+    p.staticPressureFlag = kStaticPressureParticle;
+    p.staticPressure = extra.data();
+    std::vector<float> pS(size, 123.0f), pW(size, 123.0f), vxS = vx, vyS = vy, vxW = vx, vyW = vy;
+    computePressureField<ScalarLanes>(begin, end, weight.data(), pS.data(), vxS.data(), vyS.data(), p);
+    computePressureField<WideLanes>(begin, end, weight.data(), pW.data(), vxW.data(), vyW.data(), p);
+    EXPECT_TRUE(sameBits(pS, pW)) << "[" << begin << ", " << end << ") pressure at " << firstDifference(pS, pW);
+    for (std::size_t i = begin; i < end; ++i) {
+      float h = std::min(p.pressurePerWeight * std::max(weight[i] - 1.0f, 0.0f), p.maxPressure);
+      if (flags[i] & p.noPressureFlags) h = 0.0f;
+      if (flags[i] & kStaticPressureParticle) h += extra[i];
+      ASSERT_EQ(pS[i], h) << i;
+    }
+  }
+}
+
 TEST(Kernels, PressureAndDampingScalarMatchesSimdOnRandomContacts) {
   std::mt19937 rng(2);
   // Contact counts around the batch size (the last row partly padding) and larger odd ones.

@@ -21,9 +21,16 @@ struct PressureFieldParams {
   float pressurePerWeight = 0.0f;  // pressureStrength * p_c.
   float maxPressure = 0.0f;        // 0.25 * p_c.
   float minWeight = 1.0f;
+  // LiquidFun's exceptions, when the scene has them: pressure 0 for particles with a flag of
+  // noPressureFlags, and staticPressure[i] added for those with staticPressureFlag.
+  const std::uint32_t* flags = nullptr;
+  std::uint32_t noPressureFlags = 0;
+  std::uint32_t staticPressureFlag = 0;
+  const float* staticPressure = nullptr;
 };
 
-/// Particles [begin, end): v += gravity dt; pressure[i] from weight[i].
+/// Particles [begin, end): v += gravity dt; pressure[i] from weight[i] (and the flags'
+/// exceptions when p.flags is set).
 template <class Lanes>
 void computePressureField(std::size_t begin, std::size_t end, const float* weight, float* pressure, float* vx,
                           float* vy, const PressureFieldParams& p);

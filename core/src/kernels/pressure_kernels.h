@@ -18,17 +18,31 @@ void computePressureField(std::size_t begin, std::size_t end, const float* weigh
   const F gx = Lanes::splat(p.gravityVelocityX), gy = Lanes::splat(p.gravityVelocityY);
   const F perWeight = Lanes::splat(p.pressurePerWeight), maxPressure = Lanes::splat(p.maxPressure);
   const F minWeight = Lanes::splat(p.minWeight), zero = Lanes::splat(0.0f);
+  const auto* flags = reinterpret_cast<const std::int32_t*>(p.flags);
+  const auto noPressure = static_cast<std::int32_t>(p.noPressureFlags);
+  const auto withStatic = static_cast<std::int32_t>(p.staticPressureFlag);
   std::size_t i = begin;
   for (; i + Lanes::width <= end; i += Lanes::width) {
     Lanes::storeUnaligned(vx + i, Lanes::loadUnaligned(vx + i) + gx);
     Lanes::storeUnaligned(vy + i, Lanes::loadUnaligned(vy + i) + gy);
     const F excess = Lanes::max(Lanes::loadUnaligned(weight + i) - minWeight, zero);
-    Lanes::storeUnaligned(pressure + i, Lanes::min(perWeight * excess, maxPressure));
+    F h = Lanes::min(perWeight * excess, maxPressure);
+    if (flags != nullptr) {
+      const auto f = Lanes::loadUnaligned(flags + i);
+      if (noPressure != 0) h = Lanes::select(Lanes::noBitsSet(f, noPressure), h, zero);
+      if (withStatic != 0) {
+        h = Lanes::select(Lanes::noBitsSet(f, withStatic), h, h + Lanes::loadUnaligned(p.staticPressure + i));
+      }
+    }
+    Lanes::storeUnaligned(pressure + i, h);
   }
   for (; i < end; ++i) {
     vx[i] += p.gravityVelocityX;
     vy[i] += p.gravityVelocityY;
-    pressure[i] = std::min(p.pressurePerWeight * std::max(weight[i] - p.minWeight, 0.0f), p.maxPressure);
+    float h = std::min(p.pressurePerWeight * std::max(weight[i] - p.minWeight, 0.0f), p.maxPressure);
+    if (flags != nullptr && (flags[i] & noPressure)) h = 0.0f;
+    if (flags != nullptr && (flags[i] & withStatic)) h += p.staticPressure[i];
+    pressure[i] = h;
   }
 }
 

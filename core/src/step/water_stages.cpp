@@ -54,25 +54,18 @@ bool stagePressureField(SystemState& s) {
   params.gravityVelocityY = c.dt * s.def.gravityScale * s.def.gravity.y;
   params.pressurePerWeight = s.def.pressureStrength * c.criticalPressure;
   params.maxPressure = c.maxPressure;
+  // LiquidFun: powder and tensile particles have no weight-based pressure, and static
+  // pressure adds to it.
+  params.noPressureFlags = s.features & kNoWeightPressure;
+  params.staticPressureFlag = s.features & kStaticPressureParticle;
+  if (params.noPressureFlags != 0 || params.staticPressureFlag != 0) {
+    params.flags = p.flags.data();
+    params.staticPressure = p.staticPressure.data();
+  }
   forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
     s.kernels->computePressureField(begin, end, p.weight.data(), s.pressure.data(), p.velocityX.data(),
                                     p.velocityY.data(), params);
   });
-  // LiquidFun: powder and tensile particles have no weight-based pressure, and static
-  // pressure adds to it.
-  const bool noPressure = (s.features & kNoWeightPressure) != 0;
-  const bool staticPressure = (s.features & kStaticPressureParticle) != 0;
-  if (noPressure || staticPressure) {
-    const std::uint32_t* flags = p.flags.data();
-    const float* extra = p.staticPressure.data();
-    float* pressure = s.pressure.data();
-    forEachParticleChunk(p.size(), [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        if (noPressure && (flags[i] & kNoWeightPressure)) pressure[i] = 0.0f;
-        if (staticPressure && (flags[i] & kStaticPressureParticle)) pressure[i] += extra[i];
-      }
-    });
-  }
   return true;
 }
 
