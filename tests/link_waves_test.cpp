@@ -82,22 +82,32 @@ bool sameBits(const std::vector<float>& x, const std::vector<float>& y) {
   return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
 }
 
-// A jittered lattice's Delaunay triads, some without the elastic flag, moving at random.
-TEST(LinkWaves, TriadsSortedByWaveSolvedByEveryWidthGiveTheSerialSolvesBits) {
-  constexpr int kSide = 40;
-  constexpr float kPitch = 0.075f;
+// A jittered 40 x 40 lattice at LiquidFun's stride moving at random; each particle has
+// `flag`, or `otherFlag` with probability `otherShare`.
+struct MovingLattice {
   std::vector<float> x, y, vx, vy;
   std::vector<std::uint32_t> flags;
-  std::mt19937 rng(77);
-  std::normal_distribution<float> jitter(0.0f, 0.01f), speed(0.0f, 0.5f);
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  for (int j = 0; j < kSide; ++j) {
-    for (int i = 0; i < kSide; ++i) {
-      x.push_back(i * kPitch + jitter(rng)), y.push_back(j * kPitch + jitter(rng));
-      vx.push_back(speed(rng)), vy.push_back(speed(rng));
-      flags.push_back(unit(rng) < 0.9f ? kElasticParticle : kSpringParticle);
+  static constexpr int kSide = 40;
+  MovingLattice(unsigned seed, std::uint32_t flag, std::uint32_t otherFlag, float otherShare) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<float> jitter(0.0f, 0.01f), speed(0.0f, 0.5f);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    constexpr float kPitch = 0.075f;
+    for (int j = 0; j < kSide; ++j) {
+      for (int i = 0; i < kSide; ++i) {
+        x.push_back(i * kPitch + jitter(rng)), y.push_back(j * kPitch + jitter(rng));
+        vx.push_back(speed(rng)), vy.push_back(speed(rng));
+        flags.push_back(unit(rng) < otherShare ? otherFlag : flag);
+      }
     }
   }
+};
+
+// A jittered lattice's Delaunay triads, some without the elastic flag, moving at random.
+TEST(LinkWaves, TriadsSortedByWaveSolvedByEveryWidthGiveTheSerialSolvesBits) {
+  const MovingLattice lattice(77, kElasticParticle, kSpringParticle, 0.1f);
+  const auto& [x, y, vx, vy, flags] = lattice;
+  constexpr int kSide = MovingLattice::kSide;
   ParticleTriads serial;
   appendElasticTriads(x.data(), y.data(), flags.data(), {0, kSide * kSide, 1.0f}, 0.2f, serial);
   ASSERT_GT(serial.size(), 2000u);
@@ -135,21 +145,10 @@ TEST(LinkWaves, TriadsSortedByWaveSolvedByEveryWidthGiveTheSerialSolvesBits) {
 // skips and the waves leave out): the waves hold pair indices, the pairs keep their order,
 // and every width gives the serial solve's bits.
 TEST(LinkWaves, SpringWavesSolvedByEveryWidthGiveTheSerialSolvesBits) {
-  constexpr int kSide = 40;
-  constexpr float kPitch = 0.075f;
-  std::vector<float> x, y, vx, vy;
-  std::vector<std::uint32_t> flags;
-  std::mt19937 rng(5);
-  std::normal_distribution<float> jitter(0.0f, 0.01f), speed(0.0f, 0.5f);
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  for (int j = 0; j < kSide; ++j) {
-    for (int i = 0; i < kSide; ++i) {
-      x.push_back(i * kPitch + jitter(rng)), y.push_back(j * kPitch + jitter(rng));
-      vx.push_back(speed(rng)), vy.push_back(speed(rng));
-      flags.push_back(unit(rng) < 0.85f ? kSpringParticle : kBarrierParticle);
-    }
-  }
-  x[5] = x[6], y[5] = y[6];  // Coincident partners: no direction, no push.
+  MovingLattice lattice(5, kSpringParticle, kBarrierParticle, 0.15f);
+  lattice.x[5] = lattice.x[6], lattice.y[5] = lattice.y[6];  // Coincident partners: no direction, no push.
+  const auto& [x, y, vx, vy, flags] = lattice;
+  constexpr int kSide = MovingLattice::kSide;
   ParticlePairs pairs;
   ASSERT_TRUE(appendPairs(x.data(), y.data(), flags.data(), {0, kSide * kSide, 1.0f}, 0.1f, kPairFlags, pairs));
   for (std::size_t k = 0; k < pairs.size(); k += 5) pairs.strength[k] = 3.0f;  // Some at the 0.5 cap.
