@@ -22,6 +22,10 @@ struct LinkWaves {
   std::vector<std::uint32_t> ends;   // End of each wave, in links sorted by wave.
   std::uint64_t builtAt = ~std::uint64_t{0};  // SystemState::linksAdded when built.
   std::size_t builtForCount = 0;     // The link count then (removals shrink it).
+  /// Whether the links changed since the waves were built: added (linksAdded moved on) or
+  /// removed (the count shrank); reorders rename particles but keep which links share one.
+  bool stale(std::uint64_t linksAdded, std::size_t count) const { return builtAt != linksAdded || builtForCount != count; }
+  void markBuilt(std::uint64_t linksAdded, std::size_t count) { builtAt = linksAdded, builtForCount = count; }
   AlignedArray<std::uint32_t> order;  // order[j]: the link at j of the wave order.
   // Scratch of the build.
   AlignedArray<std::uint32_t> waveOf, lastWave, selected, columnA, columnB;

@@ -44,18 +44,24 @@ void exchange(const ContactBuffer& contacts, std::size_t c, std::uint32_t a, std
 
 }  // namespace
 
+namespace {
+
+// The word bits of the material flags among `flags`.
+std::uint32_t materialBits(std::uint32_t flags) {
+  return ((flags & kViscousParticle) ? kWordViscous : 0u) | ((flags & kPowderParticle) ? kWordPowder : 0u) |
+         ((flags & kRepulsiveParticle) ? kWordRepulsive : 0u) | ((flags & kTensileParticle) ? kWordTensile : 0u);
+}
+
+}  // namespace
+
 std::uint32_t materialLists(std::uint32_t features, bool solids, bool rigids) {
-  return ((features & kViscousParticle) ? kWordViscous : 0u) | ((features & kPowderParticle) ? kWordPowder : 0u) |
-         ((features & kRepulsiveParticle) ? kWordRepulsive : 0u) | ((features & kTensileParticle) ? kWordTensile : 0u) |
-         (solids ? kWordDeep : 0u) | (rigids ? kWordRigid : 0u);
+  return materialBits(features) | (solids ? kWordDeep : 0u) | (rigids ? kWordRigid : 0u);
 }
 
 void packMaterialWords(std::size_t begin, std::size_t end, const std::uint32_t* flags, const std::int32_t* group,
                        const float* depth, std::uint32_t features, const std::int32_t* rigidOf, std::uint32_t* words) {
   for (std::size_t i = begin; i < end; ++i) {
-    const std::uint32_t f = flags[i] & features;
-    std::uint32_t word = ((f & kViscousParticle) ? kWordViscous : 0u) | ((f & kPowderParticle) ? kWordPowder : 0u) |
-                         ((f & kRepulsiveParticle) ? kWordRepulsive : 0u) | ((f & kTensileParticle) ? kWordTensile : 0u);
+    std::uint32_t word = materialBits(flags[i] & features);
     if (depth != nullptr && depth[i] > 0.0f) word |= kWordDeep;
     if (rigidOf != nullptr && rigidOf[i] >= 0) word |= kWordRigid;
     if (group != nullptr) word |= static_cast<std::uint32_t>(group[i] + 1) << kWordGroupShift;  // kNoGroup (-1) is 0.

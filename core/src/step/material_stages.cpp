@@ -176,7 +176,7 @@ namespace {
 void solveSpringsByWaves(SystemState& s) {
   const ParticlePairs& pairs = s.pairs;
   LinkWaves& waves = s.springWaves;
-  if (waves.builtAt != s.linksAdded || waves.builtForCount != pairs.size()) {
+  if (waves.stale(s.linksAdded, pairs.size())) {
     waves.selected.clear(), waves.columnA.clear(), waves.columnB.clear();
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       if ((pairs.flags[k] & kSpringParticle) == 0) continue;
@@ -186,7 +186,7 @@ void solveSpringsByWaves(SystemState& s) {
     const std::span<const std::uint32_t> ends[] = {waves.columnA.span(), waves.columnB.span()};
     buildLinkWaves(ends, s.particles.size(), waves);
     for (std::uint32_t& k : waves.order) k = waves.selected[k];
-    waves.builtAt = s.linksAdded, waves.builtForCount = pairs.size();
+    waves.markBuilt(s.linksAdded, pairs.size());
   }
   ParticleStore& p = s.particles;
   s.kernels->solveSpringWaves(pairs, waves.order.span(), waves.ends, p.positionX.data(), p.positionY.data(),
@@ -209,13 +209,13 @@ bool stageElastic(SystemState& s) {
     overlap.checkedAt = s.linksAdded;
   }
   LinkWaves& waves = s.elasticWaves;
-  if (waves.builtAt != s.linksAdded || waves.builtForCount != s.triads.size()) {
+  if (waves.stale(s.linksAdded, s.triads.size())) {
     // Triads sorted by wave give the creation order's bits (link_waves.h) and let the
     // kernel solve a vector of them at once.
     const std::span<const std::uint32_t> corners[] = {s.triads.a.span(), s.triads.b.span(), s.triads.c.span()};
     buildLinkWaves(corners, p.size(), waves);
     permuteTriads(s.triads, waves.order.span(), waves.columnA, waves.values);
-    waves.builtAt = s.linksAdded, waves.builtForCount = s.triads.size();
+    waves.markBuilt(s.linksAdded, s.triads.size());
   }
   const auto elastic = [&] {
     s.kernels->solveElasticWaves(s.triads, waves.ends, p.positionX.data(), p.positionY.data(), p.velocityX.data(),
